@@ -1,0 +1,42 @@
+# The two set-up commands for a fresh clone are `make demo` and `make test`; each creates .venv
+# when it is missing.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test lint typecheck pytest map benchmark clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/python -m planner.demo --out artifacts
+
+test: $(STAMP) lint typecheck pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff format --check src tests benchmarks
+
+typecheck: $(STAMP)
+	$(BIN)/mypy src
+
+pytest: $(STAMP)
+	$(BIN)/pytest -q
+
+benchmark: $(STAMP)
+	$(BIN)/pytest benchmarks --benchmark -q
+
+# Rebuild the built-in map from its plain-XML sources (the committed .net.xml is the result).
+map: $(STAMP)
+	cd maps/town01_t && ../../$(BIN)/netconvert --node-files town01_t.nod.xml \
+	    --edge-files town01_t.edg.xml -o town01_t.net.xml --no-turnarounds true \
+	    --offset.disable-normalization true --junctions.internal-link-detail 20 \
+	    --output.street-names false --no-warnings true
+
+clean:
+	rm -rf $(VENV) artifacts .pytest_cache .mypy_cache .ruff_cache
