@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T14:06:47.780233+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-14T14:25:20.968663+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,6 +10,7 @@
 
     <output>
         <output-file value="town01_t.net.xml"/>
+        <output.street-names value="false"/>
     </output>
 
     <processing>
@@ -20,6 +21,10 @@
         <no-turnarounds value="true"/>
         <junctions.internal-link-detail value="20"/>
     </junctions>
+
+    <report>
+        <no-warnings value="true"/>
+    </report>
 
 </netconvertConfiguration>
 -->

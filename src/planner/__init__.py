@@ -1,1 +1,21 @@
-"""planner."""
+"""planner: an Autoware-like Frenet speed-QP planner on SUMO maps.
+
+from planner import Scenario, plan
+result = plan(Scenario.load("examples/free_road.json"))
+"""
+
+from planner.config import PlannerConfig
+from planner.planner import PlanResult, PlanStatus, Trajectory, plan
+from planner.scenario import EgoState, ObjectTracks, Scenario, ScenarioError
+
+__all__ = [
+    "EgoState",
+    "ObjectTracks",
+    "PlanResult",
+    "PlanStatus",
+    "PlannerConfig",
+    "Scenario",
+    "ScenarioError",
+    "Trajectory",
+    "plan",
+]

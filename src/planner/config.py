@@ -1,0 +1,286 @@
+"""The planner's configuration: one frozen dataclass per component, nested in `PlannerConfig`.
+
+Every default names its source. "autoware_launch" refers to the parameter files of
+autoware_launch (`common.param.yaml` for the normal/limit motion constraints,
+`velocity_smoother.param.yaml` and `JerkFiltered.param.yaml` for the smoother,
+`obstacle_cruise_planner.param.yaml`, `obstacle_stop_planner.param.yaml` and
+`intersection.param.yaml` for the obstacle and junction behaviours).
+
+A TOML file overrides any subset of the defaults; its tables mirror the dataclasses
+(`[limits]`, `[cost]`, `[solver]`, ...) and unknown tables or keys are rejected.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """An invalid planner configuration (unknown key, wrong type, inconsistent limits)."""
+
+
+@dataclass(frozen=True)
+class HorizonConfig:
+    """Time grid of the planned trajectory.
+
+    Attributes:
+        dt: Step of the planned trajectory [s] (the paper: 0.1 s).
+        steps: Number of planned steps after t = 0 (the paper: 50, i.e. 5 s).
+        path_resolution: Resampling step of the reference path [m].
+    """
+
+    dt: float = 0.1
+    steps: int = 50
+    path_resolution: float = 0.5
+
+    @property
+    def duration(self) -> float:
+        """Planned horizon [s]."""
+        return self.dt * self.steps
+
+
+@dataclass(frozen=True)
+class LimitsConfig:
+    """Motion limits of the ego. Signs: decelerations and negative jerks are < 0.
+
+    Attributes:
+        max_accel: Comfortable (normal) maximum acceleration [m/s^2]
+            (autoware_launch common.param.yaml, normal.max_acc = 1.0).
+        min_accel: Comfortable minimum acceleration [m/s^2] < 0 (normal.min_acc = -1.0).
+        max_jerk: Comfortable maximum jerk [m/s^3] (normal.max_jerk = 1.0).
+        min_jerk: Comfortable minimum jerk [m/s^3] < 0 (normal.min_jerk = -1.0).
+        hard_max_accel: Hard maximum acceleration [m/s^2] (limit.max_acc = 1.0).
+        hard_min_accel: Hard minimum acceleration [m/s^2] < 0 (limit.min_acc = -2.5).
+        hard_max_jerk: Hard maximum jerk [m/s^3] (limit.max_jerk = 1.5).
+        hard_min_jerk: Hard minimum jerk [m/s^3] < 0 (limit.min_jerk = -1.5).
+        max_lateral_accel: Lateral acceleration limit v^2 * kappa [m/s^2]
+            (autoware_launch velocity_smoother.param.yaml, max_lateral_accel = 1.0).
+        min_curve_speed: The curve speed limit never goes below this [m/s] (project issue #2;
+            Autoware's min_curve_velocity plays the same role).
+    """
+
+    max_accel: float = 1.0
+    min_accel: float = -1.0
+    max_jerk: float = 1.0
+    min_jerk: float = -1.0
+    hard_max_accel: float = 1.0
+    hard_min_accel: float = -2.5
+    hard_max_jerk: float = 1.5
+    hard_min_jerk: float = -1.5
+    max_lateral_accel: float = 1.0
+    min_curve_speed: float = 2.0
+
+    def validate(self) -> None:
+        """Raises ConfigError when the limits are inconsistent."""
+        if not (
+            self.hard_min_accel <= self.min_accel < 0.0 < self.max_accel <= self.hard_max_accel
+        ):
+            raise ConfigError(
+                "limits: need hard_min_accel <= min_accel < 0 < max_accel <= hard_max_accel"
+            )
+        if not (self.hard_min_jerk <= self.min_jerk < 0.0 < self.max_jerk <= self.hard_max_jerk):
+            raise ConfigError(
+                "limits: need hard_min_jerk <= min_jerk < 0 < max_jerk <= hard_max_jerk"
+            )
+        if self.max_lateral_accel <= 0.0 or self.min_curve_speed < 0.0:
+            raise ConfigError("limits: need max_lateral_accel > 0 and min_curve_speed >= 0")
+
+
+@dataclass(frozen=True)
+class CostConfig:
+    """Weights of the speed QP's running cost, each term integrated over time (times dt).
+
+    Autoware's JerkFiltered smoother weighs jerk against speed the same way
+    (autoware_launch JerkFiltered.param.yaml, jerk_weight); ours tracks the reference speed
+    instead of maximising it, so a free road at the limit stays exactly at the limit.
+
+    Attributes:
+        speed_weight: Tracking of the reference speed, w (v - v_ref)^2 [1/(m/s)^2].
+        accel_weight: Acceleration, w a^2 [1/(m/s^2)^2].
+        jerk_weight: Jerk, w j^2 [1/(m/s^3)^2].
+    """
+
+    speed_weight: float = 1.0
+    accel_weight: float = 1.0
+    jerk_weight: float = 1.0
+
+    def validate(self) -> None:
+        """Raises ConfigError on negative weights or a zero speed weight."""
+        if self.speed_weight <= 0.0 or self.accel_weight < 0.0 or self.jerk_weight < 0.0:
+            raise ConfigError("cost: need speed_weight > 0, accel_weight >= 0, jerk_weight >= 0")
+
+
+@dataclass(frozen=True)
+class ObstacleConfig:
+    """How the planner reacts to objects (see planner.obstacles).
+
+    Attributes:
+        lateral_margin: The corridor is ego width / 2 + this on each side of the path [m]
+            (our choice; Autoware's obstacle_cruise_planner has the same kind of margin,
+            behavior_determination.*.max_lat_margin).
+        stop_speed_threshold: Objects on the path slower than this are stopped for, faster
+            ones followed [m/s] (project issue #3; obstacle_stop_planner).
+        stop_margin: Stop this far behind an object [m] (obstacle_stop_planner stop_margin 5.0).
+        idle_time: RSS idling time t_idle [s] (obstacle_cruise_planner idling_time 2.0).
+        ego_min_accel: RSS ego deceleration a_e [m/s^2] < 0 (min_ego_accel_for_rss -1.0).
+        object_min_accel: RSS object deceleration a_o [m/s^2] < 0 (min_object_accel_for_rss
+            -1.0).
+        safe_distance_margin: RSS margin [m] (obstacle_cruise_planner safe_distance_margin 6.0).
+        lead_heading_threshold: An object moves along the path when its heading is within this
+            of the path's [rad] (45 degrees; obstacle_cruise_planner's
+            crossing_obstacle_traj_angle_threshold plays the same role).
+        priority_margin_before: The ego with the right of way passes a conflict first only if it
+            clears it this long before the object arrives [s] (intersection module,
+            collision_start_margin_time 2.0 when prioritised).
+        priority_margin_after: ... and enters only this long after the object left [s] (0.0).
+        no_priority_margin_before: The same on a minor link [s] (3.0).
+        no_priority_margin_after: [s] (2.0).
+        crossing_time_margin: Both margins for crossings outside junctions [s]
+            (obstacle_cruise_planner crossing_obstacle collision_time_margin 4.0).
+        yield_distance: A yielding ego keeps its front this far before the conflict zone [m]
+            (our choice).
+        behind_tolerance: An object in the corridor at t = 0 whose front is no more than this
+            ahead of the ego's front counts as alongside/behind [m].
+        analysis_horizon: Predictions are checked this far ahead [s] (the paper's 10 s).
+        analysis_dt: Time step of that check [s].
+        prefilter_margin: Objects whose predicted points all stay farther than their half
+            diagonal + the corridor + this from the path are skipped [m] (covers the straight
+            lines between predicted points).
+    """
+
+    lateral_margin: float = 0.3
+    stop_speed_threshold: float = 3.0
+    stop_margin: float = 5.0
+    idle_time: float = 2.0
+    ego_min_accel: float = -1.0
+    object_min_accel: float = -1.0
+    safe_distance_margin: float = 6.0
+    lead_heading_threshold: float = 0.7853981633974483
+    priority_margin_before: float = 2.0
+    priority_margin_after: float = 0.0
+    no_priority_margin_before: float = 3.0
+    no_priority_margin_after: float = 2.0
+    crossing_time_margin: float = 4.0
+    yield_distance: float = 1.0
+    behind_tolerance: float = 0.0
+    analysis_horizon: float = 10.0
+    analysis_dt: float = 0.1
+    prefilter_margin: float = 3.0
+
+    def validate(self) -> None:
+        """Raises ConfigError on impossible values."""
+        if self.ego_min_accel >= 0.0 or self.object_min_accel >= 0.0:
+            raise ConfigError("obstacles: ego_min_accel and object_min_accel must be < 0")
+        if self.analysis_dt <= 0.0 or self.analysis_horizon <= 0.0 or self.idle_time < 0.0:
+            raise ConfigError(
+                "obstacles: need analysis_dt > 0, analysis_horizon > 0, idle_time >= 0"
+            )
+
+
+@dataclass(frozen=True)
+class SolverConfig:
+    """QP solver settings.
+
+    Attributes:
+        name: "osqp" uses our cached OSQP wrapper (warm start, fixed sparsity); any other name is
+            handed to qpsolvers.solve_qp (e.g. "clarabel", "proxqp", "quadprog" when installed).
+        eps_abs: Absolute tolerance.
+        eps_rel: Relative tolerance.
+        max_iter: Iteration limit.
+        polish: OSQP solution polishing (exact active-set refinement).
+        rho: OSQP initial step size; reset before every solve so that no state carries over.
+        check_termination: OSQP checks convergence every this many iterations.
+
+    The tolerances were chosen on the examples (see README, "Planner speed"): 1e-3 took 5-150
+    iterations against 25-350 at 1e-4, with positions within 0.1 m of a 1e-7 reference
+    solution. Polishing is off by default: on these problems it mostly failed (degenerate
+    active sets: a speed bound equal to the reference speed) and cost ~170 us a solve.
+    """
+
+    name: str = "osqp"
+    eps_abs: float = 1.0e-3
+    eps_rel: float = 1.0e-3
+    max_iter: int = 4000
+    polish: bool = False
+    rho: float = 0.1
+    check_termination: int = 5
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """The whole planner configuration.
+
+    Attributes:
+        horizon: Time grid.
+        limits: Motion limits.
+        cost: QP weights.
+        obstacles: Reactions to objects.
+        solver: QP solver.
+    """
+
+    horizon: HorizonConfig = field(default_factory=HorizonConfig)
+    limits: LimitsConfig = field(default_factory=LimitsConfig)
+    cost: CostConfig = field(default_factory=CostConfig)
+    obstacles: ObstacleConfig = field(default_factory=ObstacleConfig)
+    solver: SolverConfig = field(default_factory=SolverConfig)
+
+    def __post_init__(self) -> None:
+        self.limits.validate()
+        self.cost.validate()
+        self.obstacles.validate()
+        if self.horizon.dt <= 0.0 or self.horizon.steps < 2 or self.horizon.path_resolution <= 0:
+            raise ConfigError("horizon: need dt > 0, steps >= 2 and path_resolution > 0")
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> PlannerConfig:
+        """Builds a config from nested tables; unknown tables and keys raise ConfigError."""
+        return typing.cast(PlannerConfig, _build(cls, data, prefix=""))
+
+    @classmethod
+    def from_toml(cls, path: str | Path) -> PlannerConfig:
+        """Reads a TOML file of overrides (see the module docstring)."""
+        try:
+            with open(path, "rb") as f:
+                data = tomllib.load(f)
+        except OSError as e:
+            raise ConfigError(f"cannot read config {path}: {e.strerror}") from None
+        except tomllib.TOMLDecodeError as e:
+            raise ConfigError(f"config {path} is not valid TOML: {e}") from None
+        return cls.from_dict(data)
+
+
+def _build(cls: type, data: Mapping[str, Any], prefix: str) -> object:
+    """Instantiates dataclass `cls` from `data`, recursing into nested dataclass fields."""
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{prefix.rstrip('.') or 'config'} must be a table")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    kwargs: dict[str, Any] = {}
+    for key, value in data.items():
+        if key not in fields:
+            raise ConfigError(f"unknown config key '{prefix}{key}'")
+        hint = hints[key]
+        if dataclasses.is_dataclass(hint):
+            kwargs[key] = _build(typing.cast(type, hint), value, prefix=f"{prefix}{key}.")
+        else:
+            kwargs[key] = _coerce(value, hint, f"{prefix}{key}")
+    return cls(**kwargs)
+
+
+def _coerce(value: Any, hint: Any, name: str) -> Any:
+    """Checks a scalar config value against its annotated type (ints are accepted as floats)."""
+    if hint is float and isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    if hint is int and isinstance(value, int) and not isinstance(value, bool):
+        return value
+    if hint is bool and isinstance(value, bool):
+        return value
+    if hint is str and isinstance(value, str):
+        return value
+    raise ConfigError(f"config key '{name}' must be of type {getattr(hint, '__name__', hint)}")

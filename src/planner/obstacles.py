@@ -1,0 +1,416 @@
+"""From objects' predicted boxes to the speed QP's constraints (pure numpy).
+
+1. Occupancy: each object's predicted centre is projected onto the reference path at its
+   predicted points only (Frenet (s, d)), interpolated in time to the analysis grid, and its box
+   rebuilt in the Frenet frame from its heading relative to the path. The box is clipped to the
+   ego's corridor |d| <= ego_width / 2 + lateral_margin; what remains is an s-interval
+   [s_lo, s_hi] per object and time step, or nothing.
+2. Decisions, per object, from that s-t occupancy and the ego's free plan (the plan of the empty
+   scene: what the ego would do without this object):
+   - ignore: never in the corridor ahead of the ego (behind it, in the other lane, waiting at a
+     stop line, passing far away) - no constraint at all, so the plan stays bit-for-bit the
+     free plan;
+   - stop: on the path, moving along it slower than stop_speed_threshold: stop stop_margin
+     behind it (obstacle_stop_planner);
+   - follow: on the path, moving along it: keep the RSS distance (obstacle_cruise_planner);
+   - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
+     zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
+     junction link is minor) until the object has left it plus the after-margin;
+   - pass: crossing, but the ego clears the zone first with the before-margin.
+3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), follow rows
+   s_k + t_idle v_k <= b_k (the RSS distance with its quadratic terms evaluated at an estimate of
+   the ego's speed, iterated to a fixed point by the planner), and stop points that the speed
+   envelope must respect beyond the horizon.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+
+from planner.config import ObstacleConfig
+from planner.frenet import ReferencePath
+from planner.lanemap import LaneMap
+from planner.scenario import ObjectTracks
+
+
+class Decision(StrEnum):
+    """What the planner does about an object."""
+
+    IGNORE = "ignore"
+    STOP = "stop"
+    FOLLOW = "follow"
+    YIELD = "yield"
+    PASS = "pass"
+
+
+@dataclass(frozen=True)
+class Occupancy:
+    """Objects' occupancy of the ego's corridor on the analysis grid, N objects, T steps.
+
+    Attributes:
+        t: (T,) time [s].
+        inside: (N, T) whether the box overlaps the corridor.
+        s_lo: (N, T) rear end of the overlap along the path [m] (NaN where not inside).
+        s_hi: (N, T) front end [m] (NaN where not inside).
+        aligned: (N, T) whether the object moves along the path direction (within the
+            lead_heading_threshold).
+        speed_along: (N, T) the object's speed along the path [m/s] (>= 0).
+    """
+
+    t: np.ndarray
+    inside: np.ndarray
+    s_lo: np.ndarray
+    s_hi: np.ndarray
+    aligned: np.ndarray
+    speed_along: np.ndarray
+
+
+@dataclass(frozen=True)
+class ObjectDecision:
+    """One object's decision.
+
+    Attributes:
+        object_id: Its id.
+        decision: What the planner does about it.
+        zone: (s_in, s_out) of its conflict zone along the path [m], or None.
+        window: (t_in, t_out) of its occupancy of the zone [s] (t_out = inf if it stays).
+        block_s: For stop/yield: the ego centre's bound [m]; else None.
+    """
+
+    object_id: str
+    decision: Decision
+    zone: tuple[float, float] | None = None
+    window: tuple[float, float] | None = None
+    block_s: float | None = None
+
+
+@dataclass(frozen=True)
+class ObstacleConstraints:
+    """The QP constraints from all objects, on the planner grid t_k = k dt, k = 0..N.
+
+    Attributes:
+        s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
+        follow_base: (N+1,) for the follow rows s_k + t_idle v_k <= follow_base_k - v_k^2/(2|a_e|)
+            [m] (inf where none).
+        stop_s: Stop positions of the ego centre beyond which it may not go [m] (for the
+            envelope, so that stops beyond the horizon are respected).
+        decisions: One per object, in the scene's order.
+        occupancy: The objects' corridor occupancy the decisions came from.
+    """
+
+    s_max: np.ndarray
+    follow_base: np.ndarray
+    stop_s: tuple[float, ...]
+    decisions: tuple[ObjectDecision, ...]
+    occupancy: Occupancy
+
+    @property
+    def active(self) -> bool:
+        """Whether any object constrains the plan."""
+        return bool(
+            np.isfinite(self.s_max).any() or np.isfinite(self.follow_base).any() or self.stop_s
+        )
+
+
+@dataclass(frozen=True)
+class EgoTiming:
+    """The ego's free plan as a function of s, for timing conflicts.
+
+    Attributes:
+        s: (M,) increasing positions of the ego centre [m].
+        t: (M,) times it reaches them [s] (inf beyond where it stops).
+        length: Ego length [m].
+        width: Ego width [m].
+    """
+
+    s: np.ndarray
+    t: np.ndarray
+    length: float
+    width: float
+
+    def time_at(self, s: float) -> float:
+        """First time the ego centre reaches s [s] (inf if never)."""
+        if s <= self.s[0]:
+            return 0.0
+        if s > self.s[-1]:
+            return math.inf
+        return float(np.interp(s, self.s, self.t))
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return (angle + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def segment_headings(knots: np.ndarray, heading0: float) -> np.ndarray:
+    """Heading (K,) [rad] of each predicted segment (knot k to k+1), K = knots - 1.
+
+    A segment shorter than 1 cm keeps the previous heading (the first keeps heading0).
+    """
+    delta = np.diff(knots, axis=0)
+    moving = np.hypot(delta[:, 0], delta[:, 1]) > 1.0e-2
+    tangent = np.arctan2(delta[:, 1], delta[:, 0])
+    idx = np.where(moving, np.arange(moving.size), -1)
+    idx = np.maximum.accumulate(idx) if idx.size else idx
+    return np.where(idx >= 0, tangent[np.maximum(idx, 0)], heading0)
+
+
+def occupancy(
+    path: ReferencePath,
+    objects: ObjectTracks,
+    t: np.ndarray,
+    half_width: float,
+    config: ObstacleConfig,
+) -> Occupancy:
+    """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,)."""
+    n, steps = len(objects), t.size
+    s_c = np.full((n, steps), np.nan)
+    d_c = np.full((n, steps), np.nan)
+    psi = np.zeros((n, steps))
+    keep = np.zeros(n, dtype=bool)
+    # Project only the predicted points (and the current position) onto the path.
+    knots_all = [
+        np.vstack([[objects.x[i], objects.y[i]], objects.traj[i][objects.valid[i]]])
+        for i in range(n)
+    ]
+    if n:
+        flat = np.concatenate(knots_all)
+        s_all, d_all = path.to_frenet(flat)
+    offset = 0
+    for i in range(n):
+        m = knots_all[i].shape[0]
+        s_k, d_k = s_all[offset : offset + m], d_all[offset : offset + m]
+        offset += m
+        reach = 0.5 * math.hypot(objects.length[i], objects.width[i]) + half_width
+        if np.min(np.abs(d_k)) > reach + config.prefilter_margin:
+            continue  # never near the corridor
+        keep[i] = True
+        knot_t = np.arange(m) * objects.traj_dt[i]
+        heads = segment_headings(knots_all[i], float(objects.heading[i]))
+        s_c[i] = np.interp(t, knot_t, s_k)
+        d_c[i] = np.interp(t, knot_t, d_k)
+        seg = np.clip(np.searchsorted(knot_t, t, side="right") - 1, 0, max(m - 2, 0))
+        psi[i] = heads[seg] if heads.size else objects.heading[i]
+        if heads.size == 0:
+            psi[i] = objects.heading[i]
+        else:
+            # After the last predicted point the object stands still with its last heading.
+            psi[i] = np.where(t >= knot_t[-1], heads[-1], heads[seg])
+    inside = np.zeros((n, steps), dtype=bool)
+    s_lo = np.full((n, steps), np.nan)
+    s_hi = np.full((n, steps), np.nan)
+    aligned = np.zeros((n, steps), dtype=bool)
+    speed_along = np.zeros((n, steps))
+    rows = np.flatnonzero(keep)
+    if rows.size:
+        sc, dc = s_c[rows], d_c[rows]
+        _, _, path_heading = path.to_cartesian(sc)
+        phi = _wrap(psi[rows] - path_heading)
+        lo, hi, ok = clip_boxes_to_band(
+            sc, dc, phi, objects.length[rows, None], objects.width[rows, None], half_width
+        )
+        inside[rows] = ok
+        s_lo[rows] = np.where(ok, lo, np.nan)
+        s_hi[rows] = np.where(ok, hi, np.nan)
+        aligned[rows] = np.abs(phi) < config.lead_heading_threshold
+        ds = np.gradient(sc, t, axis=1) if steps > 1 else np.zeros_like(sc)
+        speed_along[rows] = np.maximum(ds, 0.0)
+    return Occupancy(
+        t=t, inside=inside, s_lo=s_lo, s_hi=s_hi, aligned=aligned, speed_along=speed_along
+    )
+
+
+def clip_boxes_to_band(
+    s: np.ndarray,
+    d: np.ndarray,
+    phi: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    half_width: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """s-extent of oriented boxes clipped to the band |d| <= half_width (vectorised).
+
+    Args:
+        s, d: (...) box centres in the Frenet frame [m].
+        phi: (...) box heading relative to the path [rad].
+        length, width: box size [m], broadcast against s.
+        half_width: Half width of the band [m].
+
+    Returns:
+        s_lo (...), s_hi (...) [m] of the clipped part and a mask (...) of boxes that overlap.
+    """
+    c, sn = np.cos(phi), np.sin(phi)
+    hl, hw = 0.5 * length, 0.5 * width
+    signs = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]])
+    # Corners (..., 4): local (u, w) rotated by phi into (s, d).
+    u = signs[:, 0] * hl[..., None]
+    w = signs[:, 1] * hw[..., None]
+    cs = s[..., None] + u * c[..., None] - w * sn[..., None]
+    cd = d[..., None] + u * sn[..., None] + w * c[..., None]
+    in_band = np.abs(cd) <= half_width
+    big = np.inf
+    lo = np.min(np.where(in_band, cs, big), axis=-1)
+    hi = np.max(np.where(in_band, cs, -big), axis=-1)
+    # Edges crossing the band's borders d = +-half_width.
+    ns, nd = np.roll(cs, -1, axis=-1), np.roll(cd, -1, axis=-1)
+    for border in (half_width, -half_width):
+        a, b = cd - border, nd - border
+        crosses = (a * b) < 0.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac = np.where(crosses, a / (a - b), 0.0)
+        xs = cs + frac * (ns - cs)
+        lo = np.minimum(lo, np.min(np.where(crosses, xs, big), axis=-1))
+        hi = np.maximum(hi, np.max(np.where(crosses, xs, -big), axis=-1))
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    return lo, hi, ok
+
+
+def conflict_margins(
+    lane_map: LaneMap, path: ReferencePath, s_in: float, config: ObstacleConfig
+) -> tuple[float, float, float | None]:
+    """Time margins (before, after) [s] of a conflict at s_in, and the stop line [m] if the ego's
+    link there is minor.
+
+    In a junction (the path's lane at s_in is internal): Autoware's intersection module margins,
+    prioritised when the ego's link state is major ('M'), else not prioritised. Outside
+    junctions: the crossing-obstacle margin of obstacle_cruise_planner, both ways.
+    """
+    idx = int(
+        np.clip(
+            np.searchsorted(path.lane_start_s, s_in, side="right") - 1, 0, len(path.lane_ids) - 1
+        )
+    )
+    lane = lane_map.lanes[path.lane_ids[idx]]
+    if not lane.is_internal:
+        return config.crossing_time_margin, config.crossing_time_margin, None
+    if lane.link_state == "M":
+        return config.priority_margin_before, config.priority_margin_after, None
+    # The stop line: where the first internal lane of this junction passage starts.
+    first = idx
+    while first > 0 and lane_map.lanes[path.lane_ids[first - 1]].is_internal:
+        first -= 1
+    return (
+        config.no_priority_margin_before,
+        config.no_priority_margin_after,
+        float(path.lane_start_s[first]),
+    )
+
+
+def analyse(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    objects: ObjectTracks,
+    ego: EgoTiming,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    force_yield: frozenset[str] = frozenset(),
+) -> ObstacleConstraints:
+    """Decides about each object and builds the constraints (see the module docstring).
+
+    Args:
+        lane_map: The map (for junction priorities).
+        path: The reference path.
+        objects: The scene's objects.
+        ego: The ego's free plan as timing along s, and its size.
+        s0: The ego centre's s at t = 0 [m].
+        t_plan: (N+1,) the planner's time grid [s].
+        config: Obstacle parameters.
+        force_yield: Crossing objects to yield to even where the ego would pass first.
+    """
+    n1 = t_plan.size
+    dt_an = config.analysis_dt
+    t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
+    half_width = 0.5 * ego.width + config.lateral_margin
+    occ = occupancy(path, objects, t_an, half_width, config)
+    half_len = 0.5 * ego.length
+    front0, rear0 = s0 + half_len, s0 - half_len
+    s_max = np.full(n1, np.inf)
+    follow_base = np.full(n1, np.inf)
+    stops: list[float] = []
+    decisions: list[ObjectDecision] = []
+    plan_idx = np.clip(np.rint(t_plan / dt_an).astype(int), 0, t_an.size - 1)
+    for i, oid in enumerate(objects.ids):
+        inside = occ.inside[i]
+        # Occupancy behind the ego's rear never matters; an object alongside or behind the
+        # ego's front at t = 0 in its corridor is following traffic: ignored.
+        valid = inside & (occ.s_hi[i] > rear0)
+        if not valid.any() or (inside[0] and occ.s_hi[i, 0] <= front0 + config.behind_tolerance):
+            decisions.append(ObjectDecision(oid, Decision.IGNORE))
+            continue
+        k_in = int(np.argmax(valid))
+        lead = valid[0] and occ.aligned[i, 0]
+        merging = (
+            (not lead)
+            and bool(np.all(occ.aligned[i, k_in:][valid[k_in:]]))
+            and bool(valid[k_in:].all())
+        )
+        if lead or merging:
+            # Along the path: stop for slow objects, follow the others (from when it is in).
+            rear = np.where(valid, occ.s_lo[i], np.nan)
+            v_obj = occ.speed_along[i]
+            if merging and ego.time_at(float(occ.s_hi[i, k_in]) + half_len) + 0.0 <= t_an[k_in]:
+                # The ego is past the merge point before the object enters: it merges behind.
+                decisions.append(ObjectDecision(oid, Decision.IGNORE))
+                continue
+            slow = float(np.nanmax(np.where(valid, v_obj, np.nan))) < config.stop_speed_threshold
+            if slow:
+                # Stop behind where it will be; hold that bound wherever it is predicted.
+                block = rear - config.stop_margin - half_len
+                final_block = float(block[np.flatnonzero(valid)[-1]])
+                bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
+                if lead:
+                    bound = np.minimum(bound, final_block)
+                s_max = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
+                stops.append(final_block)
+                first_block = float(np.nanmin(bound)) if np.isfinite(bound).any() else final_block
+                decisions.append(ObjectDecision(oid, Decision.STOP, block_s=first_block))
+            else:
+                base = (
+                    rear
+                    - half_len
+                    - config.safe_distance_margin
+                    + v_obj**2 / (2.0 * abs(config.object_min_accel))
+                )
+                base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
+                follow_base = np.minimum(
+                    follow_base, np.where(np.isnan(base_plan), np.inf, base_plan)
+                )
+                # Beyond the prediction it holds its last position: be able to stop behind it.
+                last = np.flatnonzero(valid)[-1]
+                if v_obj[last] < config.stop_speed_threshold:
+                    stops.append(float(rear[last]) - config.stop_margin - half_len)
+                decisions.append(ObjectDecision(oid, Decision.FOLLOW))
+            continue
+        # Crossing: a conflict zone and an occupancy window.
+        z_lo = float(np.nanmin(np.where(valid, occ.s_lo[i], np.nan)))
+        z_hi = float(np.nanmax(np.where(valid, occ.s_hi[i], np.nan)))
+        k_out = int(np.flatnonzero(valid)[-1])
+        t_in = float(t_an[k_in])
+        t_out = math.inf if k_out == t_an.size - 1 else float(t_an[k_out])
+        before, after, stop_line = conflict_margins(lane_map, path, z_lo, config)
+        ego_in = ego.time_at(z_lo - half_len)
+        ego_out = ego.time_at(z_hi + half_len)
+        zone, window = (z_lo, z_hi), (t_in, t_out)
+        passes = ego_out + before <= t_in or ego_in >= t_out + after
+        if passes and oid not in force_yield:
+            decisions.append(ObjectDecision(oid, Decision.PASS, zone, window))
+            continue
+        hold = z_lo - config.yield_distance - half_len
+        if stop_line is not None:
+            hold = min(hold, stop_line - half_len)
+        release = t_out + after
+        s_max = np.minimum(s_max, np.where(t_plan <= release, hold, np.inf))
+        if release > t_plan[-1]:
+            stops.append(hold)
+        decisions.append(ObjectDecision(oid, Decision.YIELD, zone, window, block_s=hold))
+    return ObstacleConstraints(
+        s_max=s_max,
+        follow_base=follow_base,
+        stop_s=tuple(stops),
+        decisions=tuple(decisions),
+        occupancy=occ,
+    )

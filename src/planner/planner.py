@@ -1,0 +1,573 @@
+"""The planner entry point: `plan(scenario, config) -> PlanResult`.
+
+Steps, each a pure function of the input:
+1. Route the ego to its goal over the lane graph and build the Frenet reference path.
+2. Speed limits along s: the lanes' limits, the curve limit sqrt(a_lat / |kappa|) and a stop at
+   the goal; the backward envelope turns them into the largest speed from which every limit
+   ahead is met with the comfortable deceleration (so nothing beyond the horizon is forgotten).
+3. An initial guess: a Ruckig jerk-limited speed change from the initial state, capped by the
+   envelope and parameterised in time. It warm-starts the QP and places the speed bounds in time.
+4. The speed QP with the comfortable limits; if it has no solution, again with the hard limits;
+   if that fails too, a Ruckig jerk-limited emergency stop (status `fallback`).
+5. The trajectory: s(t) mapped back to x, y, heading.
+"""
+
+from __future__ import annotations
+
+import functools
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+
+from planner.config import LimitsConfig, PlannerConfig
+from planner.frenet import ReferencePath, build_reference_path
+from planner.lanemap import load_map
+from planner.obstacles import (
+    Decision,
+    EgoTiming,
+    ObjectDecision,
+    ObstacleConstraints,
+    analyse,
+)
+from planner.profiles import (
+    JerkLimitedProfile,
+    backward_envelope,
+    curve_speed_limit,
+    emergency_stop,
+    time_parameterise,
+    velocity_profile,
+)
+from planner.qp import solve
+from planner.route import find_route
+from planner.scenario import Scenario
+from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
+
+# The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
+# until they move by less than this [m/s].
+_BOUND_TOLERANCE = 0.05
+_MAX_BOUND_ITERATIONS = 3
+# A tier's hardest stop may exceed the road's speed limit by this much and still count as
+# keeping to it [m/s].
+_RAMP_TOLERANCE = 0.5
+# The guess's Ruckig ramp is sampled this far beyond the horizon [s].
+_GUESS_EXTRA_TIME = 2.0
+# Length over which an initial lateral offset from the lane centre is brought back to 0, per
+# metre per second of initial speed, and its minimum [s], [m].
+_LATERAL_RETURN_TIME = 2.0
+_LATERAL_RETURN_MIN = 10.0
+
+
+class PlanStatus(StrEnum):
+    """Outcome of a plan."""
+
+    OK = "ok"
+    FALLBACK = "fallback"
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A planned ego trajectory at t = dt, 2 dt, ..., N dt (t = 0 excluded).
+
+    Attributes:
+        t: (T,) time [s].
+        x: (T,) ego centre x [m].
+        y: (T,) ego centre y [m].
+        heading: (T,) [rad].
+        speed: (T,) [m/s].
+        accel: (T,) longitudinal acceleration [m/s^2].
+        s: (T,) arc length along the reference path [m].
+        d: (T,) lateral offset from the reference path [m], left positive.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    accel: np.ndarray
+    s: np.ndarray
+    d: np.ndarray
+
+    @property
+    def xy(self) -> np.ndarray:
+        """(T, 2) positions [m]."""
+        return np.stack([self.x, self.y], axis=-1)
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """What `plan` returns; never None, never NaN.
+
+    Attributes:
+        status: ok, or fallback when no QP solution existed.
+        trajectory: The planned trajectory.
+        solve_time_s: Time spent in the QP solver [s].
+        iterations: QP solver iterations, summed over the solves of this plan.
+        relaxed: Which comfortable limits were given up: 'accel_jerk' (hard limits used),
+            'speed_limit' (the speed bound was raised to what a stop from the initial speed can
+            reach), 'qp' (no QP solution: emergency stop).
+        plan_time_s: Wall time of the whole plan [s].
+        path: The reference path the plan follows.
+        decisions: What the planner decided about each object (planner.obstacles).
+        collisions: Objects whose predicted boxes the plan still overlaps (unavoidable:
+            e.g. an object driving into the ego from behind or cutting in too close).
+    """
+
+    status: PlanStatus
+    trajectory: Trajectory
+    solve_time_s: float
+    iterations: int
+    relaxed: tuple[str, ...]
+    plan_time_s: float
+    path: ReferencePath
+    decisions: tuple[ObjectDecision, ...] = ()
+    collisions: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, eq=False)
+class RoadContext:
+    """Everything about the ego's road that does not depend on the objects (compared and
+    hashed by identity: road_context caches one per ego pose and goal).
+
+    Attributes:
+        path: The Frenet reference path along the route.
+        s0: Ego position along the path [m].
+        d0: Ego lateral offset from the path [m].
+        s_goal: Goal position along the path [m]; the plan stops there.
+        road_limit: (K,) lane and curve speed limit [m/s], 0 from the goal on.
+        envelopes: Jerk-aware backward envelopes (K,) of road_limit [m/s], keyed by the
+            deceleration magnitude they were built with [m/s^2] (the comfortable and the hard
+            one, each with its tier's jerk).
+    """
+
+    path: ReferencePath
+    s0: float
+    d0: float
+    s_goal: float
+    road_limit: np.ndarray
+    envelopes: Mapping[float, np.ndarray]
+
+
+@dataclass(frozen=True)
+class Tier:
+    """One attempt at the speed QP.
+
+    Attributes:
+        name: 'comfortable', 'hard' or 'hard_speed' (hard limits, speed bound raised).
+        limits: The QP's acceleration and jerk limits.
+        relaxed: What this tier gives up (reported in PlanResult.relaxed).
+        raise_speed_bound: Whether the speed bound may rise to the tier's jerk-limited stop
+            profile where the envelope cannot be met.
+    """
+
+    name: str
+    limits: MotionLimits
+    relaxed: tuple[str, ...]
+    raise_speed_bound: bool
+
+
+def limit_tiers(limits: LimitsConfig) -> tuple[Tier, ...]:
+    """Comfortable limits first, then the hard ones, then the hard ones over the speed limit."""
+    comfortable = MotionLimits(limits.min_accel, limits.max_accel, limits.min_jerk, limits.max_jerk)
+    hard = MotionLimits(
+        limits.hard_min_accel, limits.hard_max_accel, limits.hard_min_jerk, limits.hard_max_jerk
+    )
+    return (
+        Tier("comfortable", comfortable, (), False),
+        Tier("hard", hard, ("accel_jerk",), False),
+        Tier("hard_speed", hard, ("accel_jerk", "speed_limit"), True),
+    )
+
+
+@functools.lru_cache(maxsize=4096)
+def road_context(
+    map_name: str,
+    ego_xy: tuple[float, float],
+    ego_heading: float,
+    goal_xy: tuple[float, float],
+    path_resolution: float,
+    limits: LimitsConfig,
+) -> RoadContext:
+    """Route, reference path and road speed limits for an ego pose and goal (cached: the
+    counterfactual labeller plans the same ego once per object)."""
+    lane_map = load_map(map_name)
+    route = find_route(lane_map, np.array(ego_xy), ego_heading, np.array(goal_xy))
+    path = build_reference_path(lane_map, route.lane_ids, path_resolution)
+    s_arr, d_arr = path.to_frenet(np.array(ego_xy))
+    s_goal = float(path.lane_start_s[-1] + route.goal_s)
+    road = np.minimum(
+        path.speed_limit,
+        curve_speed_limit(path.curvature, limits.max_lateral_accel, limits.min_curve_speed),
+    )
+    road = np.where(path.s >= s_goal, 0.0, road)
+    road.setflags(write=False)
+    envelopes = {}
+    for decel, jerk in (
+        (-limits.min_accel, -limits.min_jerk),
+        (-limits.hard_min_accel, -limits.hard_min_jerk),
+    ):
+        envelopes[decel] = backward_envelope(path.s, road, decel, jerk)
+        envelopes[decel].setflags(write=False)
+    return RoadContext(
+        path=path,
+        s0=float(s_arr),
+        d0=float(d_arr),
+        s_goal=s_goal,
+        road_limit=road,
+        envelopes=envelopes,
+    )
+
+
+def initial_guess(
+    path: ReferencePath,
+    envelope: np.ndarray,
+    t: np.ndarray,
+    s0: float,
+    v0: float,
+    a0: float,
+    lim: MotionLimits,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A jerk-limited guess (s, v, a), each (N+1,), from the input alone.
+
+    Ruckig changes the speed from (v0, a0) towards the road's limit at s0; the result, as a
+    function of s, is capped by the envelope and parameterised in time again.
+    """
+    v_target = float(np.interp(s0, path.s, path.speed_limit))
+    horizon = t[-1] + _GUESS_EXTRA_TIME
+    ramp_t = np.linspace(0.0, horizon, t.size)
+    ramp = velocity_profile(
+        ramp_t, s0, v0, a0, v_target, lim.max_accel, lim.min_accel, lim.max_jerk
+    )
+    # Only the stretch of path the guess can reach matters.
+    reach = s0 + max(v0, v_target) * horizon + 2.0 * path.ds
+    lo = max(int(np.searchsorted(path.s, s0)) - 1, 0)
+    hi = int(np.searchsorted(path.s, reach)) + 1
+    s_win = path.s[lo:hi]
+    s_ramp = np.maximum.accumulate(ramp.s)
+    v_along = np.minimum(envelope[lo:hi], np.interp(s_win, s_ramp, ramp.v))
+    s_guess, v_guess = time_parameterise(s_win, v_along, s0, t)
+    s_guess = np.minimum(s_guess, path.s[-1])
+    a_guess = np.empty_like(v_guess)
+    a_guess[1:] = np.diff(v_guess) / np.diff(t)
+    a_guess[0] = a0
+    return s_guess, v_guess, a_guess
+
+
+def _stop_times(v0: float, lim: MotionLimits, dt: float, horizon: float) -> np.ndarray:
+    """Sample times [s] covering the horizon and a whole jerk-limited stop from v0."""
+    duration = v0 / -lim.min_accel - lim.min_accel / lim.max_jerk + dt
+    return np.arange(int(np.ceil(max(duration, horizon) / dt)) + 1) * dt
+
+
+def _head(profile: JerkLimitedProfile, count: int) -> JerkLimitedProfile:
+    """The first `count` samples of a profile."""
+    k = slice(0, count)
+    return JerkLimitedProfile(profile.t[k], profile.s[k], profile.v[k], profile.a[k])
+
+
+def _brake_feasible(
+    brake: JerkLimitedProfile,
+    road_limit: np.ndarray | None,
+    path: ReferencePath,
+    s_stop: float,
+) -> bool:
+    """Whether a tier's hardest jerk-limited stop keeps to the road's speed limits (within
+    _RAMP_TOLERANCE; skipped when road_limit is None) and stops before s_stop. If even this
+    stop cannot, no trajectory with the tier's limits can; if it can, the QP is feasible, since
+    its speed bound is never below this stop's speed."""
+    if road_limit is not None:
+        over = brake.v - np.interp(brake.s, path.s, road_limit)
+        if np.any(over > _RAMP_TOLERANCE):
+            return False
+    return bool(brake.s[-1] <= s_stop + 1.0e-6)
+
+
+def _bounds_at(envelope: np.ndarray, path: ReferencePath, s: np.ndarray) -> np.ndarray:
+    return np.interp(s, path.s, envelope)
+
+
+def _lateral_offsets(s: np.ndarray, s0: float, d0: float, v0: float) -> np.ndarray:
+    """Returns an initial lateral offset d0 [m] smoothly to the lane centre (quintic smoothstep)."""
+    if d0 == 0.0:
+        return np.zeros_like(s)
+    length = max(_LATERAL_RETURN_MIN, _LATERAL_RETURN_TIME * v0)
+    u = np.clip((s - s0) / length, 0.0, 1.0)
+    return d0 * (1.0 - u**3 * (10.0 - 15.0 * u + 6.0 * u**2))
+
+
+def _trajectory(
+    path: ReferencePath, t: np.ndarray, s: np.ndarray, v: np.ndarray, a: np.ndarray, d: np.ndarray
+) -> Trajectory:
+    """Maps (s, d)(t) to the Cartesian trajectory, dropping the t = 0 sample."""
+    x, y, heading = path.to_cartesian(s, d)
+    ds = np.diff(s, append=s[-1])
+    dd = np.diff(d, append=d[-1])
+    heading = heading + np.where(ds > 1.0e-6, np.arctan2(dd, np.maximum(ds, 1.0e-6)), 0.0)
+    sl = slice(1, None)
+    return Trajectory(
+        t=t[sl],
+        x=x[sl],
+        y=y[sl],
+        heading=heading[sl],
+        speed=v[sl],
+        accel=a[sl],
+        s=s[sl],
+        d=d[sl],
+    )
+
+
+@dataclass(frozen=True)
+class SpeedSolution:
+    """The speed plan on the grid t_k = k dt, k = 0..N.
+
+    Attributes:
+        s: (N+1,) [m] along the path.
+        v: (N+1,) [m/s].
+        a: (N+1,) [m/s^2].
+        status: ok or fallback.
+        relaxed: What was given up (see PlanResult).
+        solve_time_s: QP time [s].
+        iterations: QP iterations.
+    """
+
+    s: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    status: PlanStatus
+    relaxed: tuple[str, ...]
+    solve_time_s: float
+    iterations: int
+
+
+def solve_speed(
+    road: RoadContext,
+    v0: float,
+    config: PlannerConfig,
+    constraints: ObstacleConstraints | None = None,
+) -> SpeedSolution:
+    """The tiered speed QP (module docstring, step 4) with the objects' constraints, if any."""
+    path, s0 = road.path, road.s0
+    n = config.horizon.steps
+    t = np.arange(n + 1) * config.horizon.dt
+    a0 = 0.0
+    follow_time = config.obstacles.idle_time
+    rss_decel = -config.obstacles.ego_min_accel
+    s_max = np.full(n + 1, max(road.s_goal, s0))
+    follow_base = np.full(n + 1, np.inf)
+    road_limit = road.road_limit
+    s_stop = max(road.s_goal, s0)
+    if constraints is not None:
+        s_max = np.minimum(s_max, constraints.s_max)
+        follow_base = constraints.follow_base
+        if constraints.stop_s:
+            stop = min(constraints.stop_s)
+            road_limit = np.where(path.s >= stop, 0.0, road_limit)
+            s_stop = min(s_stop, max(stop, s0))
+    solve_time, iterations = 0.0, 0
+    for tier in limit_tiers(config.limits):
+        lim = tier.limits
+        decel, jerk = -lim.min_accel, -lim.min_jerk
+        if road_limit is road.road_limit:
+            envelope = road.envelopes[decel]
+        else:
+            envelope = backward_envelope(path.s, road_limit, decel, jerk)
+        brake_full = emergency_stop(
+            _stop_times(v0, lim, config.horizon.dt, t[-1]), s0, v0, a0, lim.min_accel, lim.max_jerk
+        )
+        brake = _head(brake_full, n + 1)
+        if not _brake_feasible(
+            brake_full, None if tier.raise_speed_bound else road_limit, path, s_stop
+        ):
+            continue
+        # Hard position and follow bounds must hold even for the hardest stop.
+        brake_rss = brake.s + follow_time * brake.v + brake.v**2 / (2.0 * rss_decel)
+        if np.any(brake.s > s_max + 1.0e-6) or np.any(brake_rss > follow_base + 1.0e-6):
+            continue
+        s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
+        v_bound = _bounds_at(envelope, path, s_g)
+        v_hat = v_g
+        # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of
+        # metres slow ADMM down.
+        x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
+        solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        for _ in range(_MAX_BOUND_ITERATIONS):
+            # The RSS distance's quadratic terms at the speed estimate; never tighter than what
+            # the hardest stop achieves (that keeps the QP feasible).
+            follow_max = np.maximum(
+                follow_base - v_hat**2 / (2.0 * rss_decel), brake.s + follow_time * brake.v
+            )
+            problem = SpeedProblem(
+                dt=config.horizon.dt,
+                s0=0.0,
+                v0=v0,
+                a0=a0,
+                v_ref=v_bound,
+                v_max=np.maximum(v_bound, brake.v),
+                s_max=s_max - s0,
+                s_min=np.full(n + 1, -np.inf),
+                follow_time=follow_time,
+                follow_max=np.where(np.isfinite(follow_max), follow_max - s0, np.inf),
+            )
+            qp, layout = build_speed_qp(problem, lim, config.cost)
+            result = solve(qp, x0, config.solver)
+            solve_time += result.solve_time_s
+            iterations += result.iterations
+            if not result.ok:
+                solution = None
+                break
+            s_q = result.x[layout.s] + s0
+            v_q, a_q = np.maximum(result.x[layout.v], 0.0), result.x[layout.a]
+            solution = (s_q, v_q, a_q)
+            # The bounds were placed at the guess's positions and speeds; place them again at
+            # the solution's own until they agree (a fixed point: the guess runs ahead where
+            # the envelope binds, which would stop the plan short of a stop point).
+            own = _bounds_at(envelope, path, s_q)
+            settled = np.all(np.abs(own - v_bound) <= _BOUND_TOLERANCE)
+            follows = np.isfinite(follow_base)
+            settled &= not np.any(np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE)
+            if settled:
+                break
+            v_bound, v_hat = own, v_q
+            x0 = result.x.copy()
+        if solution is not None:
+            return SpeedSolution(*solution, PlanStatus.OK, tier.relaxed, solve_time, iterations)
+    hard = config.limits
+    last_resort = emergency_stop(t, s0, v0, a0, hard.hard_min_accel, hard.hard_max_jerk)
+    return SpeedSolution(
+        np.minimum(last_resort.s, path.s[-1]),
+        last_resort.v,
+        last_resort.a,
+        PlanStatus.FALLBACK,
+        ("qp",),
+        solve_time,
+        iterations,
+    )
+
+
+@functools.lru_cache(maxsize=4096)
+def free_plan(road: RoadContext, v0: float, config: PlannerConfig) -> SpeedSolution:
+    """The plan of the empty scene (the counterfactual reference), cached: every object that
+    does not constrain the plan returns exactly this."""
+    return solve_speed(road, v0, config)
+
+
+def ego_timing(
+    road: RoadContext, free: SpeedSolution, config: PlannerConfig, length: float, width: float
+) -> EgoTiming:
+    """When the ego of the free plan reaches each s: the plan, then a Ruckig continuation under
+    the comfortable envelope up to the obstacle analysis horizon."""
+    dt = config.horizon.dt
+    lim = limit_tiers(config.limits)[0].limits
+    extra = max(config.obstacles.analysis_horizon - free.s.size * dt, 0.0) + 2.0
+    t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
+    s_ext, _, _ = initial_guess(
+        road.path,
+        road.envelopes[-lim.min_accel],
+        t_ext,
+        float(free.s[-1]),
+        float(free.v[-1]),
+        float(free.a[-1]),
+        lim,
+    )
+    s_all = np.concatenate([free.s, s_ext[1:]])
+    t_all = np.concatenate([np.arange(free.s.size) * dt, free.s.size * dt - dt + t_ext[1:]])
+    keep = np.concatenate([[True], np.diff(s_all) > 1.0e-9])
+    return EgoTiming(s=s_all[keep], t=t_all[keep], length=length, width=width)
+
+
+def _collisions(
+    constraints: ObstacleConstraints,
+    solution: SpeedSolution,
+    t: np.ndarray,
+    length: float,
+    ids: tuple[str, ...],
+    analysis_dt: float,
+) -> tuple[str, ...]:
+    """Objects whose corridor occupancy overlaps the ego box at a planned step."""
+    occ = constraints.occupancy
+    idx = np.clip(np.rint(t / analysis_dt).astype(int), 0, occ.t.size - 1)
+    front = solution.s + 0.5 * length
+    rear = solution.s - 0.5 * length
+    hit = occ.inside[:, idx] & (occ.s_lo[:, idx] < front) & (occ.s_hi[:, idx] > rear)
+    hits = [bool(h) for h in np.any(hit, axis=1)]
+    return tuple(oid for oid, h in zip(ids, hits, strict=True) if h)
+
+
+def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
+    """Plans the ego's trajectory for `scenario`.
+
+    Args:
+        scenario: A validated scenario (Scenario.from_dict / Scenario.load).
+        config: Planner configuration; defaults to PlannerConfig().
+
+    Returns:
+        The plan. Invalid input was rejected when the scenario was built; an infeasible QP gives
+        a jerk-limited emergency stop with status `fallback`, never an exception.
+    """
+    start = time.perf_counter()
+    cfg = config or _DEFAULT_CONFIG
+    ego = scenario.ego
+    road = road_context(
+        scenario.map,
+        (ego.x, ego.y),
+        ego.heading,
+        (ego.goal_x, ego.goal_y),
+        cfg.horizon.path_resolution,
+        cfg.limits,
+    )
+    n = cfg.horizon.steps
+    t = np.arange(n + 1) * cfg.horizon.dt
+    free = free_plan(road, ego.speed, cfg)
+    solution = free
+    decisions: tuple[ObjectDecision, ...] = ()
+    collisions: tuple[str, ...] = ()
+    if len(scenario.objects):
+        timing = ego_timing(road, free, cfg, ego.length, ego.width)
+        lane_map = load_map(scenario.map)
+        constraints = analyse(
+            lane_map, road.path, scenario.objects, timing, road.s0, t, cfg.obstacles
+        )
+        if constraints.active:
+            solution = solve_speed(road, ego.speed, cfg, constraints)
+        ids = scenario.objects.ids
+        collisions = _collisions(
+            constraints, solution, t, ego.length, ids, cfg.obstacles.analysis_dt
+        )
+        passed = {d.object_id for d in constraints.decisions if d.decision is Decision.PASS}
+        if collisions and passed & set(collisions):
+            # Another object slowed the ego down: an object it meant to pass first is now in
+            # its way. Yield to those too and plan again.
+            constraints = analyse(
+                lane_map,
+                road.path,
+                scenario.objects,
+                timing,
+                road.s0,
+                t,
+                cfg.obstacles,
+                force_yield=frozenset(passed & set(collisions)),
+            )
+            solution = solve_speed(road, ego.speed, cfg, constraints)
+            collisions = _collisions(
+                constraints, solution, t, ego.length, ids, cfg.obstacles.analysis_dt
+            )
+        decisions = constraints.decisions
+    d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
+    trajectory = _trajectory(road.path, t, solution.s, solution.v, solution.a, d)
+    return PlanResult(
+        status=solution.status,
+        trajectory=trajectory,
+        solve_time_s=solution.solve_time_s,
+        iterations=solution.iterations,
+        relaxed=solution.relaxed,
+        plan_time_s=time.perf_counter() - start,
+        path=road.path,
+        decisions=decisions,
+        collisions=collisions,
+    )
+
+
+_DEFAULT_CONFIG = PlannerConfig()

@@ -1,0 +1,250 @@
+"""Speed profiles without optimisation: speed-limit envelopes along s and Ruckig jerk-limited
+profiles in time. They give the QP its speed bounds and its warm start, and the planner its
+fallback.
+
+Envelopes use the classic two-pass construction over the path samples, vectorised: with constant
+deceleration b > 0, the largest speed at s_i from which every later limit v_k (at s_k >= s_i) can
+still be met is  v(s_i)^2 = min_k (v_k^2 + 2 b (s_k - s_i)),  a reversed cumulative minimum of
+(v_k^2 + 2 b s_k) minus 2 b s_i. The forward pass is the mirror image with acceleration.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import ruckig
+
+
+def curve_speed_limit(
+    curvature: np.ndarray, max_lateral_accel: float, min_curve_speed: float
+) -> np.ndarray:
+    """Speed limit from the lateral acceleration, v^2 |kappa| <= a_lat.
+
+    Args:
+        curvature: (K,) path curvature [1/m].
+        max_lateral_accel: a_lat [m/s^2].
+        min_curve_speed: Floor of the limit [m/s].
+
+    Returns:
+        (K,) speed limit [m/s] (inf on straight parts).
+    """
+    kappa = np.abs(curvature)
+    with np.errstate(divide="ignore"):
+        v = np.sqrt(max_lateral_accel / kappa)
+    return np.maximum(v, min_curve_speed)
+
+
+def backward_envelope(
+    s: np.ndarray, v_limit: np.ndarray, decel: float, jerk: float | None = None
+) -> np.ndarray:
+    """Largest speed at each s from which all limits ahead are met decelerating at `decel`.
+
+    Without `jerk` the braking distance from v to w is (v^2 - w^2) / (2 b). With `jerk` the
+    deceleration first ramps up at j: the distance becomes F(v) - F(w) with
+    F(v) = v^2 / (2 b) + v b / (2 j), exact for a stop from zero acceleration once the ramp
+    completes. F is increasing, so the envelope is F^-1 of a reversed cumulative minimum of
+    F(v_k) + s_k, minus s_i.
+
+    Args:
+        s: (K,) increasing arc length [m].
+        v_limit: (K,) speed limit at s [m/s] (0 marks a stop; inf allowed).
+        decel: Deceleration magnitude b > 0 [m/s^2].
+        jerk: Jerk magnitude j > 0 [m/s^3] of the ramp, or None for none.
+
+    Returns:
+        (K,) envelope [m/s], <= v_limit.
+    """
+    ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
+    v = np.minimum(v_limit, 1.0e3)
+    key = v**2 / (2.0 * decel) + v * ramp + s
+    running_min = np.minimum.accumulate(key[::-1])[::-1]
+    budget = np.maximum(running_min - s, 0.0)  # F(v) at each s
+    return decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel))
+
+
+def forward_envelope(
+    s: np.ndarray, v_limit: np.ndarray, s0: float, v0: float, accel: float
+) -> np.ndarray:
+    """Largest speed at each s reachable from (s0, v0) accelerating at most at `accel`.
+
+    Args:
+        s: (K,) increasing arc length [m].
+        v_limit: (K,) speed limit at s [m/s].
+        s0: Start position [m].
+        v0: Start speed [m/s].
+        accel: Acceleration a > 0 [m/s^2].
+
+    Returns:
+        (K,) envelope [m/s]; points before s0 get v0.
+    """
+    reach = np.sqrt(v0**2 + 2.0 * accel * np.maximum(s - s0, 0.0))
+    key = np.minimum(v_limit, 1.0e3) ** 2 - 2.0 * accel * s
+    key = np.where(s >= s0, key, np.inf)
+    running_min = np.minimum.accumulate(key)
+    forward = np.sqrt(np.maximum(running_min + 2.0 * accel * s, 0.0))
+    return np.minimum(reach, forward)
+
+
+def time_parameterise(
+    s: np.ndarray, v: np.ndarray, s0: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Samples a speed profile v(s) in time, starting at s0 at t = 0.
+
+    The time to cross a segment is 2 ds / (v_i + v_{i+1}) (constant acceleration); where the
+    profile reaches 0 the motion ends there.
+
+    Args:
+        s: (K,) increasing arc length [m].
+        v: (K,) speed along s [m/s], >= 0.
+        s0: Start position [m], within [s[0], s[-1]].
+        t: (T,) increasing sample times [s], t[0] >= 0.
+
+    Returns:
+        Positions (T,) [m] and speeds (T,) [m/s] at t.
+    """
+    v_start = float(np.interp(s0, s, v))
+    ahead = s > s0
+    ss = np.concatenate([[s0], s[ahead]])
+    vv = np.concatenate([[v_start], v[ahead]])
+    mean_speed = 0.5 * (vv[1:] + vv[:-1])
+    stopped = np.flatnonzero(mean_speed <= 1.0e-6)
+    end = stopped[0] if stopped.size else mean_speed.size
+    ss, vv = ss[: end + 1], vv[: end + 1]
+    seg_t = np.diff(ss) / mean_speed[:end]
+    ts = np.concatenate([[0.0], np.cumsum(seg_t)])
+    return np.interp(t, ts, ss), np.interp(t, ts, vv)
+
+
+@dataclass(frozen=True)
+class JerkLimitedProfile:
+    """A Ruckig profile sampled in time.
+
+    Attributes:
+        t: (T,) sample times [s].
+        s: (T,) position [m].
+        v: (T,) speed [m/s].
+        a: (T,) acceleration [m/s^2].
+    """
+
+    t: np.ndarray
+    s: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+
+def velocity_profile(
+    t: np.ndarray,
+    s0: float,
+    v0: float,
+    a0: float,
+    v_target: float,
+    max_accel: float,
+    min_accel: float,
+    max_jerk: float,
+) -> JerkLimitedProfile:
+    """Time-optimal jerk-limited change of speed from (v0, a0) to v_target, then cruise.
+
+    Args:
+        t: (T,) sample times [s], >= 0.
+        s0: Initial position [m].
+        v0: Initial speed [m/s].
+        a0: Initial acceleration [m/s^2].
+        v_target: Target speed [m/s].
+        max_accel: Acceleration limit [m/s^2] > 0.
+        min_accel: Deceleration limit [m/s^2] < 0.
+        max_jerk: Jerk limit [m/s^3] > 0 (symmetric).
+
+    Returns:
+        The sampled profile; Ruckig never raises for this velocity-interface problem with
+        consistent limits, but if it does the result holds the initial speed.
+    """
+    inp = ruckig.InputParameter(1)
+    inp.control_interface = ruckig.ControlInterface.Velocity
+    inp.current_position = [s0]
+    inp.current_velocity = [v0]
+    inp.current_acceleration = [float(np.clip(a0, min_accel, max_accel))]
+    inp.target_velocity = [v_target]
+    inp.target_acceleration = [0.0]
+    inp.max_velocity = [max(v0, v_target) + 1.0]
+    inp.max_acceleration = [max_accel]
+    inp.min_acceleration = [min_accel]
+    inp.max_jerk = [max_jerk]
+    traj = ruckig.Trajectory(1)
+    try:
+        ruckig.Ruckig(1).calculate(inp, traj)
+    except ruckig.RuckigError:
+        n = t.size
+        return JerkLimitedProfile(t, s0 + v0 * t, np.full(n, v0), np.zeros(n))
+    s, v, a = sample_trajectory(traj, t)
+    return JerkLimitedProfile(t, s, np.maximum(v, 0.0), a)
+
+
+def sample_trajectory(
+    traj: ruckig.Trajectory, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Position, speed and acceleration (each (T,)) of a one-DoF Ruckig trajectory at t.
+
+    Evaluates Ruckig's seven constant-jerk phases in one vectorised pass (Trajectory.at_time
+    costs ~1 us a sample from Python); after the end the motion continues at constant speed.
+    A profile with a braking pre-phase (initial state beyond the limits) is sampled with
+    at_time instead.
+    """
+    profile = traj.profiles[0][0]
+    if profile.brake.duration > 0.0:
+        out = np.array([traj.at_time(float(min(ti, traj.duration))) for ti in t])[:, :, 0]
+        s, v, a = out[:, 0], out[:, 1], out[:, 2]
+        beyond = np.maximum(t - traj.duration, 0.0)
+        return s + v * beyond, v, np.where(beyond > 0.0, 0.0, a)
+    durations = np.asarray(profile.t, dtype=float)
+    starts = np.concatenate([[0.0], np.cumsum(durations)])
+    p_k = np.asarray(profile.p, dtype=float)
+    v_k = np.asarray(profile.v, dtype=float)
+    a_k = np.asarray(profile.a, dtype=float)
+    j_k = np.append(np.asarray(profile.j, dtype=float), 0.0)
+    end = starts[-1]
+    phase = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, 6)
+    tau = np.minimum(t, end) - starts[phase]
+    p0, vv, aa, jj = p_k[phase], v_k[phase], a_k[phase], j_k[phase]
+    s = p0 + vv * tau + aa * tau**2 / 2.0 + jj * tau**3 / 6.0
+    v = vv + aa * tau + jj * tau**2 / 2.0
+    a = aa + jj * tau
+    beyond = np.maximum(t - end, 0.0)
+    return s + v_k[-1] * beyond, np.where(beyond > 0.0, v_k[-1], v), np.where(beyond > 0.0, 0.0, a)
+
+
+def emergency_stop(
+    t: np.ndarray, s0: float, v0: float, a0: float, min_accel: float, max_jerk: float
+) -> JerkLimitedProfile:
+    """The jerk-limited stop with the hard limits: the planner's last resort.
+
+    Args:
+        t: (T,) sample times [s].
+        s0: Initial position [m].
+        v0: Initial speed [m/s], >= 0.
+        a0: Initial acceleration [m/s^2].
+        min_accel: Deceleration limit [m/s^2] < 0.
+        max_jerk: Jerk limit [m/s^3] > 0.
+
+    Returns:
+        The sampled profile, speed clipped at 0 once stopped.
+    """
+    prof = velocity_profile(t, s0, v0, a0, 0.0, max(a0, 1.0), min_accel, max_jerk)
+    stopped = np.flatnonzero(prof.v <= 1.0e-9)
+    if stopped.size:
+        k = stopped[0]
+        s = prof.s.copy()
+        v = prof.v.copy()
+        a = prof.a.copy()
+        s[k:], v[k:], a[k:] = s[k], 0.0, 0.0
+        return JerkLimitedProfile(t, s, v, a)
+    return prof
+
+
+def braking_distance(v0: float, decel: float, jerk: float) -> float:
+    """Distance to stop from speed v0 at zero acceleration, jerk-limited [m].
+
+    With the deceleration ramped at `jerk` up to `decel`:  v0^2 / (2 b) + v0 b / (2 j)
+    (exact when the ramp completes, i.e. v0 >= b^2 / j; otherwise an upper bound).
+    """
+    return v0**2 / (2.0 * decel) + v0 * decel / (2.0 * jerk)

@@ -1,0 +1,203 @@
+"""A thin QP layer: one problem type, OSQP with a per-pattern cache, or any qpsolvers backend.
+
+The problem is  minimise 1/2 x^T P x + q^T x  subject to  l <= A x <= u.
+
+The OSQP wrapper keeps one solver object per sparsity pattern and only updates the vectors (and
+the matrix values when they change), so repeated plans skip the set-up. It never lets state
+carry over from one call to the next: before each solve it resets the step size rho, and warm
+starts from the caller's guess with zero duals. Adaptive rho runs on a fixed iteration interval,
+not on OSQP's default timing-based rule, so the result depends on the input alone.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import osqp
+from scipy import sparse
+
+from planner.config import SolverConfig
+
+
+@dataclass(frozen=True)
+class QuadraticProgram:
+    """A convex QP in OSQP form.
+
+    Attributes:
+        P: (n, n) sparse CSC, upper triangle of the symmetric cost Hessian.
+        q: (n,) linear cost.
+        A: (m, n) sparse CSC constraint matrix.
+        l: (m,) lower bounds (-inf allowed).
+        u: (m,) upper bounds (+inf allowed).
+    """
+
+    P: sparse.csc_matrix
+    q: np.ndarray
+    A: sparse.csc_matrix
+    l: np.ndarray
+    u: np.ndarray
+
+    @property
+    def num_variables(self) -> int:
+        """n."""
+        return int(self.q.shape[0])
+
+    @property
+    def num_constraints(self) -> int:
+        """m."""
+        return int(self.l.shape[0])
+
+
+@dataclass(frozen=True)
+class QPSolution:
+    """A solver's answer.
+
+    Attributes:
+        x: (n,) primal solution (NaN when the solver returned none).
+        status: "solved", "infeasible", "max_iter" or "error".
+        iterations: Solver iterations (0 when the backend does not say).
+        solve_time_s: Wall time of the solver call [s].
+    """
+
+    x: np.ndarray
+    status: str
+    iterations: int
+    solve_time_s: float
+
+    @property
+    def ok(self) -> bool:
+        """True when the solver found a finite solution."""
+        return self.status == "solved" and bool(np.all(np.isfinite(self.x)))
+
+
+# OSQP adaptive-rho interval [iterations]: fixed so that runs are reproducible.
+_ADAPTIVE_RHO_INTERVAL = 25
+
+_OSQP_STATUS = {
+    "solved": "solved",
+    "solved inaccurate": "solved",
+    "primal infeasible": "infeasible",
+    "primal infeasible inaccurate": "infeasible",
+    "dual infeasible": "infeasible",
+    "dual infeasible inaccurate": "infeasible",
+    "maximum iterations reached": "max_iter",
+}
+
+
+@dataclass
+class _CachedOsqp:
+    solver: Any
+    Px: np.ndarray
+    Ax: np.ndarray
+
+
+_osqp_cache: dict[tuple[object, ...], _CachedOsqp] = {}
+
+
+def _pattern_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[object, ...]:
+    """Identifies a sparsity pattern plus the settings the OSQP object was built with."""
+    P, A = problem.P, problem.A
+    return (
+        P.shape,
+        A.shape,
+        P.indptr.tobytes(),
+        P.indices.tobytes(),
+        A.indptr.tobytes(),
+        A.indices.tobytes(),
+        settings,
+    )
+
+
+def _osqp_status(info: Any) -> str:
+    return _OSQP_STATUS.get(str(info.status).lower(), "error")
+
+
+def solve_osqp(problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig) -> QPSolution:
+    """Solves with a cached OSQP object, warm-started from x0 (duals zero), rho reset first."""
+    key = _pattern_key(problem, settings)
+    start = time.perf_counter()
+    cached = _osqp_cache.get(key)
+    if cached is None:
+        solver = osqp.OSQP()
+        solver.setup(
+            problem.P,
+            problem.q,
+            problem.A,
+            problem.l,
+            problem.u,
+            verbose=False,
+            eps_abs=settings.eps_abs,
+            eps_rel=settings.eps_rel,
+            max_iter=settings.max_iter,
+            polishing=settings.polish,
+            rho=settings.rho,
+            adaptive_rho=True,
+            adaptive_rho_interval=_ADAPTIVE_RHO_INTERVAL,
+            warm_starting=True,
+            check_termination=settings.check_termination,
+        )
+        cached = _CachedOsqp(solver, problem.P.data, problem.A.data)
+        _osqp_cache[key] = cached
+    else:
+        kwargs: dict[str, Any] = {"q": problem.q, "l": problem.l, "u": problem.u}
+        if cached.Px is not problem.P.data and not np.array_equal(cached.Px, problem.P.data):
+            kwargs["Px"] = problem.P.data
+            cached.Px = problem.P.data
+        if cached.Ax is not problem.A.data and not np.array_equal(cached.Ax, problem.A.data):
+            kwargs["Ax"] = problem.A.data
+            cached.Ax = problem.A.data
+        cached.solver.update(**kwargs)
+        cached.solver.update_settings(rho=settings.rho)
+    cached.solver.warm_start(x=x0, y=np.zeros(problem.num_constraints))
+    result = cached.solver.solve(raise_error=False)
+    elapsed = time.perf_counter() - start
+    status = _osqp_status(result.info)
+    x = np.asarray(result.x, dtype=float) if result.x is not None else None
+    if x is None or x.shape != (problem.num_variables,):
+        x = np.full(problem.num_variables, np.nan)
+    return QPSolution(x=x, status=status, iterations=int(result.info.iter), solve_time_s=elapsed)
+
+
+def solve_qpsolvers(
+    problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig
+) -> QPSolution:
+    """Hands the same problem to qpsolvers (rows with l == u become equalities)."""
+    import qpsolvers
+
+    if settings.name not in qpsolvers.available_solvers:
+        return QPSolution(np.full(problem.num_variables, np.nan), "error", 0, 0.0)
+    A = problem.A.tocsr()
+    eq = problem.l == problem.u
+    upper = ~eq & np.isfinite(problem.u)
+    lower = ~eq & np.isfinite(problem.l)
+    G = sparse.vstack([A[upper], -A[lower]]).tocsc()
+    h = np.concatenate([problem.u[upper], -problem.l[lower]])
+    P = problem.P + sparse.triu(problem.P, k=1).T
+    start = time.perf_counter()
+    try:
+        x = qpsolvers.solve_qp(
+            P.tocsc(),
+            problem.q,
+            G=G,
+            h=h,
+            A=A[eq].tocsc(),
+            b=problem.l[eq],
+            solver=settings.name,
+            initvals=x0,
+        )
+    except Exception:  # any backend failure is a failed solve, never an exception upstream
+        x = None
+    elapsed = time.perf_counter() - start
+    if x is None:
+        return QPSolution(np.full(problem.num_variables, np.nan), "infeasible", 0, elapsed)
+    return QPSolution(np.asarray(x, dtype=float), "solved", 0, elapsed)
+
+
+def solve(problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig) -> QPSolution:
+    """Solves `problem` with the configured backend, warm-started from `x0` of shape (n,)."""
+    if settings.name == "osqp":
+        return solve_osqp(problem, x0, settings)
+    return solve_qpsolvers(problem, x0, settings)

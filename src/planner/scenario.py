@@ -1,0 +1,421 @@
+"""Scenarios: the ego state, its goal and the surrounding objects with predicted trajectories.
+
+The JSON format (positions are bounding-box centres [m], headings [rad] with 0 = +x and
+counter-clockwise positive, speeds [m/s]):
+
+    {"map": "town01_t",
+     "ego": {"x": -2.0, "y": 40.0, "heading": -1.5708, "speed": 13.89,
+             "goal": {"x": -2.0, "y": -250.0}, "length": 5.0, "width": 2.1},
+     "objects": [{"id": "o1", "class": "vehicle", "length": 5.0, "width": 2.1,
+                  "x": -35.0, "y": -2.0, "heading": 0.0, "speed": 8.0,
+                  "predicted_trajectory": {"dt": 0.5, "points": [[x, y], ...]}}]}
+
+A predicted trajectory lists future centre positions at t = dt, 2 dt, ...; after its last point
+the object stays there. Counterfactual scenes are masked copies (`Scenario.with_objects`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+DEFAULT_EGO_LENGTH = 5.0  # [m] the paper's passenger car
+DEFAULT_EGO_WIDTH = 2.1  # [m]
+
+
+class ScenarioError(ValueError):
+    """Invalid scenario input; `field` names the offending field (e.g. 'ego.speed')."""
+
+    def __init__(self, field: str, message: str) -> None:
+        self.field = field
+        super().__init__(f"{field}: {message}")
+
+
+@dataclass(frozen=True)
+class EgoState:
+    """The ego vehicle at t = 0 and its goal.
+
+    Attributes:
+        x: Centre x [m].
+        y: Centre y [m].
+        heading: [rad], 0 = +x, counter-clockwise.
+        speed: [m/s] >= 0.
+        goal_x: Goal x [m].
+        goal_y: Goal y [m].
+        length: Box length [m].
+        width: Box width [m].
+    """
+
+    x: float
+    y: float
+    heading: float
+    speed: float
+    goal_x: float
+    goal_y: float
+    length: float = DEFAULT_EGO_LENGTH
+    width: float = DEFAULT_EGO_WIDTH
+
+    @property
+    def xy(self) -> np.ndarray:
+        """(2,) centre [m]."""
+        return np.array([self.x, self.y])
+
+    @property
+    def goal_xy(self) -> np.ndarray:
+        """(2,) goal [m]."""
+        return np.array([self.goal_x, self.goal_y])
+
+
+@dataclass(frozen=True)
+class ObjectTracks:
+    """Surrounding objects as a struct of arrays, N objects, K predicted points at most.
+
+    Attributes:
+        ids: (N,) unique object ids.
+        classes: (N,) object classes (e.g. 'vehicle').
+        length: (N,) box length [m].
+        width: (N,) box width [m].
+        x: (N,) centre x at t = 0 [m].
+        y: (N,) centre y at t = 0 [m].
+        heading: (N,) [rad].
+        speed: (N,) [m/s].
+        traj_dt: (N,) step of each predicted trajectory [s].
+        traj: (N, K, 2) predicted centre positions at t = (k + 1) traj_dt [m]; padded.
+        valid: (N, K) which predicted points exist.
+    """
+
+    ids: tuple[str, ...] = ()
+    classes: tuple[str, ...] = ()
+    length: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    width: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    x: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    y: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    heading: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    speed: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    traj_dt: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    traj: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 2)))
+    valid: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def subset(self, mask: np.ndarray | Sequence[bool] | Sequence[int]) -> ObjectTracks:
+        """A masked copy holding the selected objects (boolean mask or indices)."""
+        idx = np.arange(len(self))[np.asarray(mask)] if len(self) else np.zeros(0, dtype=int)
+        return ObjectTracks(
+            ids=tuple(self.ids[i] for i in idx),
+            classes=tuple(self.classes[i] for i in idx),
+            length=self.length[idx],
+            width=self.width[idx],
+            x=self.x[idx],
+            y=self.y[idx],
+            heading=self.heading[idx],
+            speed=self.speed[idx],
+            traj_dt=self.traj_dt[idx],
+            traj=self.traj[idx],
+            valid=self.valid[idx],
+        )
+
+    def positions_at(self, t: np.ndarray) -> np.ndarray:
+        """Centre positions (N, T, 2) [m] at times t (T,) [s], linear between predicted points.
+
+        t = 0 is the current position; after the last valid point an object stays there.
+        """
+        n = len(self)
+        t = np.asarray(t, dtype=float)
+        out = np.empty((n, t.size, 2))
+        for i in range(n):
+            pts = self.traj[i][self.valid[i]]
+            knots_t = np.arange(pts.shape[0] + 1) * self.traj_dt[i]
+            knots = np.vstack([[self.x[i], self.y[i]], pts])
+            out[i, :, 0] = np.interp(t, knots_t, knots[:, 0])
+            out[i, :, 1] = np.interp(t, knots_t, knots[:, 1])
+        return out
+
+    def headings_at(self, positions: np.ndarray) -> np.ndarray:
+        """Headings (N, T) [rad] from the tangent of positions (N, T, 2); where an object does
+        not move (< 1 cm a step) it keeps its previous heading, starting from `heading`."""
+        n, steps = positions.shape[:2]
+        if steps == 0:
+            return np.zeros((n, 0))
+        delta = np.diff(positions, axis=1, append=positions[:, -1:, :])
+        delta[:, -1] = delta[:, -2] if steps > 1 else 0.0
+        moving = np.hypot(delta[..., 0], delta[..., 1]) > 1.0e-2
+        tangent = np.arctan2(delta[..., 1], delta[..., 0])
+        out = np.empty((n, steps))
+        for i in range(n):
+            last = float(self.heading[i])
+            for k in range(steps):
+                if moving[i, k]:
+                    last = float(tangent[i, k])
+                out[i, k] = last
+        return out
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One scene: a map, the ego and the objects.
+
+    Attributes:
+        map: Map name under maps/ or a path to a SUMO .net.xml.
+        ego: The ego state and goal.
+        objects: The surrounding objects.
+    """
+
+    map: str
+    ego: EgoState
+    objects: ObjectTracks = field(default_factory=ObjectTracks)
+
+    def with_objects(self, mask: np.ndarray | Sequence[bool] | Sequence[int]) -> Scenario:
+        """A masked copy keeping only the selected objects (the scene itself is unchanged)."""
+        return replace(self, objects=self.objects.subset(mask))
+
+    def empty(self) -> Scenario:
+        """The same ego in an empty scene (the counterfactual reference)."""
+        return replace(self, objects=ObjectTracks())
+
+    @classmethod
+    def load(cls, path: str | Path, check_map: bool = True) -> Scenario:
+        """Reads a JSON scenario (ScenarioError on unreadable or invalid input)."""
+        try:
+            text = Path(path).read_text()
+        except OSError as e:
+            raise ScenarioError("file", f"cannot read {path}: {e.strerror}") from None
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise ScenarioError("json", f"malformed JSON at line {e.lineno}: {e.msg}") from None
+        return cls.from_dict(data, check_map=check_map)
+
+    @classmethod
+    def from_dict(cls, data: Any, check_map: bool = True) -> Scenario:
+        """Parses and validates a scenario dict.
+
+        Args:
+            data: The decoded JSON.
+            check_map: Also check the map exists, the ego is on a lane along traffic and the
+                goal is reachable (needs the map; on by default).
+
+        Raises:
+            ScenarioError: naming the first invalid field.
+        """
+        if not isinstance(data, Mapping):
+            raise ScenarioError("scenario", "must be a JSON object")
+        _reject_unknown(data, {"map", "ego", "objects"}, "scenario")
+        map_name = data.get("map")
+        if not isinstance(map_name, str) or not map_name:
+            raise ScenarioError("map", "must be a non-empty string")
+        ego = _parse_ego(_require(data, "ego", "ego"))
+        objects = _parse_objects(data.get("objects", []))
+        scenario = cls(map=map_name, ego=ego, objects=objects)
+        if check_map:
+            scenario.check_map()
+        return scenario
+
+    def check_map(self) -> None:
+        """Checks the map, the ego's lane and the goal's reachability (ScenarioError)."""
+        from planner.lanemap import MapError, load_map
+        from planner.route import RouteError, find_route
+
+        try:
+            lane_map = load_map(self.map)
+        except MapError as e:
+            raise ScenarioError("map", str(e)) from None
+        try:
+            find_route(lane_map, self.ego.xy, self.ego.heading, self.ego.goal_xy)
+        except RouteError as e:
+            raise ScenarioError(e.field, e.message) from None
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON-ready dict (inverse of from_dict)."""
+        ego = self.ego
+        objs = []
+        o = self.objects
+        for i, oid in enumerate(o.ids):
+            pts = o.traj[i][o.valid[i]]
+            objs.append(
+                {
+                    "id": oid,
+                    "class": o.classes[i],
+                    "length": float(o.length[i]),
+                    "width": float(o.width[i]),
+                    "x": float(o.x[i]),
+                    "y": float(o.y[i]),
+                    "heading": float(o.heading[i]),
+                    "speed": float(o.speed[i]),
+                    "predicted_trajectory": {
+                        "dt": float(o.traj_dt[i]),
+                        "points": [[float(p[0]), float(p[1])] for p in pts],
+                    },
+                }
+            )
+        return {
+            "map": self.map,
+            "ego": {
+                "x": ego.x,
+                "y": ego.y,
+                "heading": ego.heading,
+                "speed": ego.speed,
+                "goal": {"x": ego.goal_x, "y": ego.goal_y},
+                "length": ego.length,
+                "width": ego.width,
+            },
+            "objects": objs,
+        }
+
+
+def _require(data: Mapping[str, Any], key: str, name: str) -> Any:
+    if key not in data:
+        raise ScenarioError(name, "is missing")
+    return data[key]
+
+
+def _reject_unknown(data: Mapping[str, Any], allowed: set[str], name: str) -> None:
+    unknown = sorted(set(data) - allowed)
+    if unknown:
+        raise ScenarioError(f"{name}.{unknown[0]}", "unknown field")
+
+
+def _number(data: Mapping[str, Any], key: str, name: str, default: float | None = None) -> float:
+    if key not in data:
+        if default is not None:
+            return default
+        raise ScenarioError(name, "is missing")
+    value = data[key]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ScenarioError(name, "must be a number")
+    if not math.isfinite(value):
+        raise ScenarioError(name, "must be finite")
+    return float(value)
+
+
+def _positive(value: float, name: str) -> float:
+    if value <= 0.0:
+        raise ScenarioError(name, "must be > 0")
+    return value
+
+
+def _parse_ego(data: Any) -> EgoState:
+    if not isinstance(data, Mapping):
+        raise ScenarioError("ego", "must be an object")
+    _reject_unknown(data, {"x", "y", "heading", "speed", "goal", "length", "width"}, "ego")
+    goal = _require(data, "goal", "ego.goal")
+    if not isinstance(goal, Mapping):
+        raise ScenarioError("ego.goal", "must be an object with x and y")
+    _reject_unknown(goal, {"x", "y"}, "ego.goal")
+    speed = _number(data, "speed", "ego.speed")
+    if speed < 0.0:
+        raise ScenarioError("ego.speed", "must be >= 0")
+    return EgoState(
+        x=_number(data, "x", "ego.x"),
+        y=_number(data, "y", "ego.y"),
+        heading=_number(data, "heading", "ego.heading"),
+        speed=speed,
+        goal_x=_number(goal, "x", "ego.goal.x"),
+        goal_y=_number(goal, "y", "ego.goal.y"),
+        length=_positive(_number(data, "length", "ego.length", DEFAULT_EGO_LENGTH), "ego.length"),
+        width=_positive(_number(data, "width", "ego.width", DEFAULT_EGO_WIDTH), "ego.width"),
+    )
+
+
+_OBJECT_FIELDS = {
+    "id",
+    "class",
+    "length",
+    "width",
+    "x",
+    "y",
+    "heading",
+    "speed",
+    "predicted_trajectory",
+}
+
+
+def _parse_objects(data: Any) -> ObjectTracks:
+    if not isinstance(data, list):
+        raise ScenarioError("objects", "must be a list")
+    ids: list[str] = []
+    classes: list[str] = []
+    scalars: dict[str, list[float]] = {
+        k: [] for k in ("length", "width", "x", "y", "heading", "speed", "dt")
+    }
+    trajs: list[np.ndarray] = []
+    for i, obj in enumerate(data):
+        name = f"objects[{i}]"
+        if not isinstance(obj, Mapping):
+            raise ScenarioError(name, "must be an object")
+        _reject_unknown(obj, _OBJECT_FIELDS, name)
+        oid = _require(obj, "id", f"{name}.id")
+        if not isinstance(oid, str) or not oid:
+            raise ScenarioError(f"{name}.id", "must be a non-empty string")
+        if oid in ids:
+            raise ScenarioError(f"{name}.id", f"duplicate id '{oid}'")
+        cls = obj.get("class", "vehicle")
+        if not isinstance(cls, str):
+            raise ScenarioError(f"{name}.class", "must be a string")
+        ids.append(oid)
+        classes.append(cls)
+        for key in ("x", "y", "heading"):
+            scalars[key].append(_number(obj, key, f"{name}.{key}"))
+        for key in ("length", "width"):
+            scalars[key].append(_positive(_number(obj, key, f"{name}.{key}"), f"{name}.{key}"))
+        speed = _number(obj, "speed", f"{name}.speed")
+        if speed < 0.0:
+            raise ScenarioError(f"{name}.speed", "must be >= 0")
+        scalars["speed"].append(speed)
+        dt, pts = _parse_trajectory(obj.get("predicted_trajectory"), f"{name}.predicted_trajectory")
+        scalars["dt"].append(dt)
+        trajs.append(pts)
+    n = len(ids)
+    k = max((t.shape[0] for t in trajs), default=0)
+    traj = np.zeros((n, k, 2))
+    valid = np.zeros((n, k), dtype=bool)
+    for i, pts in enumerate(trajs):
+        m = pts.shape[0]
+        traj[i, :m] = pts
+        traj[i, m:] = pts[-1] if m else 0.0
+        valid[i, :m] = True
+    arr = {key: np.asarray(v, dtype=float) for key, v in scalars.items()}
+    return ObjectTracks(
+        ids=tuple(ids),
+        classes=tuple(classes),
+        length=arr["length"],
+        width=arr["width"],
+        x=arr["x"],
+        y=arr["y"],
+        heading=arr["heading"],
+        speed=arr["speed"],
+        traj_dt=arr["dt"],
+        traj=traj,
+        valid=valid,
+    )
+
+
+def _parse_trajectory(data: Any, name: str) -> tuple[float, np.ndarray]:
+    if data is None:
+        raise ScenarioError(name, "is missing")
+    if not isinstance(data, Mapping):
+        raise ScenarioError(name, "must be an object with dt and points")
+    _reject_unknown(data, {"dt", "points"}, name)
+    dt = _positive(_number(data, "dt", f"{name}.dt"), f"{name}.dt")
+    points = _require(data, "points", f"{name}.points")
+    if not isinstance(points, list):
+        raise ScenarioError(f"{name}.points", "must be a list of [x, y] pairs")
+    out = np.empty((len(points), 2))
+    for j, p in enumerate(points):
+        ok = (
+            isinstance(p, list | tuple)
+            and len(p) == 2
+            and all(isinstance(c, int | float) and not isinstance(c, bool) for c in p)
+            and all(math.isfinite(c) for c in p)
+        )
+        if not ok:
+            raise ScenarioError(f"{name}.points[{j}]", "must be a pair of finite numbers [x, y]")
+        out[j] = p
+    return dt, out

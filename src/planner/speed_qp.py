@@ -1,0 +1,280 @@
+"""The time-domain piecewise-jerk speed QP.
+
+Time grid t_k = k dt, k = 0..N. Decision variables, in named blocks:
+
+    x = [ s_0..s_N | v_0..v_N | a_0..a_N ]
+
+s [m] position along the reference path, v [m/s] speed, a [m/s^2] acceleration.
+
+Dynamics with constant jerk j_k = (a_{k+1} - a_k) / dt over each step:
+    s_{k+1} = s_k + v_k dt + a_k dt^2 / 3 + a_{k+1} dt^2 / 6
+    v_{k+1} = v_k + (a_k + a_{k+1}) dt / 2
+
+Cost (each running term weighted by dt, so it approximates a time integral):
+    sum_{k=1..N} dt [ w_v (v_k - v_ref_k)^2 + w_a a_k^2 ] + sum_{k=0..N-1} dt w_j j_k^2
+
+Constraints: the initial state; 0 <= v_k <= v_max_k; a_min <= a_k <= a_max;
+j_min <= j_k <= j_max; s_min_k <= s_k <= s_max_k; s_k + t_f v_k <= f_k (follow distance).
+The limits are hard here. The planner keeps the problem feasible by construction: the speed
+bound is never below the tier's hardest jerk-limited stop, and a tier whose stop breaks a
+position bound is skipped for the next (see planner.planner). Without slack variables ADMM
+converges in far fewer iterations on this problem than with exact-penalty slacks (measured:
+25-300 against 1,000-6,000).
+
+The matrices depend only on (N, dt, weights, t_f); they are built once and cached, and each plan
+only fills the vectors q, l and u.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import sparse
+
+from planner.config import CostConfig
+from planner.qp import QuadraticProgram
+
+
+@dataclass(frozen=True)
+class MotionLimits:
+    """One tier of limits for the QP (the comfortable or the hard ones).
+
+    Attributes:
+        min_accel: [m/s^2] < 0.
+        max_accel: [m/s^2] > 0.
+        min_jerk: [m/s^3] < 0.
+        max_jerk: [m/s^3] > 0.
+    """
+
+    min_accel: float
+    max_accel: float
+    min_jerk: float
+    max_jerk: float
+
+
+@dataclass(frozen=True)
+class SpeedProblem:
+    """The speed QP's inputs on the time grid t_k = k dt, k = 0..N.
+
+    Attributes:
+        dt: Step [s].
+        s0: Initial position along the path [m].
+        v0: Initial speed [m/s], >= 0.
+        a0: Initial acceleration [m/s^2].
+        v_ref: (N+1,) reference speed to track [m/s].
+        v_max: (N+1,) upper speed bound [m/s].
+        s_max: (N+1,) hard upper position bound [m] (inf where none).
+        s_min: (N+1,) hard lower position bound [m] (-inf where none).
+        follow_time: t_f [s] of the follow rows s_k + t_f v_k <= follow_max_k.
+        follow_max: (N+1,) right-hand side of the follow rows [m] (inf where none).
+    """
+
+    dt: float
+    s0: float
+    v0: float
+    a0: float
+    v_ref: np.ndarray
+    v_max: np.ndarray
+    s_max: np.ndarray
+    s_min: np.ndarray
+    follow_time: float
+    follow_max: np.ndarray
+
+    @property
+    def steps(self) -> int:
+        """N, the number of steps after t = 0."""
+        return int(self.v_ref.shape[0]) - 1
+
+    def validate(self) -> None:
+        """Checks shapes and finiteness (raises ValueError)."""
+        n1 = self.steps + 1
+        for name in ("v_ref", "v_max", "s_max", "s_min", "follow_max"):
+            if getattr(self, name).shape != (n1,):
+                raise ValueError(f"SpeedProblem.{name} must have shape ({n1},)")
+        if not np.all(np.isfinite(self.v_ref)) or np.any(np.isnan(self.v_max)):
+            raise ValueError("SpeedProblem: v_ref must be finite and v_max not NaN")
+
+
+@dataclass(frozen=True)
+class SpeedLayout:
+    """Index slices of the named variable blocks for N steps.
+
+    Attributes:
+        steps: N.
+    """
+
+    steps: int
+
+    @property
+    def n1(self) -> int:
+        """N + 1 samples."""
+        return self.steps + 1
+
+    @property
+    def s(self) -> slice:
+        """Positions."""
+        return slice(0, self.n1)
+
+    @property
+    def v(self) -> slice:
+        """Speeds."""
+        return slice(self.n1, 2 * self.n1)
+
+    @property
+    def a(self) -> slice:
+        """Accelerations."""
+        return slice(2 * self.n1, 3 * self.n1)
+
+    @property
+    def size(self) -> int:
+        """Number of variables."""
+        return 3 * self.n1
+
+    @property
+    def num_constraints(self) -> int:
+        """Dynamics (2N), boxes (3 (N+1)), jerk (N) and follow (N+1) rows."""
+        return 2 * self.steps + 3 * self.n1 + self.steps + self.n1
+
+
+def jerk_rows(layout: SpeedLayout, dt: float) -> sparse.csr_matrix:
+    """(N, n) rows j_k = (a_{k+1} - a_k) / dt."""
+    n = layout.steps
+    k = np.arange(n)
+    rows = np.repeat(k, 2)
+    cols = np.stack([layout.a.start + k, layout.a.start + k + 1], axis=1).ravel()
+    vals = np.tile([-1.0 / dt, 1.0 / dt], n)
+    return sparse.csr_matrix((vals, (rows, cols)), shape=(n, layout.size))
+
+
+def follow_rows(layout: SpeedLayout, follow_time: float) -> sparse.csr_matrix:
+    """(N+1, n) rows s_k + t_f v_k: the follow distance, linear in (s, v) (planner.obstacles)."""
+    k = np.arange(layout.n1)
+    rows = np.repeat(k, 2)
+    cols = np.stack([layout.s.start + k, layout.v.start + k], axis=1).ravel()
+    vals = np.tile([1.0, follow_time], layout.n1)
+    return sparse.csr_matrix((vals, (rows, cols)), shape=(layout.n1, layout.size))
+
+
+def dynamics_rows(layout: SpeedLayout, dt: float) -> sparse.csr_matrix:
+    """(2N, n) equality rows of the constant-jerk integrator (right-hand side 0).
+
+    s_{k+1} - s_k - v_k dt - a_k dt^2/3 - a_{k+1} dt^2/6 = 0
+    v_{k+1} - v_k - a_k dt/2 - a_{k+1} dt/2 = 0
+    """
+    n = layout.steps
+    k = np.arange(n)
+    s0, v0, a0 = layout.s.start, layout.v.start, layout.a.start
+    pos_rows = np.repeat(k, 5)
+    pos_cols = np.stack([s0 + k + 1, s0 + k, v0 + k, a0 + k, a0 + k + 1], axis=1).ravel()
+    pos_vals = np.tile([1.0, -1.0, -dt, -(dt**2) / 3.0, -(dt**2) / 6.0], n)
+    vel_rows = n + np.repeat(k, 4)
+    vel_cols = np.stack([v0 + k + 1, v0 + k, a0 + k, a0 + k + 1], axis=1).ravel()
+    vel_vals = np.tile([1.0, -1.0, -dt / 2.0, -dt / 2.0], n)
+    mat = sparse.csr_matrix(
+        (
+            np.concatenate([pos_vals, vel_vals]),
+            (np.concatenate([pos_rows, vel_rows]), np.concatenate([pos_cols, vel_cols])),
+        ),
+        shape=(2 * n, layout.size),
+    )
+    assert mat.nnz == 9 * n
+    return mat
+
+
+def speed_tracking_hessian(layout: SpeedLayout, dt: float, weight: float) -> np.ndarray:
+    """Diagonal (n,) of dt w (v_k - v_ref_k)^2, k = 1..N (times 2, OSQP's 1/2 x^T P x)."""
+    diag = np.zeros(layout.size)
+    diag[layout.v.start + 1 : layout.v.stop] = 2.0 * dt * weight
+    return diag
+
+
+def speed_tracking_gradient(
+    layout: SpeedLayout, dt: float, weight: float, v_ref: np.ndarray
+) -> np.ndarray:
+    """Linear term (n,) of dt w (v_k - v_ref_k)^2: -2 dt w v_ref_k on v_k, k = 1..N."""
+    q = np.zeros(layout.size)
+    q[layout.v.start + 1 : layout.v.stop] = -2.0 * dt * weight * v_ref[1:]
+    return q
+
+
+def accel_hessian(layout: SpeedLayout, dt: float, weight: float) -> np.ndarray:
+    """Diagonal (n,) of dt w a_k^2, k = 1..N."""
+    diag = np.zeros(layout.size)
+    diag[layout.a.start + 1 : layout.a.stop] = 2.0 * dt * weight
+    return diag
+
+
+def jerk_hessian(layout: SpeedLayout, dt: float, weight: float) -> sparse.csr_matrix:
+    """(n, n) Hessian of dt w j_k^2: 2 dt w D^T D with D the jerk rows."""
+    jerk = jerk_rows(layout, dt)
+    return 2.0 * dt * weight * (jerk.T @ jerk)
+
+
+@functools.lru_cache(maxsize=32)
+def speed_qp_matrices(
+    steps: int, dt: float, cost: CostConfig, follow_time: float
+) -> tuple[sparse.csc_matrix, sparse.csc_matrix]:
+    """The cost Hessian P (upper triangle) and constraint matrix A, cached per
+    (N, dt, cost, t_f).
+
+    Row order of A: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
+    follow (N+1).
+    """
+    layout = SpeedLayout(steps)
+    diag = speed_tracking_hessian(layout, dt, cost.speed_weight) + accel_hessian(
+        layout, dt, cost.accel_weight
+    )
+    hessian = sparse.diags(diag) + jerk_hessian(layout, dt, cost.jerk_weight)
+    P = sparse.triu(hessian, format="csc")
+    A = sparse.vstack(
+        [
+            dynamics_rows(layout, dt),
+            sparse.eye(layout.size, format="csr"),
+            jerk_rows(layout, dt),
+            follow_rows(layout, follow_time),
+        ],
+        format="csc",
+    )
+    assert A.shape == (layout.num_constraints, layout.size)
+    P.data.setflags(write=False)
+    A.data.setflags(write=False)
+    return P, A
+
+
+def build_speed_qp(
+    problem: SpeedProblem, limits: MotionLimits, cost: CostConfig
+) -> tuple[QuadraticProgram, SpeedLayout]:
+    """Assembles the QP for `problem` (see the module docstring for the maths)."""
+    problem.validate()
+    layout = SpeedLayout(problem.steps)
+    n, n1, dt = layout.steps, layout.n1, problem.dt
+    P, A = speed_qp_matrices(n, dt, cost, problem.follow_time)
+    q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
+    lower = np.concatenate(
+        [
+            np.zeros(2 * n),
+            problem.s_min,
+            np.zeros(n1),
+            np.full(n1, limits.min_accel),
+            np.full(n, limits.min_jerk),
+            np.full(n1, -np.inf),
+        ]
+    )
+    upper = np.concatenate(
+        [
+            np.zeros(2 * n),
+            problem.s_max,
+            problem.v_max,
+            np.full(n1, limits.max_accel),
+            np.full(n, limits.max_jerk),
+            problem.follow_max,
+        ]
+    )
+    # Initial state: the first sample of each box (l = u).
+    s_row, v_row, a_row = 2 * n, 2 * n + n1, 2 * n + 2 * n1
+    lower[s_row] = upper[s_row] = problem.s0
+    lower[v_row] = upper[v_row] = problem.v0
+    lower[a_row] = upper[a_row] = problem.a0
+    return QuadraticProgram(P=P, q=q, A=A, l=lower, u=upper), layout

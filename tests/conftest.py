@@ -1,0 +1,46 @@
+"""Shared fixtures: the built-in map and a small generated two-lane crossing."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from planner.lanemap import LaneMap, load_map
+
+
+@pytest.fixture(scope="session")
+def town01() -> LaneMap:
+    """The built-in T-junction map, maps/town01_t."""
+    return load_map("town01_t")
+
+
+@pytest.fixture(scope="session")
+def crossing(tmp_path_factory: pytest.TempPathFactory) -> LaneMap:
+    """A traffic-light crossing at (0, 0) with 200 m arms W, E, N, S and two 3.2 m lanes per
+    direction, built with netconvert (eastbound lane centres at y = -4.8 and -1.6)."""
+    netconvert = shutil.which("netconvert", path=str(Path(sys.executable).parent))
+    netconvert = netconvert or shutil.which("netconvert")
+    if netconvert is None:
+        pytest.skip("netconvert is not installed")
+    folder = tmp_path_factory.mktemp("crossing")
+    nodes = [("C", 0, 0, "traffic_light"), ("W", -200, 0, "dead_end"), ("E", 200, 0, "dead_end")]
+    nodes += [("N", 0, 200, "dead_end"), ("S", 0, -200, "dead_end")]
+    (folder / "x.nod.xml").write_text(
+        "<nodes>"
+        + "".join(f'<node id="{n}" x="{x}" y="{y}" type="{t}"/>' for n, x, y, t in nodes)
+        + "</nodes>"
+    )
+    arms = [f"{a}{b}" for arm in "WENS" for a, b in ((arm, "C"), ("C", arm))]
+    (folder / "x.edg.xml").write_text(
+        "<edges>"
+        + "".join(
+            f'<edge id="{e}" from="{e[0]}" to="{e[1]}" numLanes="2" speed="13.89"/>' for e in arms
+        )
+        + "</edges>"
+    )
+    args = ["--node-files", "x.nod.xml", "--edge-files", "x.edg.xml", "-o", "x.net.xml"]
+    args += ["--no-turnarounds", "true", "--offset.disable-normalization", "true"]
+    subprocess.run([netconvert, *args], cwd=folder, check=True, capture_output=True)
+    return load_map(folder / "x.net.xml")

@@ -1,0 +1,171 @@
+"""The speed planner on a free road: known answers on the built-in T-junction."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planner import PlannerConfig, PlanStatus, Scenario, plan
+from planner.config import HorizonConfig, SolverConfig
+from planner.profiles import emergency_stop
+
+DT = 0.1
+V_LIMIT = 13.89  # [m/s] every lane of town01_t
+TOL_A = 0.02  # [m/s^2] solver tolerance on acceleration limits
+TOL_J = 0.1  # [m/s^3] on jerk limits (differences of accelerations over 0.1 s)
+
+
+def scene(x: float, y: float, heading: float, speed: float, goal: tuple[float, float]) -> Scenario:
+    return Scenario.from_dict(
+        {
+            "map": "town01_t",
+            "ego": {
+                "x": x,
+                "y": y,
+                "heading": heading,
+                "speed": speed,
+                "goal": {"x": goal[0], "y": goal[1]},
+            },
+            "objects": [],
+        }
+    )
+
+
+def jerk(result_accel: np.ndarray, a0: float = 0.0) -> np.ndarray:
+    return np.diff(np.concatenate([[a0], result_accel])) / DT
+
+
+SOUTH = -math.pi / 2
+
+
+def test_free_road_at_the_limit_keeps_the_limit_and_the_lane_centre() -> None:
+    result = plan(scene(-2.0, 40.0, SOUTH, V_LIMIT, (-2.0, -250.0)))
+    tr = result.trajectory
+    assert result.status is PlanStatus.OK
+    assert result.relaxed == ()
+    assert tr.t.shape == (50,)
+    np.testing.assert_allclose(tr.t, DT * np.arange(1, 51))
+    np.testing.assert_allclose(tr.speed, V_LIMIT, atol=1e-3)
+    np.testing.assert_allclose(tr.x, -2.0, atol=1e-6)
+    np.testing.assert_allclose(tr.heading, SOUTH, atol=1e-6)
+    # 5 s at 13.89 m/s: the ego ends 69.45 m further south.
+    np.testing.assert_allclose(tr.y, 40.0 - V_LIMIT * tr.t, atol=0.05)
+
+
+def test_standstill_start_accelerates_within_the_comfortable_limits() -> None:
+    result = plan(scene(-2.0, 250.0, SOUTH, 0.0, (-2.0, -250.0)))
+    tr = result.trajectory
+    assert result.status is PlanStatus.OK and result.relaxed == ()
+    assert np.all(np.diff(tr.speed) >= -1e-3)
+    assert tr.speed[-1] > 3.5  # 1 s jerk ramp, then 1 m/s^2: ~4.5 m/s after 5 s
+    assert np.all(tr.accel <= 1.0 + TOL_A)
+    assert np.all(np.abs(jerk(tr.accel)) <= 1.0 + TOL_J)
+    np.testing.assert_allclose(tr.x, -2.0, atol=1e-6)
+
+
+def test_left_turn_from_the_stem_slows_to_the_curve_speed_before_the_turn() -> None:
+    result = plan(scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0)))
+    tr, path = result.trajectory, result.path
+    assert result.status is PlanStatus.OK and result.relaxed == ()
+    kappa = np.abs(np.interp(tr.s, path.s, path.curvature))
+    in_turn = kappa > 0.05
+    assert in_turn.any(), "the plan should reach the turn within 5 s"
+    curve_limit = np.sqrt(1.0 / kappa[in_turn])
+    assert np.all(tr.speed[in_turn] <= np.maximum(curve_limit, 2.0) + 0.3)
+    first = int(np.argmax(in_turn))
+    assert tr.speed[first] < 6.0 - 2.0  # slowed down before entering the turn
+    assert np.all(tr.accel >= -1.0 - TOL_A)
+    # It ends up heading north on the top arm's lane (x = +2) or on the way there.
+    assert tr.x[-1] > -8.0
+
+
+def test_speed_never_exceeds_the_road_limit_envelope() -> None:
+    for args in [
+        (-120.0, -2.0, 0.0, V_LIMIT, (2.0, 250.0)),
+        (2.0, -60.0, math.pi / 2, 10.0, (-250.0, 2.0)),
+    ]:
+        result = plan(scene(*args))
+        tr, path = result.trajectory, result.path
+        kappa = np.abs(np.interp(tr.s, path.s, path.curvature))
+        limit = np.minimum(V_LIMIT, np.maximum(np.sqrt(1.0 / np.maximum(kappa, 1e-9)), 2.0))
+        assert np.all(tr.speed <= limit + 0.3)
+
+
+def test_a_near_goal_stops_smoothly_at_the_goal() -> None:
+    # 8 m/s, goal 25 m ahead: too close for -1 m/s^2 (36 m), fine for the hard limits (20 m).
+    # An 8 s horizon sees the whole stop.
+    config = PlannerConfig(horizon=HorizonConfig(steps=80))
+    result = plan(scene(-2.0, -200.0, SOUTH, 8.0, (-2.0, -225.0)), config)
+    tr = result.trajectory
+    assert result.status is PlanStatus.OK
+    assert result.relaxed == ("accel_jerk",)
+    assert tr.speed[-1] < 0.05
+    assert tr.y[-1] == pytest.approx(-225.0, abs=0.5)
+    assert np.all(tr.y >= -225.0 - 0.05)
+    assert np.all(tr.accel >= -2.5 - TOL_A)
+    assert np.all(np.abs(jerk(tr.accel)) <= 1.5 + TOL_J)
+    assert np.all(np.diff(tr.speed) <= 1e-3)
+    # The default 5 s plan of the same scene is the same stop, cut at 5 s.
+    short = plan(scene(-2.0, -200.0, SOUTH, 8.0, (-2.0, -225.0))).trajectory
+    assert short.y[-1] - (-225.0) < 2.0 and short.speed[-1] < 1.5
+    assert np.all(short.y >= -225.0)
+
+
+def test_a_goal_beyond_the_horizon_leaves_a_state_that_can_still_stop() -> None:
+    # 80 m ahead at 13.89 m/s: the stop takes more than 5 s.
+    result = plan(scene(-2.0, -150.0, SOUTH, V_LIMIT, (-2.0, -230.0)))
+    tr = result.trajectory
+    assert result.status is PlanStatus.OK
+    remaining = tr.y[-1] - (-230.0)
+    t = np.linspace(0.0, 20.0, 401)
+    stop = emergency_stop(t, 0.0, tr.speed[-1], tr.accel[-1], -2.5, 1.5)
+    assert stop.v[-1] == 0.0
+    assert stop.s[-1] <= remaining + 0.3
+    assert np.all(tr.accel >= -2.5 - TOL_A)
+
+
+def test_an_initial_lateral_offset_returns_to_the_lane_centre() -> None:
+    result = plan(scene(-2.6, 40.0, SOUTH, 10.0, (-2.0, -250.0)))
+    tr = result.trajectory
+    assert tr.x[0] == pytest.approx(-2.6, abs=0.05)
+    np.testing.assert_allclose(tr.x[-10:], -2.0, atol=1e-6)
+    assert np.all(np.diff(tr.x) >= -1e-9)  # monotone return, no overshoot
+
+
+def test_the_same_input_gives_the_same_output_whatever_was_planned_before() -> None:
+    scenes = [
+        scene(-2.0, 40.0, SOUTH, V_LIMIT, (-2.0, -250.0)),
+        scene(-2.0, 250.0, SOUTH, 0.0, (-2.0, -250.0)),
+        scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0)),
+        scene(-2.0, -200.0, SOUTH, 8.0, (-2.0, -225.0)),
+    ]
+    first = [plan(s).trajectory for s in scenes]
+    rng = np.random.default_rng(7)
+    for _ in range(3):
+        order = rng.permutation(len(scenes))
+        for i in order:
+            again = plan(scenes[i]).trajectory
+            for name in ("x", "y", "speed", "heading"):
+                assert np.array_equal(getattr(again, name), getattr(first[i], name)), name
+
+
+@pytest.mark.parametrize("solver", ["clarabel", "daqp"])
+def test_another_qp_solver_through_qpsolvers_gives_the_same_plan(solver: str) -> None:
+    sc = scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0))
+    reference = plan(sc).trajectory
+    other = plan(sc, PlannerConfig(solver=SolverConfig(name=solver))).trajectory
+    assert np.abs(other.xy - reference.xy).max() < 0.1
+
+
+def test_an_unknown_qp_solver_falls_back_to_an_emergency_stop() -> None:
+    result = plan(
+        scene(-2.0, 40.0, SOUTH, V_LIMIT, (-2.0, -250.0)),
+        PlannerConfig(solver=SolverConfig(name="no-such-solver")),
+    )
+    tr = result.trajectory
+    assert result.status is PlanStatus.FALLBACK
+    assert "qp" in result.relaxed
+    assert np.all(np.isfinite(tr.x)) and np.all(np.diff(tr.speed) <= 1e-9)
+    assert np.all(tr.accel >= -2.5 - 1e-9)
