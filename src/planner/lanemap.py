@@ -328,7 +328,17 @@ def load_map(name_or_path: str | Path) -> LaneMap:
     Raises:
         MapError: If the map cannot be found or read.
     """
-    return _load_map_cached(resolve_map_path(name_or_path))
+    key = (str(name_or_path), os.environ.get("RELEVANCE_MAPS_DIR"), os.getcwd())
+    cached = _by_name.get(key)
+    if cached is None:
+        cached = _load_map_cached(resolve_map_path(name_or_path))
+        _by_name[key] = cached
+    return cached
+
+
+# (Name, maps folder, working directory) -> map: the planner asks for the same name every
+# plan, and resolving it touches the file system.
+_by_name: dict[tuple[str, str | None, str], LaneMap] = {}
 
 
 @functools.cache

@@ -17,10 +17,10 @@
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
      junction link is minor) until the object has left it plus the after-margin;
    - pass: crossing, but the ego clears the zone first with the before-margin.
-3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), follow rows
-   s_k + t_idle v_k <= b_k (the RSS distance with its quadratic terms evaluated at an estimate of
-   the ego's speed, iterated to a fixed point by the planner), and stop points that the speed
-   envelope must respect beyond the horizon.
+3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), the RSS distance
+   s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= b_k (linearised by the planner around an estimate of
+   the ego's speed and iterated), and stop points that the speed envelope must respect beyond
+   the horizon.
 """
 
 from __future__ import annotations
@@ -94,8 +94,9 @@ class ObstacleConstraints:
 
     Attributes:
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
-        follow_base: (N+1,) for the follow rows s_k + t_idle v_k <= follow_base_k - v_k^2/(2|a_e|)
-            [m] (inf where none).
+        follow_base: (N+1,) right-hand side of the RSS constraint
+            s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= follow_base_k [m] (inf where none).
+        follow_speed: (N+1,) speed along the path of the object that sets follow_base [m/s].
         stop_s: Stop positions of the ego centre beyond which it may not go [m] (for the
             envelope, so that stops beyond the horizon are respected).
         decisions: One per object, in the scene's order.
@@ -104,6 +105,7 @@ class ObstacleConstraints:
 
     s_max: np.ndarray
     follow_base: np.ndarray
+    follow_speed: np.ndarray
     stop_s: tuple[float, ...]
     decisions: tuple[ObjectDecision, ...]
     occupancy: Occupancy
@@ -299,6 +301,57 @@ def conflict_margins(
     )
 
 
+def junction_span(lane_map: LaneMap, path: ReferencePath, s: float) -> tuple[float, float] | None:
+    """(start, end) [m] along the path of the junction passage (consecutive internal lanes)
+    containing s, or None when s is not in a junction."""
+    idx = int(
+        np.clip(np.searchsorted(path.lane_start_s, s, side="right") - 1, 0, len(path.lane_ids) - 1)
+    )
+    if not lane_map.lanes[path.lane_ids[idx]].is_internal:
+        return None
+    first = last = idx
+    while first > 0 and lane_map.lanes[path.lane_ids[first - 1]].is_internal:
+        first -= 1
+    while last + 1 < len(path.lane_ids) and lane_map.lanes[path.lane_ids[last + 1]].is_internal:
+        last += 1
+    end = path.lane_start_s[last + 1] if last + 1 < len(path.lane_ids) else path.s[-1]
+    return float(path.lane_start_s[first]), float(end)
+
+
+@dataclass(frozen=True)
+class _Conflict:
+    """A conflict zone [s_in, s_out] [m] occupied by an object during [t_in, t_out] [s]."""
+
+    s_in: float
+    s_out: float
+    t_in: float
+    t_out: float
+
+
+def _yield_or_pass(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    conflict: _Conflict,
+    ego: EgoTiming,
+    config: ObstacleConfig,
+    force: bool,
+) -> tuple[float, float] | None:
+    """None when the ego passes (clears the zone `before` s ahead of the object, or enters
+    `after` s behind it); else (hold, release): the ego centre stays at or before `hold` [m]
+    until `release` [s]. A minor link holds at the stop line."""
+    half_len = 0.5 * ego.length
+    before, after, stop_line = conflict_margins(lane_map, path, conflict.s_in, config)
+    ego_in = ego.time_at(conflict.s_in - half_len)
+    ego_out = ego.time_at(conflict.s_out + half_len)
+    passes = ego_out + before <= conflict.t_in or ego_in >= conflict.t_out + after
+    if passes and not force:
+        return None
+    hold = conflict.s_in - config.yield_distance - half_len
+    if stop_line is not None:
+        hold = min(hold, stop_line - half_len)
+    return float(hold), conflict.t_out + after
+
+
 def analyse(
     lane_map: LaneMap,
     path: ReferencePath,
@@ -330,9 +383,17 @@ def analyse(
     front0, rear0 = s0 + half_len, s0 - half_len
     s_max = np.full(n1, np.inf)
     follow_base = np.full(n1, np.inf)
+    follow_speed = np.zeros(n1)
     stops: list[float] = []
     decisions: list[ObjectDecision] = []
     plan_idx = np.clip(np.rint(t_plan / dt_an).astype(int), 0, t_an.size - 1)
+
+    def hold_until(hold: float, release: float) -> None:
+        nonlocal s_max
+        s_max = np.minimum(s_max, np.where(t_plan <= release, hold, np.inf))
+        if release > t_plan[-1]:
+            stops.append(hold)
+
     for i, oid in enumerate(objects.ids):
         inside = occ.inside[i]
         # Occupancy behind the ego's rear never matters; an object alongside or behind the
@@ -342,74 +403,81 @@ def analyse(
             decisions.append(ObjectDecision(oid, Decision.IGNORE))
             continue
         k_in = int(np.argmax(valid))
-        lead = valid[0] and occ.aligned[i, 0]
-        merging = (
-            (not lead)
-            and bool(np.all(occ.aligned[i, k_in:][valid[k_in:]]))
-            and bool(valid[k_in:].all())
-        )
-        if lead or merging:
-            # Along the path: stop for slow objects, follow the others (from when it is in).
-            rear = np.where(valid, occ.s_lo[i], np.nan)
-            v_obj = occ.speed_along[i]
-            if merging and ego.time_at(float(occ.s_hi[i, k_in]) + half_len) + 0.0 <= t_an[k_in]:
+        ks = np.flatnonzero(valid)
+        lead = bool(valid[0] and occ.aligned[i, 0])
+        merging = not lead and bool(np.all(occ.aligned[i, ks])) and bool(valid[k_in:].all())
+        if not (lead or merging):
+            # Crossing: a conflict zone and an occupancy window.
+            k_out = int(ks[-1])
+            conflict = _Conflict(
+                s_in=float(np.nanmin(occ.s_lo[i, ks])),
+                s_out=float(np.nanmax(occ.s_hi[i, ks])),
+                t_in=float(t_an[k_in]),
+                t_out=math.inf if k_out == t_an.size - 1 else float(t_an[k_out]),
+            )
+            zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
+            held = _yield_or_pass(lane_map, path, conflict, ego, config, oid in force_yield)
+            if held is None:
+                decisions.append(ObjectDecision(oid, Decision.PASS, zone, window))
+            else:
+                hold_until(*held)
+                decisions.append(ObjectDecision(oid, Decision.YIELD, zone, window, held[0]))
+            continue
+        rear = np.where(valid, occ.s_lo[i], np.nan)
+        v_obj = occ.speed_along[i]
+        decision = Decision.FOLLOW
+        hold: float | None = None
+        if merging:
+            if ego.time_at(float(occ.s_hi[i, k_in]) + half_len) <= t_an[k_in]:
                 # The ego is past the merge point before the object enters: it merges behind.
                 decisions.append(ObjectDecision(oid, Decision.IGNORE))
                 continue
-            slow = float(np.nanmax(np.where(valid, v_obj, np.nan))) < config.stop_speed_threshold
-            if slow:
-                # Stop behind where it will be; hold that bound wherever it is predicted.
-                block = rear - config.stop_margin - half_len
-                final_block = float(block[np.flatnonzero(valid)[-1]])
-                bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
-                if lead:
-                    bound = np.minimum(bound, final_block)
-                s_max = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
-                stops.append(final_block)
-                first_block = float(np.nanmin(bound)) if np.isfinite(bound).any() else final_block
-                decisions.append(ObjectDecision(oid, Decision.STOP, block_s=first_block))
-            else:
-                base = (
-                    rear
-                    - half_len
-                    - config.safe_distance_margin
-                    + v_obj**2 / (2.0 * abs(config.object_min_accel))
+            span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
+            if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
+                # Merging into the ego's exit from a foe lane while the ego's link is minor:
+                # a conflict like a crossing, held at the stop line, then followed.
+                gone = np.flatnonzero(valid & (occ.s_lo[i] >= span[1]))
+                conflict = _Conflict(
+                    s_in=float(occ.s_lo[i, k_in]),
+                    s_out=span[1],
+                    t_in=float(t_an[k_in]),
+                    t_out=float(t_an[gone[0]]) if gone.size else math.inf,
                 )
-                base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
-                follow_base = np.minimum(
-                    follow_base, np.where(np.isnan(base_plan), np.inf, base_plan)
-                )
-                # Beyond the prediction it holds its last position: be able to stop behind it.
-                last = np.flatnonzero(valid)[-1]
-                if v_obj[last] < config.stop_speed_threshold:
-                    stops.append(float(rear[last]) - config.stop_margin - half_len)
-                decisions.append(ObjectDecision(oid, Decision.FOLLOW))
+                held = _yield_or_pass(lane_map, path, conflict, ego, config, oid in force_yield)
+                if held is not None:
+                    hold_until(*held)
+                    decision, hold = Decision.YIELD, held[0]
+        if float(np.nanmax(v_obj[ks])) < config.stop_speed_threshold:
+            # Slow or stopped on the path: stop stop_margin behind it, wherever it is
+            # predicted, and be able to stop behind its final position beyond the horizon.
+            block = rear - config.stop_margin - half_len
+            final_block = float(block[ks[-1]])
+            bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
+            if lead:
+                bound = np.minimum(bound, final_block)
+            s_max = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
+            stops.append(final_block)
+            first = float(np.nanmin(bound)) if np.isfinite(bound).any() else final_block
+            decisions.append(ObjectDecision(oid, Decision.STOP, block_s=first))
             continue
-        # Crossing: a conflict zone and an occupancy window.
-        z_lo = float(np.nanmin(np.where(valid, occ.s_lo[i], np.nan)))
-        z_hi = float(np.nanmax(np.where(valid, occ.s_hi[i], np.nan)))
-        k_out = int(np.flatnonzero(valid)[-1])
-        t_in = float(t_an[k_in])
-        t_out = math.inf if k_out == t_an.size - 1 else float(t_an[k_out])
-        before, after, stop_line = conflict_margins(lane_map, path, z_lo, config)
-        ego_in = ego.time_at(z_lo - half_len)
-        ego_out = ego.time_at(z_hi + half_len)
-        zone, window = (z_lo, z_hi), (t_in, t_out)
-        passes = ego_out + before <= t_in or ego_in >= t_out + after
-        if passes and oid not in force_yield:
-            decisions.append(ObjectDecision(oid, Decision.PASS, zone, window))
-            continue
-        hold = z_lo - config.yield_distance - half_len
-        if stop_line is not None:
-            hold = min(hold, stop_line - half_len)
-        release = t_out + after
-        s_max = np.minimum(s_max, np.where(t_plan <= release, hold, np.inf))
-        if release > t_plan[-1]:
-            stops.append(hold)
-        decisions.append(ObjectDecision(oid, Decision.YIELD, zone, window, block_s=hold))
+        base = (
+            rear
+            - half_len
+            - config.safe_distance_margin
+            + v_obj**2 / (2.0 * abs(config.object_min_accel))
+        )
+        base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
+        base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
+        follow_speed = np.where(base_plan < follow_base, v_obj[plan_idx], follow_speed)
+        follow_base = np.minimum(follow_base, base_plan)
+        # Beyond the prediction it holds its last position: be able to stop behind it.
+        if v_obj[ks[-1]] < config.stop_speed_threshold:
+            stops.append(float(rear[ks[-1]]) - config.stop_margin - half_len)
+        decisions.append(ObjectDecision(oid, decision, block_s=hold))
     return ObstacleConstraints(
         s_max=s_max,
         follow_base=follow_base,
+        follow_speed=follow_speed,
         stop_s=tuple(stops),
         decisions=tuple(decisions),
         occupancy=occ,

@@ -47,7 +47,7 @@ from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
 # until they move by less than this [m/s].
-_BOUND_TOLERANCE = 0.05
+_BOUND_TOLERANCE = 0.1
 _MAX_BOUND_ITERATIONS = 3
 # A tier's hardest stop may exceed the road's speed limit by this much and still count as
 # keeping to it [m/s].
@@ -357,15 +357,18 @@ def solve_speed(
     rss_decel = -config.obstacles.ego_min_accel
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
+    follow_speed = np.zeros(n + 1)
     road_limit = road.road_limit
     s_stop = max(road.s_goal, s0)
     if constraints is not None:
         s_max = np.minimum(s_max, constraints.s_max)
         follow_base = constraints.follow_base
+        follow_speed = constraints.follow_speed
         if constraints.stop_s:
             stop = min(constraints.stop_s)
             road_limit = np.where(path.s >= stop, 0.0, road_limit)
             s_stop = min(s_stop, max(stop, s0))
+    coef = np.where(np.isfinite(follow_base), follow_time + follow_speed / rss_decel, 1.0)
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
@@ -383,36 +386,48 @@ def solve_speed(
         ):
             continue
         # Hard position and follow bounds must hold even for the hardest stop.
-        brake_rss = brake.s + follow_time * brake.v + brake.v**2 / (2.0 * rss_decel)
+        brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
         if np.any(brake.s > s_max + 1.0e-6) or np.any(brake_rss > follow_base + 1.0e-6):
             continue
         s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
+        # The guess knows the envelope but not the time-dependent holds: where it runs past
+        # one, the solution will be at the hold (or behind it).
+        s_g = np.maximum(np.minimum(s_g, s_max), brake.s)
         v_bound = _bounds_at(envelope, path, s_g)
         v_hat = v_g
         # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of
         # metres slow ADMM down.
         x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
         solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        y0: np.ndarray | None = None
         for _ in range(_MAX_BOUND_ITERATIONS):
-            # The RSS distance's quadratic terms at the speed estimate; never tighter than what
-            # the hardest stop achieves (that keeps the QP feasible).
+            # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), as
+            # s + c v <= base - f(v_hat) + c v_hat with the slope c = f'(lead speed): exact at
+            # v = v_hat, and at the steady state v = lead speed the slope is exact too. Never
+            # tighter than what the hardest stop achieves (that keeps the QP feasible).
             follow_max = np.maximum(
-                follow_base - v_hat**2 / (2.0 * rss_decel), brake.s + follow_time * brake.v
+                follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
+                brake.s + coef * brake.v,
             )
+            v_max = np.maximum(v_bound, brake.v)
+            # A follow row that the position and speed bounds already imply is dropped: it
+            # cannot bind, and left in it would still nudge ADMM's iterates.
+            follow_max = np.where(s_max + coef * v_max <= follow_max, np.inf, follow_max)
+            follows = np.isfinite(follow_max)
             problem = SpeedProblem(
                 dt=config.horizon.dt,
                 s0=0.0,
                 v0=v0,
                 a0=a0,
                 v_ref=v_bound,
-                v_max=np.maximum(v_bound, brake.v),
+                v_max=v_max,
                 s_max=s_max - s0,
                 s_min=np.full(n + 1, -np.inf),
-                follow_time=follow_time,
-                follow_max=np.where(np.isfinite(follow_max), follow_max - s0, np.inf),
+                follow_coef=np.where(follows, coef, 1.0),
+                follow_max=np.where(follows, follow_max - s0, np.inf),
             )
             qp, layout = build_speed_qp(problem, lim, config.cost)
-            result = solve(qp, x0, config.solver)
+            result = solve(qp, x0, config.solver, y0)
             solve_time += result.solve_time_s
             iterations += result.iterations
             if not result.ok:
@@ -421,17 +436,20 @@ def solve_speed(
             s_q = result.x[layout.s] + s0
             v_q, a_q = np.maximum(result.x[layout.v], 0.0), result.x[layout.a]
             solution = (s_q, v_q, a_q)
-            # The bounds were placed at the guess's positions and speeds; place them again at
-            # the solution's own until they agree (a fixed point: the guess runs ahead where
-            # the envelope binds, which would stop the plan short of a stop point).
+            # The bounds were placed at estimated positions. Re-place, at the solution's own
+            # positions, the bounds it exceeds and the binding ones that are tighter there
+            # (the guess runs ahead where the envelope binds, which would stop the plan short
+            # of a stop point); the others cannot change the solution.
             own = _bounds_at(envelope, path, s_q)
-            settled = np.all(np.abs(own - v_bound) <= _BOUND_TOLERANCE)
-            follows = np.isfinite(follow_base)
-            settled &= not np.any(np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE)
-            if settled:
+            violated = v_q > np.maximum(own, brake.v) + _BOUND_TOLERANCE
+            tight = (v_q >= v_bound - _BOUND_TOLERANCE) & (own > v_bound + _BOUND_TOLERANCE)
+            moved = violated | tight
+            speeds_moved = bool(np.any(np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE))
+            if not (moved.any() or speeds_moved):
                 break
+            own = np.where(moved, own, v_bound)
             v_bound, v_hat = own, v_q
-            x0 = result.x.copy()
+            x0, y0 = result.x.copy(), result.y.copy()
         if solution is not None:
             return SpeedSolution(*solution, PlanStatus.OK, tier.relaxed, solve_time, iterations)
     hard = config.limits
@@ -476,6 +494,35 @@ def ego_timing(
     t_all = np.concatenate([np.arange(free.s.size) * dt, free.s.size * dt - dt + t_ext[1:]])
     keep = np.concatenate([[True], np.diff(s_all) > 1.0e-9])
     return EgoTiming(s=s_all[keep], t=t_all[keep], length=length, width=width)
+
+
+def _rss(v: np.ndarray, idle_time: float, decel: float) -> np.ndarray:
+    """The ego's part of the RSS distance, v t_idle + v^2 / (2 |a_e|) [m]."""
+    return v * idle_time + v**2 / (2.0 * decel)
+
+
+def _satisfies(
+    free: SpeedSolution, constraints: ObstacleConstraints, road: RoadContext, cfg: PlannerConfig
+) -> bool:
+    """Whether the free plan already keeps every object constraint. Then adding them leaves the
+    (convex) problem's optimum where it was, and the plan is exactly the free plan."""
+    if free.status is not PlanStatus.OK:
+        return False
+    if np.any(free.s > constraints.s_max):
+        return False
+    rss = (
+        free.s + cfg.obstacles.idle_time * free.v + free.v**2 / (2.0 * -cfg.obstacles.ego_min_accel)
+    )
+    if np.any(rss > constraints.follow_base):
+        return False
+    if constraints.stop_s:
+        stop = min(constraints.stop_s)
+        limit = np.where(road.path.s >= stop, 0.0, road.road_limit)
+        decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
+        envelope = backward_envelope(road.path.s, limit, decel, jerk)
+        if np.any(free.v > np.interp(free.s, road.path.s, envelope) + _BOUND_TOLERANCE):
+            return False
+    return True
 
 
 def _collisions(
@@ -530,7 +577,7 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
         constraints = analyse(
             lane_map, road.path, scenario.objects, timing, road.s0, t, cfg.obstacles
         )
-        if constraints.active:
+        if constraints.active and not _satisfies(free, constraints, road, cfg):
             solution = solve_speed(road, ego.speed, cfg, constraints)
         ids = scenario.objects.ids
         collisions = _collisions(

@@ -57,12 +57,14 @@ class QPSolution:
 
     Attributes:
         x: (n,) primal solution (NaN when the solver returned none).
+        y: (m,) dual solution (zeros when the backend does not give one).
         status: "solved", "infeasible", "max_iter" or "error".
         iterations: Solver iterations (0 when the backend does not say).
         solve_time_s: Wall time of the solver call [s].
     """
 
     x: np.ndarray
+    y: np.ndarray
     status: str
     iterations: int
     solve_time_s: float
@@ -115,8 +117,14 @@ def _osqp_status(info: Any) -> str:
     return _OSQP_STATUS.get(str(info.status).lower(), "error")
 
 
-def solve_osqp(problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig) -> QPSolution:
-    """Solves with a cached OSQP object, warm-started from x0 (duals zero), rho reset first."""
+def solve_osqp(
+    problem: QuadraticProgram,
+    x0: np.ndarray,
+    settings: SolverConfig,
+    y0: np.ndarray | None = None,
+) -> QPSolution:
+    """Solves with a cached OSQP object, warm-started from x0 and y0 (zeros when None), with
+    rho reset first."""
     key = _pattern_key(problem, settings)
     start = time.perf_counter()
     cached = _osqp_cache.get(key)
@@ -151,14 +159,20 @@ def solve_osqp(problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig
             cached.Ax = problem.A.data
         cached.solver.update(**kwargs)
         cached.solver.update_settings(rho=settings.rho)
-    cached.solver.warm_start(x=x0, y=np.zeros(problem.num_constraints))
+    y_start = np.zeros(problem.num_constraints) if y0 is None else y0
+    cached.solver.warm_start(x=x0, y=y_start)
     result = cached.solver.solve(raise_error=False)
     elapsed = time.perf_counter() - start
     status = _osqp_status(result.info)
     x = np.asarray(result.x, dtype=float) if result.x is not None else None
+    y = np.asarray(result.y, dtype=float) if result.y is not None else None
     if x is None or x.shape != (problem.num_variables,):
         x = np.full(problem.num_variables, np.nan)
-    return QPSolution(x=x, status=status, iterations=int(result.info.iter), solve_time_s=elapsed)
+    if y is None or y.shape != (problem.num_constraints,) or not np.all(np.isfinite(y)):
+        y = np.zeros(problem.num_constraints)
+    return QPSolution(
+        x=x, y=y, status=status, iterations=int(result.info.iter), solve_time_s=elapsed
+    )
 
 
 def solve_qpsolvers(
@@ -167,8 +181,9 @@ def solve_qpsolvers(
     """Hands the same problem to qpsolvers (rows with l == u become equalities)."""
     import qpsolvers
 
+    no_duals = np.zeros(problem.num_constraints)
     if settings.name not in qpsolvers.available_solvers:
-        return QPSolution(np.full(problem.num_variables, np.nan), "error", 0, 0.0)
+        return QPSolution(np.full(problem.num_variables, np.nan), no_duals, "error", 0, 0.0)
     A = problem.A.tocsr()
     eq = problem.l == problem.u
     upper = ~eq & np.isfinite(problem.u)
@@ -192,12 +207,20 @@ def solve_qpsolvers(
         x = None
     elapsed = time.perf_counter() - start
     if x is None:
-        return QPSolution(np.full(problem.num_variables, np.nan), "infeasible", 0, elapsed)
-    return QPSolution(np.asarray(x, dtype=float), "solved", 0, elapsed)
+        nan = np.full(problem.num_variables, np.nan)
+        return QPSolution(nan, no_duals, "infeasible", 0, elapsed)
+    return QPSolution(np.asarray(x, dtype=float), no_duals, "solved", 0, elapsed)
 
 
-def solve(problem: QuadraticProgram, x0: np.ndarray, settings: SolverConfig) -> QPSolution:
-    """Solves `problem` with the configured backend, warm-started from `x0` of shape (n,)."""
+def solve(
+    problem: QuadraticProgram,
+    x0: np.ndarray,
+    settings: SolverConfig,
+    y0: np.ndarray | None = None,
+) -> QPSolution:
+    """Solves `problem` with the configured backend, warm-started from `x0` (n,) and, for
+    OSQP, the duals `y0` (m,) (zeros when None). Both must come from the caller's input alone
+    (or from an earlier solve of the same call) for results not to depend on call order."""
     if settings.name == "osqp":
-        return solve_osqp(problem, x0, settings)
+        return solve_osqp(problem, x0, settings, y0)
     return solve_qpsolvers(problem, x0, settings)

@@ -14,15 +14,16 @@ Cost (each running term weighted by dt, so it approximates a time integral):
     sum_{k=1..N} dt [ w_v (v_k - v_ref_k)^2 + w_a a_k^2 ] + sum_{k=0..N-1} dt w_j j_k^2
 
 Constraints: the initial state; 0 <= v_k <= v_max_k; a_min <= a_k <= a_max;
-j_min <= j_k <= j_max; s_min_k <= s_k <= s_max_k; s_k + t_f v_k <= f_k (follow distance).
+j_min <= j_k <= j_max; s_min_k <= s_k <= s_max_k; s_k + c_k v_k <= f_k (follow distance,
+linearised by the planner).
 The limits are hard here. The planner keeps the problem feasible by construction: the speed
 bound is never below the tier's hardest jerk-limited stop, and a tier whose stop breaks a
 position bound is skipped for the next (see planner.planner). Without slack variables ADMM
 converges in far fewer iterations on this problem than with exact-penalty slacks (measured:
 25-300 against 1,000-6,000).
 
-The matrices depend only on (N, dt, weights, t_f); they are built once and cached, and each plan
-only fills the vectors q, l and u.
+The matrices depend only on (N, dt, weights); they are built once and cached, and each plan
+fills the vectors q, l and u (and the follow coefficients c_k when it follows an object).
 """
 
 from __future__ import annotations
@@ -67,7 +68,7 @@ class SpeedProblem:
         v_max: (N+1,) upper speed bound [m/s].
         s_max: (N+1,) hard upper position bound [m] (inf where none).
         s_min: (N+1,) hard lower position bound [m] (-inf where none).
-        follow_time: t_f [s] of the follow rows s_k + t_f v_k <= follow_max_k.
+        follow_coef: (N+1,) c_k [s] of the follow rows s_k + c_k v_k <= follow_max_k (> 0).
         follow_max: (N+1,) right-hand side of the follow rows [m] (inf where none).
     """
 
@@ -79,7 +80,7 @@ class SpeedProblem:
     v_max: np.ndarray
     s_max: np.ndarray
     s_min: np.ndarray
-    follow_time: float
+    follow_coef: np.ndarray
     follow_max: np.ndarray
 
     @property
@@ -90,11 +91,13 @@ class SpeedProblem:
     def validate(self) -> None:
         """Checks shapes and finiteness (raises ValueError)."""
         n1 = self.steps + 1
-        for name in ("v_ref", "v_max", "s_max", "s_min", "follow_max"):
+        for name in ("v_ref", "v_max", "s_max", "s_min", "follow_coef", "follow_max"):
             if getattr(self, name).shape != (n1,):
                 raise ValueError(f"SpeedProblem.{name} must have shape ({n1},)")
         if not np.all(np.isfinite(self.v_ref)) or np.any(np.isnan(self.v_max)):
             raise ValueError("SpeedProblem: v_ref must be finite and v_max not NaN")
+        if not np.all(self.follow_coef > 0.0):
+            raise ValueError("SpeedProblem: follow_coef must be > 0")
 
 
 @dataclass(frozen=True)
@@ -148,12 +151,13 @@ def jerk_rows(layout: SpeedLayout, dt: float) -> sparse.csr_matrix:
     return sparse.csr_matrix((vals, (rows, cols)), shape=(n, layout.size))
 
 
-def follow_rows(layout: SpeedLayout, follow_time: float) -> sparse.csr_matrix:
-    """(N+1, n) rows s_k + t_f v_k: the follow distance, linear in (s, v) (planner.obstacles)."""
+def follow_rows(layout: SpeedLayout) -> sparse.csr_matrix:
+    """(N+1, n) rows s_k + c_k v_k, the follow distance, with placeholder c_k = 1 (the values
+    are set per problem, see build_speed_qp)."""
     k = np.arange(layout.n1)
     rows = np.repeat(k, 2)
     cols = np.stack([layout.s.start + k, layout.v.start + k], axis=1).ravel()
-    vals = np.tile([1.0, follow_time], layout.n1)
+    vals = np.ones(2 * layout.n1)
     return sparse.csr_matrix((vals, (rows, cols)), shape=(layout.n1, layout.size))
 
 
@@ -214,10 +218,10 @@ def jerk_hessian(layout: SpeedLayout, dt: float, weight: float) -> sparse.csr_ma
 
 @functools.lru_cache(maxsize=32)
 def speed_qp_matrices(
-    steps: int, dt: float, cost: CostConfig, follow_time: float
-) -> tuple[sparse.csc_matrix, sparse.csc_matrix]:
-    """The cost Hessian P (upper triangle) and constraint matrix A, cached per
-    (N, dt, cost, t_f).
+    steps: int, dt: float, cost: CostConfig
+) -> tuple[sparse.csc_matrix, sparse.csc_matrix, np.ndarray]:
+    """The cost Hessian P (upper triangle), the constraint matrix A and the positions in A.data
+    of the follow rows' speed coefficients (N+1,), cached per (N, dt, cost).
 
     Row order of A: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
     follow (N+1).
@@ -233,14 +237,22 @@ def speed_qp_matrices(
             dynamics_rows(layout, dt),
             sparse.eye(layout.size, format="csr"),
             jerk_rows(layout, dt),
-            follow_rows(layout, follow_time),
+            follow_rows(layout),
         ],
         format="csc",
     )
     assert A.shape == (layout.num_constraints, layout.size)
+    first_follow_row = layout.num_constraints - layout.n1
+    coef_index = np.empty(layout.n1, dtype=np.intp)
+    for k in range(layout.n1):
+        col = layout.v.start + k
+        start, stop = A.indptr[col], A.indptr[col + 1]
+        hit = np.flatnonzero(A.indices[start:stop] == first_follow_row + k)
+        coef_index[k] = start + hit[0]
     P.data.setflags(write=False)
     A.data.setflags(write=False)
-    return P, A
+    coef_index.setflags(write=False)
+    return P, A, coef_index
 
 
 def build_speed_qp(
@@ -250,7 +262,11 @@ def build_speed_qp(
     problem.validate()
     layout = SpeedLayout(problem.steps)
     n, n1, dt = layout.steps, layout.n1, problem.dt
-    P, A = speed_qp_matrices(n, dt, cost, problem.follow_time)
+    P, A, coef_index = speed_qp_matrices(n, dt, cost)
+    if not np.array_equal(A.data[coef_index], problem.follow_coef):
+        data = A.data.copy()
+        data[coef_index] = problem.follow_coef
+        A = sparse.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
     q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
     lower = np.concatenate(
         [

@@ -1,0 +1,159 @@
+"""The planner with objects: the paper's figures and Autoware's behaviours, known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from planner_scenes import (
+    EAST,
+    GOAL_BOTTOM,
+    GOAL_TOP,
+    NORTH,
+    SOUTH,
+    STOP_LINE_STEM_X,
+    V_LIMIT,
+    ade,
+    car,
+    ego,
+    identical,
+    scene,
+)
+
+from planner import PlannerConfig, PlanStatus, plan
+from planner.config import HorizonConfig, ObstacleConfig
+from planner.obstacles import Decision
+from planner.profiles import emergency_stop
+
+# 20 s of plan and of prediction checks: long enough to settle.
+LONG = PlannerConfig(
+    horizon=HorizonConfig(steps=200), obstacles=ObstacleConfig(analysis_horizon=20.0)
+)
+EGO_TOP = ego(-2.0, 60.0, SOUTH, V_LIMIT, GOAL_BOTTOM)
+
+
+def decision(result, oid: str) -> Decision:
+    return next(d.decision for d in result.decisions if d.object_id == oid)
+
+
+def test_fig3_a_car_turning_left_from_the_stem_across_the_ego_makes_it_decelerate() -> None:
+    empty = plan(scene(EGO_TOP))
+    crossing = car("o1", -35.0, -2.0, EAST, 8.0, GOAL_TOP)
+    result = plan(scene(EGO_TOP, crossing))
+    assert decision(result, "o1") is Decision.YIELD
+    assert result.status is PlanStatus.OK and result.collisions == ()
+    assert ade(result, empty) > 2.0
+    assert result.trajectory.speed[-1] < empty.trajectory.speed[-1] - 2.0
+
+
+def test_fig4_a_car_waiting_at_the_stem_stop_line_changes_nothing() -> None:
+    empty = plan(scene(EGO_TOP))
+    waiting = car("o1", STOP_LINE_STEM_X - 2.5, -2.0, EAST, 0.0)
+    result = plan(scene(EGO_TOP, waiting))
+    assert identical(result, empty)
+    assert ade(result, empty) == 0.0
+
+
+def test_fig1_confounding_each_priority_car_alone_makes_the_ego_wait() -> None:
+    ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_TOP)
+    a = car("A", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)
+    b = car("B", 2.0, -40.0, NORTH, 10.0, GOAL_TOP)
+    empty = plan(scene(ego_stem))
+    only_a, only_b, both = (
+        plan(scene(ego_stem, a)),
+        plan(scene(ego_stem, b)),
+        plan(scene(ego_stem, a, b)),
+    )
+    assert ade(only_a, empty) > 1.0 and ade(only_b, empty) > 1.0
+    assert identical(both, only_a) and identical(both, only_b)
+    # It waits behind the stop line: its front never passes it.
+    assert np.all(both.trajectory.x + 2.5 <= STOP_LINE_STEM_X + 0.05)
+    assert both.collisions == ()
+
+
+@pytest.mark.parametrize(
+    "other",
+    [
+        car("behind", -2.0, 75.0, SOUTH, V_LIMIT, GOAL_BOTTOM),
+        car("oncoming", 2.0, -30.0, NORTH, V_LIMIT, GOAL_TOP),
+        car("far_on_the_stem", -200.0, -2.0, EAST, 8.0, GOAL_TOP),
+        car("leaving_ahead", -2.0, 100.0, SOUTH, 0.0),
+    ],
+    ids=lambda o: o["id"],
+)
+def test_objects_that_never_enter_the_corridor_ahead_leave_the_plan_bit_for_bit(other) -> None:
+    ego_state = ego(-2.0, 40.0, SOUTH, V_LIMIT, GOAL_BOTTOM)
+    assert identical(plan(scene(ego_state, other)), plan(scene(ego_state)))
+
+
+def test_a_stopped_car_ahead_makes_the_ego_stop_5_m_behind_it() -> None:
+    ego_state = ego(-2.0, 100.0, SOUTH, V_LIMIT, GOAL_BOTTOM)
+    stopped = car("stopped", -2.0, 20.0, SOUTH, 0.0)  # 80 m ahead
+    result = plan(scene(ego_state, stopped))
+    assert decision(result, "stopped") is Decision.STOP
+    # 70 m to the stop point at 13.89 m/s: too short for -1 m/s^2 (103 m), not for -2.5.
+    assert result.relaxed == ("accel_jerk",)
+    tr = result.trajectory
+    assert np.all(np.diff(tr.speed) <= 1e-3)
+    # The end state can still stop behind the car with the limits it planned with.
+    stop = emergency_stop(np.linspace(0, 30, 301), 0.0, tr.speed[-1], tr.accel[-1], -2.5, 1.5)
+    car_rear = 20.0 + 2.5
+    assert (tr.y[-1] - 2.5) - stop.s[-1] >= car_rear + 5.0 - 0.5
+    settled = plan(scene(ego_state, stopped), LONG).trajectory
+    assert settled.speed[-1] < 0.05
+    assert settled.y[-1] - 2.5 == pytest.approx(car_rear + 5.0, abs=0.5)
+    assert np.all(settled.y - 2.5 >= car_rear + 5.0 - 0.05)
+
+
+def test_a_slower_lead_is_followed_at_the_rss_distance() -> None:
+    # 45 m bumper to bumper: just above RSS(10, 8) = 20 + 50 - 32 + 6 = 44 m.
+    ego_state = ego(-2.0, 110.0, SOUTH, 10.0, GOAL_BOTTOM)
+    lead = car("lead", -2.0, 60.0, SOUTH, 8.0, GOAL_BOTTOM, steps=40)  # predicted for 20 s
+    result = plan(scene(ego_state, lead), LONG)
+    assert decision(result, "lead") is Decision.FOLLOW
+    tr = result.trajectory
+    lead_rear = 60.0 - 8.0 * tr.t + 2.5
+    gap = (tr.y - 2.5) - lead_rear
+    rss = tr.speed * 2.0 + tr.speed**2 / 2.0 - 8.0**2 / 2.0 + 6.0
+    assert np.all(gap >= rss - 0.3)
+    # It rides the RSS distance down towards the lead's speed and the steady gap
+    # v t_idle + margin = 22 m.
+    np.testing.assert_allclose(gap[20:], rss[20:], atol=0.5)
+    assert np.all(np.diff(tr.speed) <= 1e-3)
+    assert 8.0 <= tr.speed[-1] < 8.6
+
+
+def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
+    ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_BOTTOM)
+    from_top = car("top", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)
+    empty = plan(scene(ego_stem))
+    result = plan(scene(ego_stem, from_top))
+    assert decision(result, "top") is Decision.YIELD
+    assert ade(result, empty) > 1.0
+    assert np.all(result.trajectory.x + 2.5 <= STOP_LINE_STEM_X + 0.05)
+    assert result.collisions == ()
+
+
+def test_an_unavoidable_cut_in_gives_a_fallback_not_an_exception() -> None:
+    ego_state = ego(-2.0, 40.0, SOUTH, V_LIMIT, GOAL_BOTTOM)
+    # A car 8 m ahead swerving from the other lane into the ego's, at walking pace.
+    cut_in = {
+        "id": "cut_in",
+        "class": "vehicle",
+        "length": 5.0,
+        "width": 2.1,
+        "x": 1.0,
+        "y": 30.0,
+        "heading": SOUTH - 0.6,
+        "speed": 2.0,
+        "predicted_trajectory": {
+            "dt": 0.5,
+            "points": [[0.2, 29.3], [-1.0, 28.8], [-2.0, 28.6]] + [[-2.0, 28.5]] * 17,
+        },
+    }
+    result = plan(scene(ego_state, cut_in))
+    assert result.status is PlanStatus.FALLBACK
+    assert "qp" in result.relaxed
+    tr = result.trajectory
+    assert np.all(np.isfinite(tr.x)) and np.all(np.isfinite(tr.speed))
+    assert np.all(np.diff(tr.speed) <= 1e-9) and np.all(tr.accel >= -2.5 - 1e-9)
+    assert "cut_in" in result.collisions
