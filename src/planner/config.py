@@ -197,6 +197,12 @@ class SolverConfig:
         rho: OSQP initial step size; reset before every solve so that no state carries over.
         check_termination: OSQP checks convergence every this many iterations.
 
+    OSQP's own problem scaling is off: it computes a cost scale from the linear term q at set-up
+    and keeps it through later updates of q, so a reused solver object would give results
+    (at the last bits) that depend on the first problem it saw. Our variables are already of
+    similar magnitude (s relative to the ego, v, a) and unscaled ADMM took fewer iterations
+    on the examples (585 against 795 over 14 solves at rho 0.3).
+
     The tolerances were chosen on the examples (see README, "Planner speed"): 1e-3 took 5-150
     iterations against 25-350 at 1e-4, with positions within 0.1 m of a 1e-7 reference
     solution. Polishing is off by default: on these problems it mostly failed (degenerate
@@ -208,7 +214,7 @@ class SolverConfig:
     eps_rel: float = 1.0e-3
     max_iter: int = 4000
     polish: bool = False
-    rho: float = 0.1
+    rho: float = 0.3
     check_termination: int = 5
 
 

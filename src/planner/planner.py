@@ -40,7 +40,7 @@ from planner.profiles import (
     time_parameterise,
     velocity_profile,
 )
-from planner.qp import solve
+from planner.qp import clear_qp_cache, solve
 from planner.route import find_route
 from planner.scenario import Scenario
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
@@ -451,7 +451,8 @@ def solve_speed(
             v_bound, v_hat = own, v_q
             x0, y0 = result.x.copy(), result.y.copy()
         if solution is not None:
-            return SpeedSolution(*solution, PlanStatus.OK, tier.relaxed, solve_time, iterations)
+            s_r, v_r, a_r = _reintegrate(solution[2], s0, v0, a0, lim, config.horizon.dt)
+            return SpeedSolution(s_r, v_r, a_r, PlanStatus.OK, tier.relaxed, solve_time, iterations)
     hard = config.limits
     last_resort = emergency_stop(t, s0, v0, a0, hard.hard_min_accel, hard.hard_max_jerk)
     return SpeedSolution(
@@ -494,6 +495,35 @@ def ego_timing(
     t_all = np.concatenate([np.arange(free.s.size) * dt, free.s.size * dt - dt + t_ext[1:]])
     keep = np.concatenate([[True], np.diff(s_all) > 1.0e-9])
     return EgoTiming(s=s_all[keep], t=t_all[keep], length=length, width=width)
+
+
+def _reintegrate(
+    a: np.ndarray, s0: float, v0: float, a0: float, lim: MotionLimits, dt: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The QP solution made exactly consistent: its jerks clipped to the tier's limits, the
+    accelerations to theirs, then integrated with the QP's own constant-jerk dynamics from the
+    initial state (speed clipped at 0). ADMM meets the limits only to its tolerance (a few
+    hundredths); this removes that, and moves positions by far less than a centimetre."""
+    n1 = a.size
+    acc = np.empty(n1)
+    acc[0] = a0
+    for k in range(1, n1):
+        step = np.clip(a[k] - acc[k - 1], lim.min_jerk * dt, lim.max_jerk * dt)
+        acc[k] = np.clip(acc[k - 1] + step, lim.min_accel, lim.max_accel)
+    v = np.empty(n1)
+    s = np.empty(n1)
+    v[0], s[0] = v0, s0
+    for k in range(n1 - 1):
+        v_next = v[k] + 0.5 * (acc[k] + acc[k + 1]) * dt
+        if v_next < 0.0:
+            # Stopped within the step: hold there (the acceleration ends at 0).
+            acc[k + 1 :] = 0.0
+            v[k + 1 :] = 0.0
+            s[k + 1 :] = s[k] + 0.5 * v[k] * dt
+            break
+        v[k + 1] = v_next
+        s[k + 1] = s[k] + v[k] * dt + acc[k] * dt**2 / 3.0 + acc[k + 1] * dt**2 / 6.0
+    return s, v, acc
 
 
 def _rss(v: np.ndarray, idle_time: float, decel: float) -> np.ndarray:
@@ -615,6 +645,14 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
         decisions=decisions,
         collisions=collisions,
     )
+
+
+def clear_caches() -> None:
+    """Empties the planner's caches (road contexts, free plans, OSQP objects). Plans do not
+    depend on them: the same input gives the same output with or without."""
+    road_context.cache_clear()
+    free_plan.cache_clear()
+    clear_qp_cache()
 
 
 _DEFAULT_CONFIG = PlannerConfig()

@@ -2,16 +2,19 @@
 
 The problem is  minimise 1/2 x^T P x + q^T x  subject to  l <= A x <= u.
 
-The OSQP wrapper keeps one solver object per sparsity pattern and only updates the vectors (and
-the matrix values when they change), so repeated plans skip the set-up. It never lets state
+The OSQP wrapper keeps one solver object per problem matrix (sparsity pattern and values) and
+only updates the vectors, so repeated plans skip the set-up. It never lets state
 carry over from one call to the next: before each solve it resets the step size rho, and warm
-starts from the caller's guess with zero duals. Adaptive rho runs on a fixed iteration interval,
+starts from the caller's guess with zero duals. OSQP's data scaling is off (see
+SolverConfig). Adaptive rho runs on a fixed iteration interval,
 not on OSQP's default timing-based rule, so the result depends on the input alone.
 """
 
 from __future__ import annotations
 
+import hashlib
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
 
@@ -89,28 +92,32 @@ _OSQP_STATUS = {
 }
 
 
-@dataclass
-class _CachedOsqp:
-    solver: Any
-    Px: np.ndarray
-    Ax: np.ndarray
+# OSQP objects, one per (sparsity pattern, matrix values, settings), least recently used
+# first. Matrices are never updated in place: OSQP re-scales the whole problem on a matrix
+# update, and the rounding of that would make a solve depend on the matrices solved before.
+_osqp_cache: OrderedDict[bytes, Any] = OrderedDict()
+_OSQP_CACHE_SIZE = 64
 
 
-_osqp_cache: dict[tuple[object, ...], _CachedOsqp] = {}
+def clear_qp_cache() -> None:
+    """Drops the cached OSQP objects."""
+    _osqp_cache.clear()
 
 
-def _pattern_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[object, ...]:
-    """Identifies a sparsity pattern plus the settings the OSQP object was built with."""
-    P, A = problem.P, problem.A
-    return (
-        P.shape,
-        A.shape,
-        P.indptr.tobytes(),
-        P.indices.tobytes(),
-        A.indptr.tobytes(),
-        A.indices.tobytes(),
-        settings,
-    )
+def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
+    """A digest of the sparsity pattern, the matrix values and the settings."""
+    h = hashlib.blake2b(digest_size=16)
+    for array in (
+        problem.P.indptr,
+        problem.P.indices,
+        problem.P.data,
+        problem.A.indptr,
+        problem.A.indices,
+        problem.A.data,
+    ):
+        h.update(np.ascontiguousarray(array).tobytes())
+    h.update(repr((problem.P.shape, problem.A.shape, settings)).encode())
+    return h.digest()
 
 
 def _osqp_status(info: Any) -> str:
@@ -125,10 +132,10 @@ def solve_osqp(
 ) -> QPSolution:
     """Solves with a cached OSQP object, warm-started from x0 and y0 (zeros when None), with
     rho reset first."""
-    key = _pattern_key(problem, settings)
+    key = _problem_key(problem, settings)
     start = time.perf_counter()
-    cached = _osqp_cache.get(key)
-    if cached is None:
+    solver = _osqp_cache.get(key)
+    if solver is None:
         solver = osqp.OSQP()
         solver.setup(
             problem.P,
@@ -146,22 +153,18 @@ def solve_osqp(
             adaptive_rho_interval=_ADAPTIVE_RHO_INTERVAL,
             warm_starting=True,
             check_termination=settings.check_termination,
+            scaling=0,
         )
-        cached = _CachedOsqp(solver, problem.P.data, problem.A.data)
-        _osqp_cache[key] = cached
+        _osqp_cache[key] = solver
+        if len(_osqp_cache) > _OSQP_CACHE_SIZE:
+            _osqp_cache.popitem(last=False)
     else:
-        kwargs: dict[str, Any] = {"q": problem.q, "l": problem.l, "u": problem.u}
-        if cached.Px is not problem.P.data and not np.array_equal(cached.Px, problem.P.data):
-            kwargs["Px"] = problem.P.data
-            cached.Px = problem.P.data
-        if cached.Ax is not problem.A.data and not np.array_equal(cached.Ax, problem.A.data):
-            kwargs["Ax"] = problem.A.data
-            cached.Ax = problem.A.data
-        cached.solver.update(**kwargs)
-        cached.solver.update_settings(rho=settings.rho)
+        _osqp_cache.move_to_end(key)
+        solver.update(q=problem.q, l=problem.l, u=problem.u)
+        solver.update_settings(rho=settings.rho)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
-    cached.solver.warm_start(x=x0, y=y_start)
-    result = cached.solver.solve(raise_error=False)
+    solver.warm_start(x=x0, y=y_start)
+    result = solver.solve(raise_error=False)
     elapsed = time.perf_counter() - start
     status = _osqp_status(result.info)
     x = np.asarray(result.x, dtype=float) if result.x is not None else None

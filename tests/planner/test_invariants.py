@@ -1,0 +1,138 @@
+"""Property-based invariants of the planner over random scenes on town01_t (hypothesis)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, WEST, car, ego, scene
+
+from planner import PlanStatus, Scenario, plan
+from planner.planner import clear_caches
+from planner.plot import box_corners
+
+# Approach lanes: (point at distance u [m] before the junction centre, heading, exits).
+APPROACHES = {
+    "top": (lambda u: (-2.0, u), SOUTH, [(-2.0, -250.0), (-250.0, 2.0)]),
+    "bottom": (lambda u: (2.0, -u), NORTH, [(2.0, 250.0), (-250.0, 2.0)]),
+    "left": (lambda u: (-u, -2.0), EAST, [(2.0, 250.0), (-2.0, -250.0)]),
+}
+# Exit lanes, where objects may also be: (point at distance u after the centre, heading).
+EXITS = {
+    "top_out": (lambda u: (2.0, u), NORTH),
+    "bottom_out": (lambda u: (-2.0, -u), SOUTH),
+    "left_out": (lambda u: (-u, 2.0), WEST),
+}
+DT = 0.1
+
+
+@st.composite
+def ego_states(draw: st.DrawFn) -> dict:
+    arm = draw(st.sampled_from(sorted(APPROACHES)))
+    at, heading, exits = APPROACHES[arm]
+    x, y = at(draw(st.floats(15.0, 80.0)))
+    goal = draw(st.sampled_from(exits))
+    return ego(x, y, heading, draw(st.floats(0.0, V_LIMIT)), goal)
+
+
+@st.composite
+def objects(draw: st.DrawFn, index: int) -> dict:
+    oid = f"o{index}"
+    speed = draw(st.floats(0.0, V_LIMIT))
+    motion = {
+        "delay": draw(st.sampled_from([0.0, 0.0, 1.0, 3.0])),
+        "accel": draw(st.sampled_from([0.0, 0.0, -1.0, 0.5])),
+    }
+    if draw(st.booleans()):
+        arm = draw(st.sampled_from(sorted(APPROACHES)))
+        at, heading, exits = APPROACHES[arm]
+        x, y = at(draw(st.floats(9.0, 150.0)))
+        goal = draw(st.sampled_from(exits))
+    else:
+        name = draw(st.sampled_from(sorted(EXITS)))
+        at, heading = EXITS[name]
+        x, y = at(draw(st.floats(9.0, 150.0)))
+        goal = at(260.0)
+    return car(oid, x, y, heading, speed, goal, **motion)
+
+
+@st.composite
+def scenes(draw: st.DrawFn) -> Scenario:
+    count = draw(st.integers(0, 5))
+    return scene(draw(ego_states()), *[draw(objects(i)) for i in range(count)])
+
+
+def ego_boxes(sc: Scenario, result) -> np.ndarray:
+    tr = result.trajectory
+    return shapely.polygons(
+        [
+            box_corners(x, y, h, sc.ego.length, sc.ego.width)
+            for x, y, h in zip(tr.x, tr.y, tr.heading, strict=True)
+        ]
+    )
+
+
+def object_boxes(sc: Scenario, t: np.ndarray) -> list[np.ndarray]:
+    objs = sc.objects
+    pos = objs.positions_at(t)
+    heading = objs.headings_at(objs.positions_at(np.concatenate([[0.0], t])))[:, 1:]
+    return [
+        shapely.polygons(
+            [
+                box_corners(px, py, h, objs.length[i], objs.width[i])
+                for (px, py), h in zip(pos[i], heading[i], strict=True)
+            ]
+        )
+        for i in range(len(objs))
+    ]
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes())
+def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenario) -> None:
+    result = plan(sc)
+    tr = result.trajectory
+    for name in ("x", "y", "heading", "speed", "accel"):
+        assert np.all(np.isfinite(getattr(tr, name))), name
+    assert np.all(tr.speed >= 0.0)
+    assert np.all(tr.speed <= V_LIMIT + 0.3)
+    if result.status is PlanStatus.OK:
+        jerk = np.diff(np.concatenate([[0.0], tr.accel])) / DT
+        assert np.all(tr.accel >= -2.5 - 0.02) and np.all(tr.accel <= 1.0 + 0.02)
+        assert np.all(np.abs(jerk) <= 1.5 + 0.1)
+    # The planner's own collision report covers every real overlap of the boxes.
+    ego_poly = ego_boxes(sc, result)
+    for oid, boxes in zip(sc.objects.ids, object_boxes(sc, tr.t), strict=True):
+        if np.any(shapely.intersects(ego_poly, boxes)):
+            assert oid in result.collisions, f"{oid} overlaps the plan unreported"
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(scenes(), min_size=2, max_size=5), st.randoms(use_true_random=False))
+def test_the_same_scene_plans_the_same_whatever_came_before(batch, rnd) -> None:
+    first = [plan(sc).trajectory for sc in batch]
+    order = list(range(len(batch)))
+    rnd.shuffle(order)
+    for i in order:
+        if rnd.random() < 0.5:
+            clear_caches()  # as in a fresh worker process
+        again = plan(batch[i]).trajectory
+        for name in ("x", "y", "speed", "heading"):
+            assert np.array_equal(getattr(again, name), getattr(first[i], name))
+
+
+def test_the_caches_are_not_what_makes_plans_equal() -> None:
+    """Plans stay equal when the caches are cleared between them (the QP itself is
+    deterministic, with OSQP's state reset before every solve)."""
+    sc = scene(
+        ego(-2.0, 40.0, SOUTH, 10.0, (-2.0, -250.0)), car("a", -35.0, -2.0, EAST, 8.0, (2.0, 250.0))
+    )
+    first = plan(sc).trajectory
+    plan(scene(ego(2.0, -60.0, NORTH, 3.0, (2.0, 250.0))))
+    clear_caches()
+    again = plan(sc).trajectory
+    assert np.array_equal(first.x, again.x) and np.array_equal(first.speed, again.speed)
+    assert math.isfinite(float(again.x[-1]))
