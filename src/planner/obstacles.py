@@ -147,17 +147,35 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
 
 
-def segment_headings(knots: np.ndarray, heading0: float) -> np.ndarray:
-    """Heading (K,) [rad] of each predicted segment (knot k to k+1), K = knots - 1.
+def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
+    """Heading (N, K) [rad] of each predicted segment (knot k to k + 1) of knots (N, K+1, 2).
 
-    A segment shorter than 1 cm keeps the previous heading (the first keeps heading0).
+    A segment shorter than 1 cm keeps the previous segment's heading (the first keeps
+    heading0 (N,)): objects standing still, and the padding after the last predicted point.
     """
-    delta = np.diff(knots, axis=0)
-    moving = np.hypot(delta[:, 0], delta[:, 1]) > 1.0e-2
-    tangent = np.arctan2(delta[:, 1], delta[:, 0])
-    idx = np.where(moving, np.arange(moving.size), -1)
-    idx = np.maximum.accumulate(idx) if idx.size else idx
-    return np.where(idx >= 0, tangent[np.maximum(idx, 0)], heading0)
+    delta = np.diff(knots, axis=1)
+    moving = np.hypot(delta[..., 0], delta[..., 1]) > 1.0e-2
+    tangent = np.arctan2(delta[..., 1], delta[..., 0])
+    if tangent.shape[1] == 0:
+        return tangent
+    idx = np.where(moving, np.arange(moving.shape[1]), -1)
+    idx = np.maximum.accumulate(idx, axis=1)
+    picked = np.take_along_axis(tangent, np.maximum(idx, 0), axis=1)
+    return np.where(idx >= 0, picked, heading0[:, None])
+
+
+def _interpolate_knots(
+    values: np.ndarray, dt: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Linear interpolation of knot values (N, K+1) at knot times k dt, sampled at t (T,),
+    holding the last knot; also the segment index (T,) of each sample."""
+    segments = values.shape[1] - 1
+    if segments == 0:
+        return np.repeat(values, t.size, axis=1), np.zeros(t.size, dtype=np.intp)
+    u = t / dt
+    seg = np.minimum(np.floor(u).astype(np.intp), segments - 1)
+    w = np.clip(u - seg, 0.0, 1.0)
+    return values[:, seg] * (1.0 - w) + values[:, seg + 1] * w, seg
 
 
 def occupancy(
@@ -169,60 +187,45 @@ def occupancy(
 ) -> Occupancy:
     """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,)."""
     n, steps = len(objects), t.size
-    s_c = np.full((n, steps), np.nan)
-    d_c = np.full((n, steps), np.nan)
-    psi = np.zeros((n, steps))
-    keep = np.zeros(n, dtype=bool)
-    # Project only the predicted points (and the current position) onto the path.
-    knots_all = [
-        np.vstack([[objects.x[i], objects.y[i]], objects.traj[i][objects.valid[i]]])
-        for i in range(n)
-    ]
-    if n:
-        flat = np.concatenate(knots_all)
-        s_all, d_all = path.to_frenet(flat)
-    offset = 0
-    for i in range(n):
-        m = knots_all[i].shape[0]
-        s_k, d_k = s_all[offset : offset + m], d_all[offset : offset + m]
-        offset += m
-        reach = 0.5 * math.hypot(objects.length[i], objects.width[i]) + half_width
-        if np.min(np.abs(d_k)) > reach + config.prefilter_margin:
-            continue  # never near the corridor
-        keep[i] = True
-        knot_t = np.arange(m) * objects.traj_dt[i]
-        heads = segment_headings(knots_all[i], float(objects.heading[i]))
-        s_c[i] = np.interp(t, knot_t, s_k)
-        d_c[i] = np.interp(t, knot_t, d_k)
-        seg = np.clip(np.searchsorted(knot_t, t, side="right") - 1, 0, max(m - 2, 0))
-        psi[i] = heads[seg] if heads.size else objects.heading[i]
-        if heads.size == 0:
-            psi[i] = objects.heading[i]
-        else:
-            # After the last predicted point the object stands still with its last heading.
-            psi[i] = np.where(t >= knot_t[-1], heads[-1], heads[seg])
     inside = np.zeros((n, steps), dtype=bool)
     s_lo = np.full((n, steps), np.nan)
     s_hi = np.full((n, steps), np.nan)
     aligned = np.zeros((n, steps), dtype=bool)
     speed_along = np.zeros((n, steps))
-    rows = np.flatnonzero(keep)
-    if rows.size:
-        sc, dc = s_c[rows], d_c[rows]
+    occ = Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
+    if n == 0:
+        return occ
+    # Knots: the current centre and the predicted points (padded with the last one).
+    knots = np.concatenate([np.stack([objects.x, objects.y], axis=-1)[:, None], objects.traj], 1)
+    s_k, d_k = path.to_frenet(knots)
+    reach = 0.5 * np.hypot(objects.length, objects.width) + half_width + config.prefilter_margin
+    near = np.min(np.abs(d_k), axis=1) <= reach
+    for dt in np.unique(objects.traj_dt[near]):
+        rows = np.flatnonzero(near & (objects.traj_dt == dt))
+        sc, seg = _interpolate_knots(s_k[rows], float(dt), t)
+        dc, _ = _interpolate_knots(d_k[rows], float(dt), t)
+        heads = segment_headings(knots[rows], objects.heading[rows])
+        psi = heads[:, seg] if heads.shape[1] else np.repeat(objects.heading[rows, None], steps, 1)
         _, _, path_heading = path.to_cartesian(sc)
-        phi = _wrap(psi[rows] - path_heading)
+        phi = _wrap(psi - path_heading)
+        # Clip only the boxes whose centre is within reach of the band.
+        length = np.broadcast_to(objects.length[rows, None], sc.shape)
+        width = np.broadcast_to(objects.width[rows, None], sc.shape)
+        close = np.abs(dc) <= half_width + 0.5 * np.hypot(length, width)
         lo, hi, ok = clip_boxes_to_band(
-            sc, dc, phi, objects.length[rows, None], objects.width[rows, None], half_width
+            sc[close], dc[close], phi[close], length[close], width[close], half_width
         )
-        inside[rows] = ok
-        s_lo[rows] = np.where(ok, lo, np.nan)
-        s_hi[rows] = np.where(ok, hi, np.nan)
+        block_inside = np.zeros(sc.shape, dtype=bool)
+        block_lo = np.full(sc.shape, np.nan)
+        block_hi = np.full(sc.shape, np.nan)
+        block_inside[close] = ok
+        block_lo[close] = np.where(ok, lo, np.nan)
+        block_hi[close] = np.where(ok, hi, np.nan)
+        inside[rows], s_lo[rows], s_hi[rows] = block_inside, block_lo, block_hi
         aligned[rows] = np.abs(phi) < config.lead_heading_threshold
         ds = np.gradient(sc, t, axis=1) if steps > 1 else np.zeros_like(sc)
         speed_along[rows] = np.maximum(ds, 0.0)
-    return Occupancy(
-        t=t, inside=inside, s_lo=s_lo, s_hi=s_hi, aligned=aligned, speed_along=speed_along
-    )
+    return occ
 
 
 def clip_boxes_to_band(
@@ -246,26 +249,26 @@ def clip_boxes_to_band(
     """
     c, sn = np.cos(phi), np.sin(phi)
     hl, hw = 0.5 * length, 0.5 * width
-    signs = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]])
-    # Corners (..., 4): local (u, w) rotated by phi into (s, d).
-    u = signs[:, 0] * hl[..., None]
-    w = signs[:, 1] * hw[..., None]
-    cs = s[..., None] + u * c[..., None] - w * sn[..., None]
-    cd = d[..., None] + u * sn[..., None] + w * c[..., None]
+    # Corners first (4, ...): reductions over a leading axis of 4 are fast in numpy, over a
+    # trailing one they are not.
+    u = np.array([1.0, 1.0, -1.0, -1.0]).reshape((4,) + (1,) * np.ndim(s)) * hl
+    w = np.array([1.0, -1.0, -1.0, 1.0]).reshape((4,) + (1,) * np.ndim(s)) * hw
+    cs = s + u * c - w * sn
+    cd = d + u * sn + w * c
     in_band = np.abs(cd) <= half_width
     big = np.inf
-    lo = np.min(np.where(in_band, cs, big), axis=-1)
-    hi = np.max(np.where(in_band, cs, -big), axis=-1)
-    # Edges crossing the band's borders d = +-half_width.
-    ns, nd = np.roll(cs, -1, axis=-1), np.roll(cd, -1, axis=-1)
+    lo = np.min(np.where(in_band, cs, big), axis=0)
+    hi = np.max(np.where(in_band, cs, -big), axis=0)
+    # Edges (corner k to k + 1) crossing the band's borders d = +-half_width.
+    ns, nd = np.roll(cs, -1, axis=0), np.roll(cd, -1, axis=0)
     for border in (half_width, -half_width):
         a, b = cd - border, nd - border
         crosses = (a * b) < 0.0
         with np.errstate(divide="ignore", invalid="ignore"):
             frac = np.where(crosses, a / (a - b), 0.0)
         xs = cs + frac * (ns - cs)
-        lo = np.minimum(lo, np.min(np.where(crosses, xs, big), axis=-1))
-        hi = np.maximum(hi, np.max(np.where(crosses, xs, -big), axis=-1))
+        lo = np.minimum(lo, np.min(np.where(crosses, xs, big), axis=0))
+        hi = np.maximum(hi, np.max(np.where(crosses, xs, -big), axis=0))
     ok = np.isfinite(lo) & np.isfinite(hi)
     return lo, hi, ok
 
