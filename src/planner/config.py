@@ -184,6 +184,40 @@ class ObstacleConfig:
 
 
 @dataclass(frozen=True)
+class NudgeConfig:
+    """Passing a static object that blocks only part of the lane (planner.nudge).
+
+    Attributes:
+        enabled: Whether the planner nudges at all (else it stops behind such objects).
+        static_speed: Objects slower than this whose prediction moves less than static_motion
+            count as static [m/s].
+        static_motion: [m].
+        clearance: Lateral gap kept between the ego's box and the object's [m] (our choice).
+        lane_margin: The ego's box stays this far inside its lane's edges [m].
+        buffer: The offset is held this far before and after the object [m].
+        length: Length of the lateral plan [m].
+        resolution: Its step [m].
+        offset_weight: Weight of d^2 [1/m^2].
+        slope_weight: Weight of the slope (d')^2.
+        curvature_weight: Weight of the second derivative squared [m^2].
+        jerk_weight: Weight of the third derivative squared [m^4].
+    """
+
+    enabled: bool = True
+    static_speed: float = 0.5
+    static_motion: float = 0.5
+    clearance: float = 0.3
+    lane_margin: float = 0.0
+    buffer: float = 5.0
+    length: float = 120.0
+    resolution: float = 1.0
+    offset_weight: float = 1.0
+    slope_weight: float = 10.0
+    curvature_weight: float = 1000.0
+    jerk_weight: float = 1.0e5
+
+
+@dataclass(frozen=True)
 class SolverConfig:
     """QP solver settings.
 
@@ -227,6 +261,7 @@ class PlannerConfig:
         limits: Motion limits.
         cost: QP weights.
         obstacles: Reactions to objects.
+        nudge: Lateral nudges around static objects.
         solver: QP solver.
     """
 
@@ -234,6 +269,7 @@ class PlannerConfig:
     limits: LimitsConfig = field(default_factory=LimitsConfig)
     cost: CostConfig = field(default_factory=CostConfig)
     obstacles: ObstacleConfig = field(default_factory=ObstacleConfig)
+    nudge: NudgeConfig = field(default_factory=NudgeConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
 
     def __post_init__(self) -> None:

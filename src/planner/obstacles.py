@@ -45,6 +45,7 @@ class Decision(StrEnum):
     FOLLOW = "follow"
     YIELD = "yield"
     PASS = "pass"
+    NUDGE = "nudge"
 
 
 @dataclass(frozen=True)
@@ -364,6 +365,7 @@ def analyse(
     t_plan: np.ndarray,
     config: ObstacleConfig,
     force_yield: frozenset[str] = frozenset(),
+    nudged: frozenset[str] = frozenset(),
 ) -> ObstacleConstraints:
     """Decides about each object and builds the constraints (see the module docstring).
 
@@ -376,6 +378,7 @@ def analyse(
         t_plan: (N+1,) the planner's time grid [s].
         config: Obstacle parameters.
         force_yield: Crossing objects to yield to even where the ego would pass first.
+        nudged: Static objects the ego passes laterally (no longitudinal constraint).
     """
     n1 = t_plan.size
     dt_an = config.analysis_dt
@@ -398,6 +401,9 @@ def analyse(
             stops.append(hold)
 
     for i, oid in enumerate(objects.ids):
+        if oid in nudged:
+            decisions.append(ObjectDecision(oid, Decision.NUDGE))
+            continue
         inside = occ.inside[i]
         # Occupancy behind the ego's rear never matters; an object alongside or behind the
         # ego's front at t = 0 in its corridor is following traffic: ignored.

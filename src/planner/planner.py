@@ -24,7 +24,8 @@ import numpy as np
 
 from planner.config import LimitsConfig, PlannerConfig
 from planner.frenet import ReferencePath, build_reference_path
-from planner.lanemap import load_map
+from planner.lanemap import LaneMap, load_map
+from planner.nudge import LateralPlan, NudgeObstacle, ego_offset_range, plan_lateral
 from planner.obstacles import (
     Decision,
     EgoTiming,
@@ -42,7 +43,7 @@ from planner.profiles import (
 )
 from planner.qp import clear_qp_cache, solve
 from planner.route import find_route
-from planner.scenario import Scenario
+from planner.scenario import Scenario, box_corners
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
@@ -569,6 +570,9 @@ def _collisions(
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
     hit = occ.inside[:, idx] & (occ.s_lo[:, idx] < front) & (occ.s_hi[:, idx] > rear)
+    # Nudged objects are passed laterally: the corridor along the path says nothing of them.
+    nudged = [d.decision is Decision.NUDGE for d in constraints.decisions]
+    hit[np.asarray(nudged, dtype=bool)] = False
     hits = [bool(h) for h in np.any(hit, axis=1)]
     return tuple(oid for oid, h in zip(ids, hits, strict=True) if h)
 
@@ -601,38 +605,13 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
     solution = free
     decisions: tuple[ObjectDecision, ...] = ()
     collisions: tuple[str, ...] = ()
+    lateral: LateralPlan | None = None
     if len(scenario.objects):
-        timing = ego_timing(road, free, cfg, ego.length, ego.width)
-        lane_map = load_map(scenario.map)
-        constraints = analyse(
-            lane_map, road.path, scenario.objects, timing, road.s0, t, cfg.obstacles
-        )
-        if constraints.active and not _satisfies(free, constraints, road, cfg):
-            solution = solve_speed(road, ego.speed, cfg, constraints)
-        ids = scenario.objects.ids
-        collisions = _collisions(
-            constraints, solution, t, ego.length, ids, cfg.obstacles.analysis_dt
-        )
-        passed = {d.object_id for d in constraints.decisions if d.decision is Decision.PASS}
-        if collisions and passed & set(collisions):
-            # Another object slowed the ego down: an object it meant to pass first is now in
-            # its way. Yield to those too and plan again.
-            constraints = analyse(
-                lane_map,
-                road.path,
-                scenario.objects,
-                timing,
-                road.s0,
-                t,
-                cfg.obstacles,
-                force_yield=frozenset(passed & set(collisions)),
-            )
-            solution = solve_speed(road, ego.speed, cfg, constraints)
-            collisions = _collisions(
-                constraints, solution, t, ego.length, ids, cfg.obstacles.analysis_dt
-            )
-        decisions = constraints.decisions
-    d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
+        solution, decisions, collisions, lateral = _plan_with_objects(scenario, road, free, t, cfg)
+    if lateral is None:
+        d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
+    else:
+        d = lateral.at(solution.s)
     trajectory = _trajectory(road.path, t, solution.s, solution.v, solution.a, d)
     return PlanResult(
         status=solution.status,
@@ -645,6 +624,101 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
         decisions=decisions,
         collisions=collisions,
     )
+
+
+def _plan_with_objects(
+    scenario: Scenario,
+    road: RoadContext,
+    free: SpeedSolution,
+    t: np.ndarray,
+    cfg: PlannerConfig,
+) -> tuple[SpeedSolution, tuple[ObjectDecision, ...], tuple[str, ...], LateralPlan | None]:
+    """Decisions, the constrained speed plan, a lateral nudge if any, and the collisions left."""
+    ego = scenario.ego
+    objects = scenario.objects
+    timing = ego_timing(road, free, cfg, ego.length, ego.width)
+    lane_map = load_map(scenario.map)
+
+    def decide(**kwargs: frozenset[str]) -> ObstacleConstraints:
+        return analyse(lane_map, road.path, objects, timing, road.s0, t, cfg.obstacles, **kwargs)
+
+    constraints = decide()
+    lateral, nudged = _nudge(scenario, road, constraints, lane_map, cfg)
+    if nudged:
+        constraints = decide(nudged=nudged)
+    solution = free
+    if constraints.active and not _satisfies(free, constraints, road, cfg):
+        solution = solve_speed(road, ego.speed, cfg, constraints)
+    check = functools.partial(
+        _collisions, t=t, length=ego.length, ids=objects.ids, analysis_dt=cfg.obstacles.analysis_dt
+    )
+    collisions = check(constraints, solution)
+    passed = {d.object_id for d in constraints.decisions if d.decision is Decision.PASS}
+    if passed & set(collisions):
+        # Another object slowed the ego down: an object it meant to pass first is now in
+        # its way. Yield to those too and plan again.
+        constraints = decide(force_yield=frozenset(passed & set(collisions)), nudged=nudged)
+        solution = solve_speed(road, ego.speed, cfg, constraints)
+        collisions = check(constraints, solution)
+    return solution, constraints.decisions, collisions, lateral
+
+
+def _nudge(
+    scenario: Scenario,
+    road: RoadContext,
+    constraints: ObstacleConstraints,
+    lane_map: LaneMap,
+    cfg: PlannerConfig,
+) -> tuple[LateralPlan | None, frozenset[str]]:
+    """A lateral plan around the static objects the ego would stop for, when each leaves
+    room in the lane (then they are 'nudged'); else (None, {})."""
+    if not cfg.nudge.enabled:
+        return None, frozenset()
+    objects = scenario.objects
+    index = {oid: i for i, oid in enumerate(objects.ids)}
+    stopping = [d.object_id for d in constraints.decisions if d.decision is Decision.STOP]
+    obstacles: list[NudgeObstacle] = []
+    ranges: list[tuple[float, float]] = []
+    ids: list[str] = []
+    path = road.path
+    half_lane = np.inf
+    for oid in stopping:
+        i = index[oid]
+        pts = objects.traj[i][objects.valid[i]]
+        motion = np.max(np.hypot(*(pts - [objects.x[i], objects.y[i]]).T), initial=0.0)
+        if objects.speed[i] >= cfg.nudge.static_speed or motion >= cfg.nudge.static_motion:
+            return None, frozenset()
+        corners = box_corners(
+            objects.x[i], objects.y[i], objects.heading[i], objects.length[i], objects.width[i]
+        )
+        cs, cd = path.to_frenet(corners)
+        ob = NudgeObstacle(float(cs.min()), float(cs.max()), float(cd.min()), float(cd.max()))
+        lane_id = path.lane_ids[
+            int(path.lane_index[np.clip(np.searchsorted(path.s, ob.s_lo), 0, path.s.size - 1)])
+        ]
+        half_lane = min(half_lane, 0.5 * lane_map.lanes[lane_id].width)
+        room = ego_offset_range(ob, half_lane, scenario.ego.width, cfg.nudge)
+        if room is None:
+            return None, frozenset()
+        obstacles.append(ob)
+        ranges.append(room)
+        ids.append(oid)
+    if not obstacles:
+        return None, frozenset()
+    lateral = plan_lateral(
+        road.s0,
+        road.d0,
+        obstacles,
+        ranges,
+        half_lane,
+        scenario.ego.length,
+        scenario.ego.width,
+        cfg.nudge,
+        cfg.solver,
+    )
+    if lateral is None:
+        return None, frozenset()
+    return lateral, frozenset(ids)
 
 
 def clear_caches() -> None:

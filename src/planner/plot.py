@@ -9,18 +9,10 @@ import numpy as np
 
 from planner.lanemap import LaneMap, load_map
 from planner.planner import PlanResult
-from planner.scenario import Scenario
+from planner.scenario import Scenario, box_corners
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-
-
-def box_corners(x: float, y: float, heading: float, length: float, width: float) -> np.ndarray:
-    """(4, 2) corners [m] of an oriented box centred at (x, y)."""
-    c, s = np.cos(heading), np.sin(heading)
-    half = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length / 2.0, width / 2.0]
-    rot = np.array([[c, -s], [s, c]])
-    return half @ rot.T + [x, y]
 
 
 def draw_map(ax: Axes, lane_map: LaneMap) -> None:

@@ -29,6 +29,14 @@ DEFAULT_EGO_LENGTH = 5.0  # [m] the paper's passenger car
 DEFAULT_EGO_WIDTH = 2.1  # [m]
 
 
+def box_corners(x: float, y: float, heading: float, length: float, width: float) -> np.ndarray:
+    """(4, 2) corners [m] of an oriented box centred at (x, y) with heading [rad]."""
+    c, s = np.cos(heading), np.sin(heading)
+    half = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length / 2.0, width / 2.0]
+    rot = np.array([[c, -s], [s, c]])
+    return half @ rot.T + [x, y]
+
+
 class ScenarioError(ValueError):
     """Invalid scenario input; `field` names the offending field (e.g. 'ego.speed')."""
 

@@ -157,3 +157,28 @@ def test_an_unavoidable_cut_in_gives_a_fallback_not_an_exception() -> None:
     assert np.all(np.isfinite(tr.x)) and np.all(np.isfinite(tr.speed))
     assert np.all(np.diff(tr.speed) <= 1e-9) and np.all(tr.accel >= -2.5 - 1e-9)
     assert "cut_in" in result.collisions
+
+
+def test_a_car_parked_half_in_the_lane_is_passed_by_a_nudge_within_the_lane() -> None:
+    ego_state = ego(-2.0, 100.0, SOUTH, 10.0, GOAL_BOTTOM)
+    # The southbound lane spans x in [-4, 0]; the parked car's left edge is at x = -2.55.
+    parked = car("parked", -3.6, 60.0, SOUTH, 0.0)
+    empty = plan(scene(ego_state))
+    result = plan(scene(ego_state, parked))
+    assert decision(result, "parked") is Decision.NUDGE
+    tr = result.trajectory
+    alongside = np.abs(tr.y - 60.0) < 5.0
+    assert alongside.any()
+    # The ego's right edge clears the car by the 0.3 m clearance and its left edge stays in lane.
+    assert np.all(tr.x[alongside] - 1.05 >= -2.55 + 0.3 - 1e-3)
+    assert np.all(tr.x + 1.05 <= 0.0 + 1e-3)
+    np.testing.assert_allclose(tr.speed, empty.trajectory.speed)  # no need to slow down
+    assert result.collisions == ()
+
+
+def test_a_car_blocking_the_lane_is_not_nudged_but_stopped_for() -> None:
+    ego_state = ego(-2.0, 100.0, SOUTH, 10.0, GOAL_BOTTOM)
+    blocking = car("blocking", -2.5, 60.0, SOUTH, 0.0)
+    result = plan(scene(ego_state, blocking))
+    assert decision(result, "blocking") is Decision.STOP
+    np.testing.assert_allclose(result.trajectory.x, -2.0, atol=1e-9)

@@ -12,7 +12,7 @@ from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, WEST, car, ego, scene
 
 from planner import PlanStatus, Scenario, plan
 from planner.planner import clear_caches
-from planner.plot import box_corners
+from planner.scenario import box_corners
 
 # Approach lanes: (point at distance u [m] before the junction centre, heading, exits).
 APPROACHES = {
