@@ -506,24 +506,32 @@ def _reintegrate(
     initial state (speed clipped at 0). ADMM meets the limits only to its tolerance (a few
     hundredths); this removes that, and moves positions by far less than a centimetre."""
     n1 = a.size
-    acc = np.empty(n1)
-    acc[0] = a0
-    for k in range(1, n1):
-        step = np.clip(a[k] - acc[k - 1], lim.min_jerk * dt, lim.max_jerk * dt)
-        acc[k] = np.clip(acc[k - 1] + step, lim.min_accel, lim.max_accel)
-    v = np.empty(n1)
-    s = np.empty(n1)
-    v[0], s[0] = v0, s0
+    jerk_lo, jerk_hi = lim.min_jerk * dt, lim.max_jerk * dt
+    acc_list = [float(a0)]
+    for target in a[1:].tolist():  # plain floats: this loop runs on every plan
+        prev = acc_list[-1]
+        step = min(max(target - prev, jerk_lo), jerk_hi)
+        acc_list.append(min(max(prev + step, lim.min_accel), lim.max_accel))
+    v_list, s_list = [float(v0)], [float(s0)]
+    stopped_at = n1
     for k in range(n1 - 1):
-        v_next = v[k] + 0.5 * (acc[k] + acc[k + 1]) * dt
+        v_next = v_list[k] + 0.5 * (acc_list[k] + acc_list[k + 1]) * dt
         if v_next < 0.0:
             # Stopped within the step: hold there (the acceleration ends at 0).
-            acc[k + 1 :] = 0.0
-            v[k + 1 :] = 0.0
-            s[k + 1 :] = s[k] + 0.5 * v[k] * dt
+            stopped_at = k + 1
+            s_list.append(s_list[k] + 0.5 * v_list[k] * dt)
+            v_list.append(0.0)
             break
-        v[k + 1] = v_next
-        s[k + 1] = s[k] + v[k] * dt + acc[k] * dt**2 / 3.0 + acc[k + 1] * dt**2 / 6.0
+        v_list.append(v_next)
+        s_list.append(
+            s_list[k] + v_list[k] * dt + acc_list[k] * dt**2 / 3.0 + acc_list[k + 1] * dt**2 / 6.0
+        )
+    acc = np.asarray(acc_list)
+    v = np.zeros(n1)
+    s = np.full(n1, s_list[-1])
+    v[: len(v_list)] = v_list
+    s[: len(s_list)] = s_list
+    acc[stopped_at:] = 0.0
     return s, v, acc
 
 

@@ -1,0 +1,54 @@
+"""A dense 20-object scene on town01_t for the planner and labeller benchmarks."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from planner import Scenario
+from planner.lanemap import load_map
+from planner.predict import along_route
+
+SOUTH, NORTH, EAST, WEST = -math.pi / 2, math.pi / 2, 0.0, math.pi
+# (x, y) at distance u from the junction centre on each lane, its heading and its exits.
+APPROACHES = {
+    "top": (lambda u: (-2.0, u), SOUTH, [(-2.0, -250.0), (-250.0, 2.0)]),
+    "bottom": (lambda u: (2.0, -u), NORTH, [(2.0, 250.0), (-250.0, 2.0)]),
+    "left": (lambda u: (-u, -2.0), EAST, [(2.0, 250.0), (-2.0, -250.0)]),
+}
+EXITS = {
+    "top_out": (lambda u: (2.0, u), NORTH),
+    "bottom_out": (lambda u: (-2.0, -u), SOUTH),
+    "left_out": (lambda u: (-u, 2.0), WEST),
+}
+
+
+def dense_scene(count: int = 20, seed: int = 3) -> Scenario:
+    """The ego 60 m north of the junction at 12 m/s going straight south, with `count` cars on
+    every lane (the ego's own lane only well ahead of it), predicted along their lanes."""
+    rng = np.random.default_rng(seed)
+    lane_map = load_map("town01_t")
+    slots = [("top", 150.0), ("top", 190.0)]  # behind the ego
+    slots += [(k, u) for k in ("bottom", "left") for u in (12.0, 40.0, 75.0, 110.0, 150.0)]
+    slots += [(k, u) for k in EXITS for u in (15.0, 45.0, 80.0)]
+    slots += [("top", 20.0)]
+    objects = []
+    for i, (lane, u) in enumerate(slots[:count]):
+        speed = float(rng.uniform(3.0, 13.0))
+        if lane in APPROACHES:
+            at, heading, exits = APPROACHES[lane]
+            goal = exits[i % 2]
+        else:
+            at, heading = EXITS[lane]
+            goal = at(260.0)
+        x, y = at(u)
+        pts = along_route(lane_map, (x, y), heading, goal, speed)
+        objects.append(
+            {"id": f"o{i}", "class": "vehicle", "length": 5.0, "width": 2.1, "x": x, "y": y,
+             "heading": heading, "speed": speed,
+             "predicted_trajectory": {"dt": 0.5, "points": pts.tolist()}}
+        )
+    ego = {"x": -2.0, "y": 60.0, "heading": SOUTH, "speed": 12.0,
+           "goal": {"x": -2.0, "y": -250.0}}
+    return Scenario.from_dict({"map": "town01_t", "ego": ego, "objects": objects})

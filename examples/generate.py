@@ -1,0 +1,116 @@
+"""Writes the interaction examples (the paper's figures and Autoware's behaviours) as JSON.
+
+    .venv/bin/python examples/generate.py
+
+Predicted trajectories follow the lanes at constant speed (planner.predict.along_route): 20
+points at 0.5 s, as in the paper.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from planner.lanemap import load_map
+from planner.predict import along_route, standing
+
+SOUTH, NORTH, EAST = -math.pi / 2, math.pi / 2, 0.0
+BOTTOM, TOP = (-2.0, -250.0), (2.0, 250.0)
+HERE = Path(__file__).resolve().parent
+
+
+def ego(x, y, heading, speed, goal):
+    return {
+        "x": x,
+        "y": y,
+        "heading": heading,
+        "speed": speed,
+        "goal": {"x": goal[0], "y": goal[1]},
+    }
+
+
+def car(oid, x, y, heading, speed, goal=None, points=None):
+    lane_map = load_map("town01_t")
+    if points is None:
+        points = (
+            standing((x, y))
+            if goal is None
+            else along_route(lane_map, (x, y), heading, goal, speed)
+        )
+        points = points.round(3).tolist()
+    return {
+        "id": oid,
+        "class": "vehicle",
+        "length": 5.0,
+        "width": 2.1,
+        "x": x,
+        "y": y,
+        "heading": heading,
+        "speed": speed,
+        "predicted_trajectory": {"dt": 0.5, "points": points},
+    }
+
+
+EXAMPLES = {
+    "fig3_crossing_left_turn": (
+        ego(-2.0, 60.0, SOUTH, 13.89, BOTTOM),
+        [car("o1", -35.0, -2.0, EAST, 8.0, TOP)],
+    ),
+    "fig4_waiting_at_stop_line": (
+        ego(-2.0, 60.0, SOUTH, 13.89, BOTTOM),
+        [car("o1", -10.5, -2.0, EAST, 0.0)],
+    ),
+    "fig1_confounding_two_cars": (
+        ego(-30.0, -2.0, EAST, 6.0, TOP),
+        [car("A", -2.0, 40.0, SOUTH, 10.0, BOTTOM), car("B", 2.0, -40.0, NORTH, 10.0, TOP)],
+    ),
+    "car_behind": (
+        ego(-2.0, 40.0, SOUTH, 13.89, BOTTOM),
+        [car("o1", -2.0, 75.0, SOUTH, 13.89, BOTTOM)],
+    ),
+    "oncoming_car": (
+        ego(-2.0, 40.0, SOUTH, 13.89, BOTTOM),
+        [car("o1", 2.0, -30.0, NORTH, 13.89, TOP)],
+    ),
+    "stopped_car_ahead": (
+        ego(-2.0, 100.0, SOUTH, 13.89, BOTTOM),
+        [car("o1", -2.0, 20.0, SOUTH, 0.0)],
+    ),
+    "slower_lead": (
+        ego(-2.0, 110.0, SOUTH, 10.0, BOTTOM),
+        [car("o1", -2.0, 60.0, SOUTH, 8.0, BOTTOM)],
+    ),
+    "right_turn_yield_to_top": (
+        ego(-30.0, -2.0, EAST, 6.0, BOTTOM),
+        [car("o1", -2.0, 40.0, SOUTH, 10.0, BOTTOM)],
+    ),
+    "parked_car_nudge": (
+        ego(-2.0, 100.0, SOUTH, 10.0, BOTTOM),
+        [car("o1", -3.6, 60.0, SOUTH, 0.0)],
+    ),
+    "unavoidable_cut_in": (
+        ego(-2.0, 40.0, SOUTH, 13.89, BOTTOM),
+        [
+            car(
+                "o1",
+                1.0,
+                30.0,
+                SOUTH - 0.6,
+                2.0,
+                points=[[0.2, 29.3], [-1.0, 28.8], [-2.0, 28.6]] + [[-2.0, 28.5]] * 17,
+            )
+        ],
+    ),
+}
+
+
+def main() -> None:
+    for name, (ego_state, objects) in EXAMPLES.items():
+        doc = {"map": "town01_t", "ego": ego_state, "objects": objects}
+        (HERE / f"{name}.json").write_text(json.dumps(doc, indent=1) + "\n")
+        print(f"wrote examples/{name}.json")
+
+
+if __name__ == "__main__":
+    main()
