@@ -45,10 +45,17 @@ def dense_scene(count: int = 20, seed: int = 3) -> Scenario:
         x, y = at(u)
         pts = along_route(lane_map, (x, y), heading, goal, speed)
         objects.append(
-            {"id": f"o{i}", "class": "vehicle", "length": 5.0, "width": 2.1, "x": x, "y": y,
-             "heading": heading, "speed": speed,
-             "predicted_trajectory": {"dt": 0.5, "points": pts.tolist()}}
+            {
+                "id": f"o{i}",
+                "class": "vehicle",
+                "length": 5.0,
+                "width": 2.1,
+                "x": x,
+                "y": y,
+                "heading": heading,
+                "speed": speed,
+                "predicted_trajectory": {"dt": 0.5, "points": pts.tolist()},
+            }
         )
-    ego = {"x": -2.0, "y": 60.0, "heading": SOUTH, "speed": 12.0,
-           "goal": {"x": -2.0, "y": -250.0}}
+    ego = {"x": -2.0, "y": 60.0, "heading": SOUTH, "speed": 12.0, "goal": {"x": -2.0, "y": -250.0}}
     return Scenario.from_dict({"map": "town01_t", "ego": ego, "objects": objects})

@@ -2,40 +2,59 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
+import numpy as np
+from dense_scene import dense_scene
+
 from planner import Scenario, plan
+from planner.planner import free_plan
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def test_plan_free_road(benchmark, record_target) -> None:
+    """The QP is solved every call: the free-plan cache is emptied before each (the map,
+    route and OSQP set-up stay cached, as they do in any process that plans more than once)."""
     scenario = Scenario.load(EXAMPLES / "free_road.json")
-    plan(scenario)  # map, route and OSQP set-up are cached once per process
-    result = benchmark(plan, scenario)
-    assert result.status.value == "ok"
+    plan(scenario)
+    result = benchmark.pedantic(
+        plan, args=(scenario,), setup=free_plan.cache_clear, rounds=500, warmup_rounds=5
+    )
+    assert result.status.value == "ok" and result.iterations > 0
     record_target("plan, free road (median)", benchmark.stats.stats.median, 1.0e-3, "ms")
 
 
-def test_plan_standstill_start(benchmark, record_target) -> None:
+def test_plan_free_road_cached(benchmark, record_target) -> None:
+    """The same ego planned again (as the counterfactual labeller does for its reference)."""
+    scenario = Scenario.load(EXAMPLES / "free_road.json")
+    plan(scenario)
+    benchmark(plan, scenario)
+    record_target(
+        "plan, free road, reference cached (median)", benchmark.stats.stats.median, 1.0e-3, "ms"
+    )
+
+
+def test_plan_standstill_start(benchmark) -> None:
     scenario = Scenario.load(EXAMPLES / "standstill_start.json")
     plan(scenario)
-    benchmark(plan, scenario)  # no target of its own: reported for comparison
+    # No target of its own: reported for comparison.
+    benchmark.pedantic(plan, args=(scenario,), setup=free_plan.cache_clear, rounds=300)
 
 
-def test_plan_left_turn(benchmark, record_target) -> None:
-    scenario = Scenario.from_dict(
-        {
-            "map": "town01_t",
-            "ego": {
-                "x": -30.0,
-                "y": -2.0,
-                "heading": 0.0,
-                "speed": 6.0,
-                "goal": {"x": 2.0, "y": 250.0},
-            },
-        }
-    )
-    assert math.isfinite(plan(scenario).trajectory.x[-1])
-    benchmark(plan, scenario)  # no target of its own: reported for comparison
+def test_plan_one_crossing_object(benchmark) -> None:
+    scenario = Scenario.load(EXAMPLES / "fig3_crossing_left_turn.json")
+    plan(scenario)
+    result = benchmark(plan, scenario)
+    assert result.decisions[0].decision.value == "yield"
+
+
+def test_plan_dense_scene_of_20_objects(benchmark, record_target) -> None:
+    scenario = dense_scene(20)
+    plan(scenario)
+    result = benchmark(plan, scenario)
+    assert result.status.value == "ok"
+    record_target("plan, 20 objects (median)", benchmark.stats.stats.median, 2.0e-3, "ms")
+    # How much of a plan is the QP solve itself.
+    solve = np.median([plan(scenario).solve_time_s for _ in range(50)])
+    record_target("  of which QP solve (median, no target)", float(solve), float("inf"), "ms")
