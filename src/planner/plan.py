@@ -3,7 +3,8 @@
     python -m planner.plan SCENARIO.json [--config planner.toml] [--plot out.png]
 
 Prints {"status": ..., "trajectory": [{"t", "x", "y", "heading", "speed"}, ...],
-"solve_time_ms": ..., "iterations": ..., "relaxed": [...]} on stdout. Invalid input: a one-line
+"solve_time_ms": ..., "iterations": ..., "relaxed": [...], "decisions": {id: ...},
+"collisions": [...]} on stdout. Invalid input: a one-line
 message on stderr, nothing on stdout, exit code 2.
 """
 
@@ -41,6 +42,8 @@ def result_to_dict(result: PlanResult) -> dict[str, Any]:
         "solve_time_ms": result.solve_time_s * 1e3,
         "iterations": result.iterations,
         "relaxed": list(result.relaxed),
+        "decisions": {d.object_id: d.decision.value for d in result.decisions},
+        "collisions": list(result.collisions),
     }
 
 
