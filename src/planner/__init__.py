@@ -5,7 +5,15 @@ result = plan(Scenario.load("examples/free_road.json"))
 """
 
 from planner.config import PlannerConfig
-from planner.planner import PlanResult, PlanStatus, Trajectory, plan
+from planner.planner import (
+    PlanResult,
+    PlanStatus,
+    PreparedScene,
+    Trajectory,
+    plan,
+    plan_prepared,
+    prepare,
+)
 from planner.scenario import EgoState, ObjectTracks, Scenario, ScenarioError
 
 __all__ = [
@@ -14,8 +22,11 @@ __all__ = [
     "PlanResult",
     "PlanStatus",
     "PlannerConfig",
+    "PreparedScene",
     "Scenario",
     "ScenarioError",
     "Trajectory",
     "plan",
+    "plan_prepared",
+    "prepare",
 ]

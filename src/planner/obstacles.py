@@ -356,6 +356,77 @@ def _yield_or_pass(
     return float(hold), conflict.t_out + after
 
 
+@dataclass(frozen=True)
+class ObjectConstraint:
+    """One object's contribution to the constraints, on the planner grid (N+1 steps).
+
+    Attributes:
+        decision: What the planner does about it.
+        s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
+        follow_base: (N+1,) RSS right-hand side [m] (inf where none).
+        follow_speed: (N+1,) the object's speed along the path where it sets follow_base [m/s].
+        stop_s: Stop positions for the envelope [m].
+    """
+
+    decision: ObjectDecision
+    s_max: np.ndarray
+    follow_base: np.ndarray
+    follow_speed: np.ndarray
+    stop_s: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class SceneAnalysis:
+    """Everything about the objects that does not depend on which others are present: the
+    occupancy and each object's own constraint. Counterfactual scenes (subsets of the objects)
+    combine the parts of their objects instead of analysing again."""
+
+    occupancy: Occupancy
+    parts: tuple[ObjectConstraint, ...]
+    t_analysis: np.ndarray
+    t_plan: np.ndarray
+
+    def subset(self, index: np.ndarray) -> SceneAnalysis:
+        """The analysis of the objects at `index` (int array) only."""
+        occ = self.occupancy
+        return SceneAnalysis(
+            occupancy=Occupancy(
+                occ.t,
+                occ.inside[index],
+                occ.s_lo[index],
+                occ.s_hi[index],
+                occ.aligned[index],
+                occ.speed_along[index],
+            ),
+            parts=tuple(self.parts[i] for i in index),
+            t_analysis=self.t_analysis,
+            t_plan=self.t_plan,
+        )
+
+
+def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
+    """The constraints of all the analysed objects together (the tightest of each)."""
+    n1 = analysis.t_plan.size
+    s_max = np.full(n1, np.inf)
+    follow_base = np.full(n1, np.inf)
+    follow_speed = np.zeros(n1)
+    stops: list[float] = []
+    for part in analysis.parts:
+        s_max = np.minimum(s_max, part.s_max)
+        tighter = part.follow_base < follow_base
+        follow_speed = np.where(tighter, part.follow_speed, follow_speed)
+        follow_base = np.where(tighter, part.follow_base, follow_base)
+        stops.extend(part.stop_s)
+    return ObstacleConstraints(
+        s_max=s_max,
+        follow_base=follow_base,
+        follow_speed=follow_speed,
+        stop_s=tuple(stops),
+        decisions=tuple(p.decision for p in analysis.parts),
+        occupancy=analysis.occupancy,
+    )
+
+
 def analyse(
     lane_map: LaneMap,
     path: ReferencePath,
@@ -366,8 +437,8 @@ def analyse(
     config: ObstacleConfig,
     force_yield: frozenset[str] = frozenset(),
     nudged: frozenset[str] = frozenset(),
-) -> ObstacleConstraints:
-    """Decides about each object and builds the constraints (see the module docstring).
+) -> SceneAnalysis:
+    """Decides about each object on its own and builds its constraint (module docstring).
 
     Args:
         lane_map: The map (for junction priorities).
@@ -380,114 +451,132 @@ def analyse(
         force_yield: Crossing objects to yield to even where the ego would pass first.
         nudged: Static objects the ego passes laterally (no longitudinal constraint).
     """
-    n1 = t_plan.size
     dt_an = config.analysis_dt
     t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
     half_width = 0.5 * ego.width + config.lateral_margin
     occ = occupancy(path, objects, t_an, half_width, config)
+    parts = tuple(
+        object_constraint(
+            lane_map, path, occ, i, oid, ego, s0, t_plan, config, oid in force_yield, oid in nudged
+        )
+        for i, oid in enumerate(objects.ids)
+    )
+    return SceneAnalysis(occupancy=occ, parts=parts, t_analysis=t_an, t_plan=t_plan)
+
+
+def object_constraint(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    i: int,
+    oid: str,
+    ego: EgoTiming,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    force_yield: bool = False,
+    nudged: bool = False,
+) -> ObjectConstraint:
+    """The decision and constraint for object i of the occupancy (see the module docstring)."""
+    n1 = t_plan.size
+    t_an = occ.t
+    dt_an = config.analysis_dt
     half_len = 0.5 * ego.length
     front0, rear0 = s0 + half_len, s0 - half_len
-    s_max = np.full(n1, np.inf)
-    follow_base = np.full(n1, np.inf)
-    follow_speed = np.zeros(n1)
-    stops: list[float] = []
-    decisions: list[ObjectDecision] = []
+    none = np.full(n1, np.inf)
     plan_idx = np.clip(np.rint(t_plan / dt_an).astype(int), 0, t_an.size - 1)
 
-    def hold_until(hold: float, release: float) -> None:
-        nonlocal s_max
-        s_max = np.minimum(s_max, np.where(t_plan <= release, hold, np.inf))
-        if release > t_plan[-1]:
-            stops.append(hold)
+    def part(
+        decision: ObjectDecision,
+        s_max: np.ndarray = none,
+        follow_base: np.ndarray = none,
+        follow_speed: np.ndarray | None = None,
+        stops: tuple[float, ...] = (),
+    ) -> ObjectConstraint:
+        speed = np.zeros(n1) if follow_speed is None else follow_speed
+        return ObjectConstraint(decision, s_max, follow_base, speed, stops)
 
-    for i, oid in enumerate(objects.ids):
-        if oid in nudged:
-            decisions.append(ObjectDecision(oid, Decision.NUDGE))
-            continue
-        inside = occ.inside[i]
-        # Occupancy behind the ego's rear never matters; an object alongside or behind the
-        # ego's front at t = 0 in its corridor is following traffic: ignored.
-        valid = inside & (occ.s_hi[i] > rear0)
-        if not valid.any() or (inside[0] and occ.s_hi[i, 0] <= front0 + config.behind_tolerance):
-            decisions.append(ObjectDecision(oid, Decision.IGNORE))
-            continue
-        k_in = int(np.argmax(valid))
-        ks = np.flatnonzero(valid)
-        lead = bool(valid[0] and occ.aligned[i, 0])
-        merging = not lead and bool(np.all(occ.aligned[i, ks])) and bool(valid[k_in:].all())
-        if not (lead or merging):
-            # Crossing: a conflict zone and an occupancy window.
-            k_out = int(ks[-1])
-            conflict = _Conflict(
-                s_in=float(np.nanmin(occ.s_lo[i, ks])),
-                s_out=float(np.nanmax(occ.s_hi[i, ks])),
-                t_in=float(t_an[k_in]),
-                t_out=math.inf if k_out == t_an.size - 1 else float(t_an[k_out]),
-            )
-            zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
-            held = _yield_or_pass(lane_map, path, conflict, ego, config, oid in force_yield)
-            if held is None:
-                decisions.append(ObjectDecision(oid, Decision.PASS, zone, window))
-            else:
-                hold_until(*held)
-                decisions.append(ObjectDecision(oid, Decision.YIELD, zone, window, held[0]))
-            continue
-        rear = np.where(valid, occ.s_lo[i], np.nan)
-        v_obj = occ.speed_along[i]
-        decision = Decision.FOLLOW
-        hold: float | None = None
-        if merging:
-            if ego.time_at(float(occ.s_hi[i, k_in]) + half_len) <= t_an[k_in]:
-                # The ego is past the merge point before the object enters: it merges behind.
-                decisions.append(ObjectDecision(oid, Decision.IGNORE))
-                continue
-            span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
-            if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
-                # Merging into the ego's exit from a foe lane while the ego's link is minor:
-                # a conflict like a crossing, held at the stop line, then followed.
-                gone = np.flatnonzero(valid & (occ.s_lo[i] >= span[1]))
-                conflict = _Conflict(
-                    s_in=float(occ.s_lo[i, k_in]),
-                    s_out=span[1],
-                    t_in=float(t_an[k_in]),
-                    t_out=float(t_an[gone[0]]) if gone.size else math.inf,
-                )
-                held = _yield_or_pass(lane_map, path, conflict, ego, config, oid in force_yield)
-                if held is not None:
-                    hold_until(*held)
-                    decision, hold = Decision.YIELD, held[0]
-        if float(np.nanmax(v_obj[ks])) < config.stop_speed_threshold:
-            # Slow or stopped on the path: stop stop_margin behind it, wherever it is
-            # predicted, and be able to stop behind its final position beyond the horizon.
-            block = rear - config.stop_margin - half_len
-            final_block = float(block[ks[-1]])
-            bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
-            if lead:
-                bound = np.minimum(bound, final_block)
-            s_max = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
-            stops.append(final_block)
-            first = float(np.nanmin(bound)) if np.isfinite(bound).any() else final_block
-            decisions.append(ObjectDecision(oid, Decision.STOP, block_s=first))
-            continue
-        base = (
-            rear
-            - half_len
-            - config.safe_distance_margin
-            + v_obj**2 / (2.0 * abs(config.object_min_accel))
+    def held_bound(hold: float, release: float) -> tuple[np.ndarray, tuple[float, ...]]:
+        bound = np.where(t_plan <= release, hold, np.inf)
+        return bound, ((hold,) if release > t_plan[-1] else ())
+
+    if nudged:
+        return part(ObjectDecision(oid, Decision.NUDGE))
+    inside = occ.inside[i]
+    # Occupancy behind the ego's rear never matters; an object alongside or behind the
+    # ego's front at t = 0 in its corridor is following traffic: ignored.
+    valid = inside & (occ.s_hi[i] > rear0)
+    if not valid.any() or (inside[0] and occ.s_hi[i, 0] <= front0 + config.behind_tolerance):
+        return part(ObjectDecision(oid, Decision.IGNORE))
+    k_in = int(np.argmax(valid))
+    ks = np.flatnonzero(valid)
+    lead = bool(valid[0] and occ.aligned[i, 0])
+    merging = not lead and bool(np.all(occ.aligned[i, ks])) and bool(valid[k_in:].all())
+    if not (lead or merging):
+        # Crossing: a conflict zone and an occupancy window.
+        k_out = int(ks[-1])
+        conflict = _Conflict(
+            s_in=float(np.min(occ.s_lo[i, ks])),
+            s_out=float(np.max(occ.s_hi[i, ks])),
+            t_in=float(t_an[k_in]),
+            t_out=math.inf if k_out == t_an.size - 1 else float(t_an[k_out]),
         )
-        base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
-        base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
-        follow_speed = np.where(base_plan < follow_base, v_obj[plan_idx], follow_speed)
-        follow_base = np.minimum(follow_base, base_plan)
-        # Beyond the prediction it holds its last position: be able to stop behind it.
-        if v_obj[ks[-1]] < config.stop_speed_threshold:
-            stops.append(float(rear[ks[-1]]) - config.stop_margin - half_len)
-        decisions.append(ObjectDecision(oid, decision, block_s=hold))
-    return ObstacleConstraints(
-        s_max=s_max,
-        follow_base=follow_base,
-        follow_speed=follow_speed,
-        stop_s=tuple(stops),
-        decisions=tuple(decisions),
-        occupancy=occ,
+        zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
+        held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
+        if held is None:
+            return part(ObjectDecision(oid, Decision.PASS, zone, window))
+        bound, held_stops = held_bound(*held)
+        decided = ObjectDecision(oid, Decision.YIELD, zone, window, held[0])
+        return part(decided, bound, stops=held_stops)
+    rear = np.where(valid, occ.s_lo[i], np.nan)
+    v_obj = occ.speed_along[i]
+    decision = Decision.FOLLOW
+    hold: float | None = None
+    s_max = none
+    stops: tuple[float, ...] = ()
+    if merging:
+        if ego.time_at(float(occ.s_hi[i, k_in]) + half_len) <= t_an[k_in]:
+            # The ego is past the merge point before the object enters: it merges behind.
+            return part(ObjectDecision(oid, Decision.IGNORE))
+        span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
+        if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
+            # Merging into the ego's exit from a foe lane while the ego's link is minor:
+            # a conflict like a crossing, held at the stop line, then followed.
+            gone = np.flatnonzero(valid & (occ.s_lo[i] >= span[1]))
+            conflict = _Conflict(
+                s_in=float(occ.s_lo[i, k_in]),
+                s_out=span[1],
+                t_in=float(t_an[k_in]),
+                t_out=float(t_an[gone[0]]) if gone.size else math.inf,
+            )
+            held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
+            if held is not None:
+                s_max, stops = held_bound(*held)
+                decision, hold = Decision.YIELD, held[0]
+    if float(np.max(v_obj[ks])) < config.stop_speed_threshold:
+        # Slow or stopped on the path: stop stop_margin behind it, wherever it is
+        # predicted, and be able to stop behind its final position beyond the horizon.
+        block = rear - config.stop_margin - half_len
+        final_block = float(block[ks[-1]])
+        bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
+        if lead:
+            bound = np.minimum(bound, final_block)
+        bound = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
+        first = float(np.min(bound)) if np.isfinite(bound).any() else final_block
+        return part(
+            ObjectDecision(oid, Decision.STOP, block_s=first), bound, stops=(*stops, final_block)
+        )
+    base = (
+        rear
+        - half_len
+        - config.safe_distance_margin
+        + v_obj**2 / (2.0 * abs(config.object_min_accel))
+    )
+    base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
+    base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
+    # Beyond the prediction it holds its last position: be able to stop behind it.
+    if v_obj[ks[-1]] < config.stop_speed_threshold:
+        stops = (*stops, float(rear[ks[-1]]) - config.stop_margin - half_len)
+    return part(
+        ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, v_obj[plan_idx], stops
     )

@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import functools
 import time
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 import numpy as np
@@ -31,7 +31,10 @@ from planner.obstacles import (
     EgoTiming,
     ObjectDecision,
     ObstacleConstraints,
+    SceneAnalysis,
     analyse,
+    combine,
+    object_constraint,
 )
 from planner.profiles import (
     JerkLimitedProfile,
@@ -43,7 +46,7 @@ from planner.profiles import (
 )
 from planner.qp import clear_qp_cache, solve
 from planner.route import find_route
-from planner.scenario import Scenario, box_corners
+from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
@@ -585,18 +588,32 @@ def _collisions(
     return tuple(oid for oid, h in zip(ids, hits, strict=True) if h)
 
 
-def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
-    """Plans the ego's trajectory for `scenario`.
+@dataclass(frozen=True, eq=False)
+class PreparedScene:
+    """A scene analysed once, to plan it and any of its counterfactuals (subsets of its
+    objects) without repeating the routing, the empty-scene plan or the objects' analysis.
 
-    Args:
-        scenario: A validated scenario (Scenario.from_dict / Scenario.load).
-        config: Planner configuration; defaults to PlannerConfig().
-
-    Returns:
-        The plan. Invalid input was rejected when the scenario was built; an infeasible QP gives
-        a jerk-limited emergency stop with status `fallback`, never an exception.
+    Attributes:
+        scenario: The scene.
+        config: The planner configuration.
+        road: Route, path and speed limits of the ego.
+        free: The empty-scene speed plan (the counterfactual reference).
+        timing: When the free plan reaches each s (None without objects).
+        analysis: Every object's occupancy and own constraint (None without objects).
+        t: (N+1,) the planner's time grid [s].
     """
-    start = time.perf_counter()
+
+    scenario: Scenario
+    config: PlannerConfig
+    road: RoadContext
+    free: SpeedSolution
+    timing: EgoTiming | None
+    analysis: SceneAnalysis | None
+    t: np.ndarray
+
+
+def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> PreparedScene:
+    """Routes the ego, plans the empty scene and analyses each object on its own."""
     cfg = config or _DEFAULT_CONFIG
     ego = scenario.ego
     road = road_context(
@@ -607,15 +624,33 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
         cfg.horizon.path_resolution,
         cfg.limits,
     )
-    n = cfg.horizon.steps
-    t = np.arange(n + 1) * cfg.horizon.dt
+    t = np.arange(cfg.horizon.steps + 1) * cfg.horizon.dt
     free = free_plan(road, ego.speed, cfg)
-    solution = free
+    timing: EgoTiming | None = None
+    analysis: SceneAnalysis | None = None
+    if len(scenario.objects):
+        timing = ego_timing(road, free, cfg, ego.length, ego.width)
+        lane_map = load_map(scenario.map)
+        analysis = analyse(lane_map, road.path, scenario.objects, timing, road.s0, t, cfg.obstacles)
+    return PreparedScene(scenario, cfg, road, free, timing, analysis, t)
+
+
+def plan_prepared(
+    prepared: PreparedScene, objects: Sequence[int] | np.ndarray | None = None
+) -> PlanResult:
+    """Plans a prepared scene with all its objects, or only those at the indices `objects`
+    (a counterfactual: the scene itself is not changed)."""
+    start = time.perf_counter()
+    road, t = prepared.road, prepared.t
+    ego = prepared.scenario.ego
+    solution = prepared.free
     decisions: tuple[ObjectDecision, ...] = ()
     collisions: tuple[str, ...] = ()
     lateral: LateralPlan | None = None
-    if len(scenario.objects):
-        solution, decisions, collisions, lateral = _plan_with_objects(scenario, road, free, t, cfg)
+    count = len(prepared.scenario.objects)
+    index = np.arange(count) if objects is None else np.asarray(objects, dtype=int)
+    if prepared.analysis is not None and index.size:
+        solution, decisions, collisions, lateral = _plan_with_objects(prepared, index)
     if lateral is None:
         d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
     else:
@@ -634,26 +669,58 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
     )
 
 
+def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
+    """Plans the ego's trajectory for `scenario`.
+
+    Args:
+        scenario: A validated scenario (Scenario.from_dict / Scenario.load).
+        config: Planner configuration; defaults to PlannerConfig().
+
+    Returns:
+        The plan. Invalid input was rejected when the scenario was built; an infeasible QP gives
+        a jerk-limited emergency stop with status `fallback`, never an exception.
+    """
+    start = time.perf_counter()
+    result = plan_prepared(prepare(scenario, config))
+    return replace(result, plan_time_s=time.perf_counter() - start)
+
+
 def _plan_with_objects(
-    scenario: Scenario,
-    road: RoadContext,
-    free: SpeedSolution,
-    t: np.ndarray,
-    cfg: PlannerConfig,
+    prepared: PreparedScene, index: np.ndarray
 ) -> tuple[SpeedSolution, tuple[ObjectDecision, ...], tuple[str, ...], LateralPlan | None]:
-    """Decisions, the constrained speed plan, a lateral nudge if any, and the collisions left."""
-    ego = scenario.ego
-    objects = scenario.objects
-    timing = ego_timing(road, free, cfg, ego.length, ego.width)
-    lane_map = load_map(scenario.map)
+    """Decisions, the constrained speed plan, a lateral nudge if any, and the collisions left,
+    for the objects at `index`."""
+    assert prepared.analysis is not None and prepared.timing is not None
+    cfg, road, free, t = prepared.config, prepared.road, prepared.free, prepared.t
+    timing = prepared.timing
+    ego = prepared.scenario.ego
+    objects = prepared.scenario.objects.subset(index)
+    analysis = prepared.analysis.subset(index)
+    lane_map = load_map(prepared.scenario.map)
 
-    def decide(**kwargs: frozenset[str]) -> ObstacleConstraints:
-        return analyse(lane_map, road.path, objects, timing, road.s0, t, cfg.obstacles, **kwargs)
+    def redo(changes: dict[int, dict[str, bool]]) -> SceneAnalysis:
+        """The analysis with some objects decided again (forced to yield, or nudged)."""
+        parts = list(analysis.parts)
+        for j, flags in changes.items():
+            parts[j] = object_constraint(
+                lane_map,
+                road.path,
+                analysis.occupancy,
+                j,
+                objects.ids[j],
+                timing,
+                road.s0,
+                t,
+                cfg.obstacles,
+                **flags,
+            )
+        return replace(analysis, parts=tuple(parts))
 
-    constraints = decide()
-    lateral, nudged = _nudge(scenario, road, constraints, lane_map, cfg)
+    constraints = combine(analysis)
+    lateral, nudged = _nudge(objects, ego, road, constraints, lane_map, cfg)
     if nudged:
-        constraints = decide(nudged=nudged)
+        analysis = redo({j: {"nudged": True} for j in nudged})
+        constraints = combine(analysis)
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
@@ -661,72 +728,73 @@ def _plan_with_objects(
         _collisions, t=t, length=ego.length, ids=objects.ids, analysis_dt=cfg.obstacles.analysis_dt
     )
     collisions = check(constraints, solution)
-    passed = {d.object_id for d in constraints.decisions if d.decision is Decision.PASS}
-    if passed & set(collisions):
+    passed = [
+        j
+        for j, d in enumerate(constraints.decisions)
+        if d.decision is Decision.PASS and d.object_id in collisions
+    ]
+    if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
         # its way. Yield to those too and plan again.
-        constraints = decide(force_yield=frozenset(passed & set(collisions)), nudged=nudged)
+        analysis = redo({j: {"force_yield": True} for j in passed})
+        constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)
         collisions = check(constraints, solution)
     return solution, constraints.decisions, collisions, lateral
 
 
 def _nudge(
-    scenario: Scenario,
+    objects: ObjectTracks,
+    ego: EgoState,
     road: RoadContext,
     constraints: ObstacleConstraints,
     lane_map: LaneMap,
     cfg: PlannerConfig,
-) -> tuple[LateralPlan | None, frozenset[str]]:
+) -> tuple[LateralPlan | None, tuple[int, ...]]:
     """A lateral plan around the static objects the ego would stop for, when each leaves
-    room in the lane (then they are 'nudged'); else (None, {})."""
+    room in the lane (with the indices of those 'nudged' objects); else (None, ())."""
     if not cfg.nudge.enabled:
-        return None, frozenset()
-    objects = scenario.objects
-    index = {oid: i for i, oid in enumerate(objects.ids)}
-    stopping = [d.object_id for d in constraints.decisions if d.decision is Decision.STOP]
+        return None, ()
+    stopping = [i for i, d in enumerate(constraints.decisions) if d.decision is Decision.STOP]
+    if not stopping:
+        return None, ()
     obstacles: list[NudgeObstacle] = []
     ranges: list[tuple[float, float]] = []
-    ids: list[str] = []
     path = road.path
     half_lane = np.inf
-    for oid in stopping:
-        i = index[oid]
+    for i in stopping:
         pts = objects.traj[i][objects.valid[i]]
         motion = np.max(np.hypot(*(pts - [objects.x[i], objects.y[i]]).T), initial=0.0)
         if objects.speed[i] >= cfg.nudge.static_speed or motion >= cfg.nudge.static_motion:
-            return None, frozenset()
+            return None, ()
         corners = box_corners(
             objects.x[i], objects.y[i], objects.heading[i], objects.length[i], objects.width[i]
         )
         cs, cd = path.to_frenet(corners)
         ob = NudgeObstacle(float(cs.min()), float(cs.max()), float(cd.min()), float(cd.max()))
-        lane_id = path.lane_ids[
-            int(path.lane_index[np.clip(np.searchsorted(path.s, ob.s_lo), 0, path.s.size - 1)])
-        ]
-        half_lane = min(half_lane, 0.5 * lane_map.lanes[lane_id].width)
-        room = ego_offset_range(ob, half_lane, scenario.ego.width, cfg.nudge)
+        at = int(np.clip(np.searchsorted(path.s, ob.s_lo), 0, path.s.size - 1))
+        half_lane = min(
+            half_lane, 0.5 * lane_map.lanes[path.lane_ids[int(path.lane_index[at])]].width
+        )
+        room = ego_offset_range(ob, half_lane, ego.width, cfg.nudge)
         if room is None:
-            return None, frozenset()
+            return None, ()
         obstacles.append(ob)
         ranges.append(room)
-        ids.append(oid)
-    if not obstacles:
-        return None, frozenset()
     lateral = plan_lateral(
         road.s0,
         road.d0,
         obstacles,
         ranges,
         half_lane,
-        scenario.ego.length,
-        scenario.ego.width,
+        ego.length,
+        ego.width,
         cfg.nudge,
         cfg.solver,
     )
     if lateral is None:
-        return None, frozenset()
-    return lateral, frozenset(ids)
+        return None, ()
+    return lateral, tuple(stopping)
 
 
 def clear_caches() -> None:

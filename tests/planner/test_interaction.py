@@ -182,3 +182,18 @@ def test_a_car_blocking_the_lane_is_not_nudged_but_stopped_for() -> None:
     result = plan(scene(ego_state, blocking))
     assert decision(result, "blocking") is Decision.STOP
     np.testing.assert_allclose(result.trajectory.x, -2.0, atol=1e-9)
+
+
+def test_a_prepared_scene_plans_its_counterfactuals_exactly_as_fresh_scenes() -> None:
+    from planner import plan_prepared, prepare
+
+    sc = scene(
+        ego(-30.0, -2.0, EAST, 6.0, GOAL_TOP),
+        car("A", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM),
+        car("B", 2.0, -40.0, NORTH, 10.0, GOAL_TOP),
+        car("C", -2.0, -60.0, SOUTH, 8.0, GOAL_BOTTOM),
+    )
+    prepared = prepare(sc)
+    for subset in ([], [0], [1], [2], [0, 1], [0, 1, 2]):
+        assert identical(plan_prepared(prepared, subset), plan(sc.with_objects(subset)))
+    assert identical(plan_prepared(prepared), plan(sc))
