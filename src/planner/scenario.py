@@ -115,7 +115,13 @@ class ObjectTracks:
 
     def subset(self, mask: np.ndarray | Sequence[bool] | Sequence[int]) -> ObjectTracks:
         """A masked copy holding the selected objects (boolean mask or indices)."""
-        idx = np.arange(len(self))[np.asarray(mask)] if len(self) else np.zeros(0, dtype=int)
+        arr = np.asarray(mask)
+        if arr.dtype == bool:
+            if arr.shape != (len(self),):
+                raise ValueError(f"a mask of {len(self)} booleans expected, got {arr.shape}")
+            idx = np.flatnonzero(arr)
+        else:
+            idx = arr.astype(np.intp).reshape(-1)
         return ObjectTracks(
             ids=tuple(self.ids[i] for i in idx),
             classes=tuple(self.classes[i] for i in idx),
