@@ -284,6 +284,17 @@ class PlannerConfig:
         """Builds a config from nested tables; unknown tables and keys raise ConfigError."""
         return typing.cast(PlannerConfig, _build(cls, data, prefix=""))
 
+    def to_toml(self) -> str:
+        """The configuration as TOML text that from_toml reads back (one table per component)."""
+        lines: list[str] = []
+        for top in dataclasses.fields(self):
+            section = getattr(self, top.name)
+            lines.append(f"[{top.name}]")
+            for f in dataclasses.fields(section):
+                lines.append(f"{f.name} = {_toml_value(getattr(section, f.name))}")
+            lines.append("")
+        return "\n".join(lines)
+
     @classmethod
     def from_toml(cls, path: str | Path) -> PlannerConfig:
         """Reads a TOML file of overrides (see the module docstring)."""
@@ -295,6 +306,14 @@ class PlannerConfig:
         except tomllib.TOMLDecodeError as e:
             raise ConfigError(f"config {path} is not valid TOML: {e}") from None
         return cls.from_dict(data)
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return repr(value)
 
 
 def _build(cls: type, data: Mapping[str, Any], prefix: str) -> object:

@@ -46,3 +46,11 @@ def test_bad_toml_is_rejected_with_the_key_named(tmp_path: Path, text: str, mess
     path.write_text(text)
     with pytest.raises(ConfigError, match=message):
         PlannerConfig.from_toml(path)
+
+
+def test_the_defaults_print_as_toml_that_reads_back(tmp_path: Path) -> None:
+    path = tmp_path / "defaults.toml"
+    path.write_text(PlannerConfig().to_toml())
+    assert PlannerConfig.from_toml(path) == PlannerConfig()
+    changed = PlannerConfig.from_toml(path).solver
+    assert changed.name == "osqp"
