@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from dense_scene import dense_scene
 
+from dense_scene import dense_scene
 from planner import Scenario, plan
 from planner.planner import free_plan
 
