@@ -246,7 +246,7 @@ class SolverConfig:
     name: str = "osqp"
     eps_abs: float = 1.0e-3
     eps_rel: float = 1.0e-3
-    max_iter: int = 4000
+    max_iter: int = 1500
     polish: bool = False
     rho: float = 0.3
     check_termination: int = 5

@@ -97,7 +97,6 @@ class ObstacleConstraints:
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
         follow_base: (N+1,) right-hand side of the RSS constraint
             s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= follow_base_k [m] (inf where none).
-        follow_speed: (N+1,) speed along the path of the object that sets follow_base [m/s].
         stop_s: Stop positions of the ego centre beyond which it may not go [m] (for the
             envelope, so that stops beyond the horizon are respected).
         decisions: One per object, in the scene's order.
@@ -106,7 +105,6 @@ class ObstacleConstraints:
 
     s_max: np.ndarray
     follow_base: np.ndarray
-    follow_speed: np.ndarray
     stop_s: tuple[float, ...]
     decisions: tuple[ObjectDecision, ...]
     occupancy: Occupancy
@@ -364,14 +362,12 @@ class ObjectConstraint:
         decision: What the planner does about it.
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
         follow_base: (N+1,) RSS right-hand side [m] (inf where none).
-        follow_speed: (N+1,) the object's speed along the path where it sets follow_base [m/s].
         stop_s: Stop positions for the envelope [m].
     """
 
     decision: ObjectDecision
     s_max: np.ndarray
     follow_base: np.ndarray
-    follow_speed: np.ndarray
     stop_s: tuple[float, ...] = ()
 
 
@@ -409,18 +405,14 @@ def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
     n1 = analysis.t_plan.size
     s_max = np.full(n1, np.inf)
     follow_base = np.full(n1, np.inf)
-    follow_speed = np.zeros(n1)
     stops: list[float] = []
     for part in analysis.parts:
         s_max = np.minimum(s_max, part.s_max)
-        tighter = part.follow_base < follow_base
-        follow_speed = np.where(tighter, part.follow_speed, follow_speed)
-        follow_base = np.where(tighter, part.follow_base, follow_base)
+        follow_base = np.minimum(follow_base, part.follow_base)
         stops.extend(part.stop_s)
     return ObstacleConstraints(
         s_max=s_max,
         follow_base=follow_base,
-        follow_speed=follow_speed,
         stop_s=tuple(stops),
         decisions=tuple(p.decision for p in analysis.parts),
         occupancy=analysis.occupancy,
@@ -437,6 +429,7 @@ def analyse(
     config: ObstacleConfig,
     force_yield: frozenset[str] = frozenset(),
     nudged: frozenset[str] = frozenset(),
+    s_end: float = math.inf,
 ) -> SceneAnalysis:
     """Decides about each object on its own and builds its constraint (module docstring).
 
@@ -450,6 +443,8 @@ def analyse(
         config: Obstacle parameters.
         force_yield: Crossing objects to yield to even where the ego would pass first.
         nudged: Static objects the ego passes laterally (no longitudinal constraint).
+        s_end: The ego's front never goes beyond this [m] (its goal): occupancy past it is
+            ignored.
     """
     dt_an = config.analysis_dt
     t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
@@ -457,7 +452,18 @@ def analyse(
     occ = occupancy(path, objects, t_an, half_width, config)
     parts = tuple(
         object_constraint(
-            lane_map, path, occ, i, oid, ego, s0, t_plan, config, oid in force_yield, oid in nudged
+            lane_map,
+            path,
+            occ,
+            i,
+            oid,
+            ego,
+            s0,
+            t_plan,
+            config,
+            force_yield=oid in force_yield,
+            nudged=oid in nudged,
+            s_end=s_end,
         )
         for i, oid in enumerate(objects.ids)
     )
@@ -476,6 +482,7 @@ def object_constraint(
     config: ObstacleConfig,
     force_yield: bool = False,
     nudged: bool = False,
+    s_end: float = math.inf,
 ) -> ObjectConstraint:
     """The decision and constraint for object i of the occupancy (see the module docstring)."""
     n1 = t_plan.size
@@ -490,11 +497,9 @@ def object_constraint(
         decision: ObjectDecision,
         s_max: np.ndarray = none,
         follow_base: np.ndarray = none,
-        follow_speed: np.ndarray | None = None,
         stops: tuple[float, ...] = (),
     ) -> ObjectConstraint:
-        speed = np.zeros(n1) if follow_speed is None else follow_speed
-        return ObjectConstraint(decision, s_max, follow_base, speed, stops)
+        return ObjectConstraint(decision, s_max, follow_base, stops)
 
     def held_bound(hold: float, release: float) -> tuple[np.ndarray, tuple[float, ...]]:
         bound = np.where(t_plan <= release, hold, np.inf)
@@ -503,9 +508,9 @@ def object_constraint(
     if nudged:
         return part(ObjectDecision(oid, Decision.NUDGE))
     inside = occ.inside[i]
-    # Occupancy behind the ego's rear never matters; an object alongside or behind the
-    # ego's front at t = 0 in its corridor is following traffic: ignored.
-    valid = inside & (occ.s_hi[i] > rear0)
+    # Occupancy behind the ego's rear, or beyond its goal, never matters; an object alongside
+    # or behind the ego's front at t = 0 in its corridor is following traffic: ignored.
+    valid = inside & (occ.s_hi[i] > rear0) & (occ.s_lo[i] < s_end)
     if not valid.any() or (inside[0] and occ.s_hi[i, 0] <= front0 + config.behind_tolerance):
         return part(ObjectDecision(oid, Decision.IGNORE))
     k_in = int(np.argmax(valid))
@@ -577,6 +582,4 @@ def object_constraint(
     # Beyond the prediction it holds its last position: be able to stop behind it.
     if v_obj[ks[-1]] < config.stop_speed_threshold:
         stops = (*stops, float(rear[ks[-1]]) - config.stop_margin - half_len)
-    return part(
-        ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, v_obj[plan_idx], stops
-    )
+    return part(ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, stops)

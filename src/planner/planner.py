@@ -56,6 +56,13 @@ _MAX_BOUND_ITERATIONS = 3
 # A tier's hardest stop may exceed the road's speed limit by this much and still count as
 # keeping to it [m/s].
 _RAMP_TOLERANCE = 0.5
+# Where a bound falls back to the hardest stop (the speed bound raised to it, the follow rows
+# loosened to it), it is set this much above it [m/s], [m]: a bound equal to the hardest stop
+# leaves that stop as the only feasible plan, a degenerate problem on which ADMM stalls.
+_INTERIOR_MARGIN = 0.3
+# A QP iterate that stopped at the iteration limit is still used if it keeps every bound to
+# this (in the rows' units: m, m/s, m/s^2, m/s^3) [-].
+_USABLE_VIOLATION = 0.05
 # The guess's Ruckig ramp is sampled this far beyond the horizon [s].
 _GUESS_EXTRA_TIME = 2.0
 # Length over which an initial lateral offset from the lane centre is brought back to 0, per
@@ -112,7 +119,9 @@ class PlanResult:
         iterations: QP solver iterations, summed over the solves of this plan.
         relaxed: Which comfortable limits were given up: 'accel_jerk' (hard limits used),
             'speed_limit' (the speed bound was raised to what a stop from the initial speed can
-            reach), 'qp' (no QP solution: emergency stop).
+            reach), 'rss' (a lead is closer than the RSS distance and cannot be let go far
+            enough: the ego brakes with the hard limits), 'qp' (no QP solution: emergency
+            stop).
         plan_time_s: Wall time of the whole plan [s].
         path: The reference path the plan follows.
         decisions: What the planner decided about each object (planner.obstacles).
@@ -361,18 +370,15 @@ def solve_speed(
     rss_decel = -config.obstacles.ego_min_accel
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
-    follow_speed = np.zeros(n + 1)
     road_limit = road.road_limit
     s_stop = max(road.s_goal, s0)
     if constraints is not None:
         s_max = np.minimum(s_max, constraints.s_max)
         follow_base = constraints.follow_base
-        follow_speed = constraints.follow_speed
         if constraints.stop_s:
             stop = min(constraints.stop_s)
             road_limit = np.where(path.s >= stop, 0.0, road_limit)
             s_stop = min(s_stop, max(stop, s0))
-    coef = np.where(np.isfinite(follow_base), follow_time + follow_speed / rss_decel, 1.0)
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
@@ -389,10 +395,19 @@ def solve_speed(
             brake_full, None if tier.raise_speed_bound else road_limit, path, s_stop
         ):
             continue
-        # Hard position and follow bounds must hold even for the hardest stop.
-        brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
-        if np.any(brake.s > s_max + 1.0e-6) or np.any(brake_rss > follow_base + 1.0e-6):
+        # Position bounds must hold even for the hardest stop, or the tier cannot work.
+        if np.any(brake.s > s_max + 1.0e-6):
             continue
+        # The RSS distance is a safety distance, not a wall: when even the hard limits cannot
+        # keep it (a lead already too close, as SUMO traffic often leaves it), the ego brakes
+        # as the hard limits allow (the follow rows are never tighter than the hardest stop)
+        # and the plan says so.
+        relaxed = tier.relaxed
+        brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
+        if np.any(brake_rss > follow_base + 1.0e-6):
+            if tier.name == "comfortable":
+                continue
+            relaxed = (*relaxed, "rss")
         s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
         # The guess knows the envelope but not the time-dependent holds: where it runs past
         # one, the solution will be at the hold (or behind it).
@@ -405,15 +420,18 @@ def solve_speed(
         solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         y0: np.ndarray | None = None
         for _ in range(_MAX_BOUND_ITERATIONS):
-            # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), as
-            # s + c v <= base - f(v_hat) + c v_hat with the slope c = f'(lead speed): exact at
-            # v = v_hat, and at the steady state v = lead speed the slope is exact too. Never
-            # tighter than what the hardest stop achieves (that keeps the QP feasible).
+            # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
+            # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
+            # c = f'(v_hat). f is convex, so the tangent row is a little looser than f except at
+            # v = v_hat, where it is exact; iterating v_hat -> v converges to the exact
+            # distance. Never tighter than what the hardest stop achieves (that keeps the QP
+            # feasible).
+            coef = np.where(np.isfinite(follow_base), follow_time + v_hat / rss_decel, 1.0)
             follow_max = np.maximum(
                 follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
-                brake.s + coef * brake.v,
+                brake.s + coef * brake.v + _INTERIOR_MARGIN,
             )
-            v_max = np.maximum(v_bound, brake.v)
+            v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
             # A follow row that the position and speed bounds already imply is dropped: it
             # cannot bind, and left in it would still nudge ADMM's iterates.
             follow_max = np.where(s_max + coef * v_max <= follow_max, np.inf, follow_max)
@@ -434,7 +452,11 @@ def solve_speed(
             result = solve(qp, x0, config.solver, y0)
             solve_time += result.solve_time_s
             iterations += result.iterations
-            if not result.ok:
+            # ADMM can stall on nearly degenerate problems (the only feasible plans hug the
+            # hardest stop); an iterate that keeps every bound to _USABLE_VIOLATION is used,
+            # and reintegrated below so that the motion limits hold exactly.
+            usable = result.status == "max_iter" and result.violation <= _USABLE_VIOLATION
+            if not (result.ok or usable):
                 solution = None
                 break
             s_q = result.x[layout.s] + s0
@@ -456,7 +478,7 @@ def solve_speed(
             x0, y0 = result.x.copy(), result.y.copy()
         if solution is not None:
             s_r, v_r, a_r = _reintegrate(solution[2], s0, v0, a0, lim, config.horizon.dt)
-            return SpeedSolution(s_r, v_r, a_r, PlanStatus.OK, tier.relaxed, solve_time, iterations)
+            return SpeedSolution(s_r, v_r, a_r, PlanStatus.OK, relaxed, solve_time, iterations)
     hard = config.limits
     last_resort = emergency_stop(t, s0, v0, a0, hard.hard_min_accel, hard.hard_max_jerk)
     return SpeedSolution(
@@ -580,7 +602,7 @@ def _collisions(
     idx = np.clip(np.rint(t / analysis_dt).astype(int), 0, occ.t.size - 1)
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
-    hit = occ.inside[:, idx] & (occ.s_lo[:, idx] < front) & (occ.s_hi[:, idx] > rear)
+    hit = occ.inside[:, idx] & (occ.s_lo[:, idx] <= front) & (occ.s_hi[:, idx] >= rear)
     # Nudged objects are passed laterally: the corridor along the path says nothing of them.
     nudged = [d.decision is Decision.NUDGE for d in constraints.decisions]
     hit[np.asarray(nudged, dtype=bool)] = False
@@ -631,7 +653,16 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     if len(scenario.objects):
         timing = ego_timing(road, free, cfg, ego.length, ego.width)
         lane_map = load_map(scenario.map)
-        analysis = analyse(lane_map, road.path, scenario.objects, timing, road.s0, t, cfg.obstacles)
+        analysis = analyse(
+            lane_map,
+            road.path,
+            scenario.objects,
+            timing,
+            road.s0,
+            t,
+            cfg.obstacles,
+            s_end=road.s_goal + 0.5 * ego.length,
+        )
     return PreparedScene(scenario, cfg, road, free, timing, analysis, t)
 
 
@@ -712,6 +743,7 @@ def _plan_with_objects(
                 road.s0,
                 t,
                 cfg.obstacles,
+                s_end=road.s_goal + 0.5 * ego.length,
                 **flags,
             )
         return replace(analysis, parts=tuple(parts))

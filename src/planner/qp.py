@@ -64,6 +64,8 @@ class QPSolution:
         status: "solved", "infeasible", "max_iter" or "error".
         iterations: Solver iterations (0 when the backend does not say).
         solve_time_s: Wall time of the solver call [s].
+        violation: Largest constraint violation of x, max(l - A x, A x - u, 0) (inf when x
+            is not finite).
     """
 
     x: np.ndarray
@@ -71,6 +73,7 @@ class QPSolution:
     status: str
     iterations: int
     solve_time_s: float
+    violation: float = 0.0
 
     @property
     def ok(self) -> bool:
@@ -97,6 +100,15 @@ _OSQP_STATUS = {
 # update, and the rounding of that would make a solve depend on the matrices solved before.
 _osqp_cache: OrderedDict[bytes, Any] = OrderedDict()
 _OSQP_CACHE_SIZE = 64
+
+
+def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
+    """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x)."""
+    if not np.all(np.isfinite(x)):
+        return float("inf")
+    ax = problem.A @ x
+    over = np.maximum(problem.l - ax, ax - problem.u)
+    return float(max(np.max(over, initial=0.0), 0.0))
 
 
 def clear_qp_cache() -> None:
@@ -174,7 +186,12 @@ def solve_osqp(
     if y is None or y.shape != (problem.num_constraints,) or not np.all(np.isfinite(y)):
         y = np.zeros(problem.num_constraints)
     return QPSolution(
-        x=x, y=y, status=status, iterations=int(result.info.iter), solve_time_s=elapsed
+        x=x,
+        y=y,
+        status=status,
+        iterations=int(result.info.iter),
+        solve_time_s=elapsed,
+        violation=constraint_violation(problem, x),
     )
 
 
