@@ -1,0 +1,198 @@
+"""Counterfactual relevance: how much one object changes the ego's plan (pure numpy on top of
+``planner.plan``).
+
+For a scenario with N objects:
+
+- add (the paper's eq. 2): plan in the empty scene (the reference), then once per object with
+  only that object added; relevance_n = ADE(plan({n}), plan({})).
+- remove (the baseline of earlier work): plan with all objects, then with all but object n;
+  relevance_n = ADE(plan(all \\ {n}), plan(all)). It shows confounding: when two objects each
+  make the ego stop, removing either one changes nothing.
+
+ADE is the mean over the planned steps of the Euclidean distance between the ego positions of
+the two plans. Every counterfactual is a masked copy of the one immutable scenario
+(``Scenario.with_objects``), never a mutation.
+
+Pruning (``LabelConfig.prune``, on by default) makes the same labels with fewer plans. The
+planner decides about each object from that object's predicted occupancy and the ego's plan in
+the empty scene alone (planner.obstacles), and an object it ignores adds no constraint at all.
+So one plan of the full scene tells, through ``PlanResult.decisions``, which objects the planner
+ignores; for those, plan({n}) is the reference plan (add: ADE exactly 0) and removing n, or any
+other ignored object, leaves the plan as it is (remove: ADE exactly 0, and
+plan(all \\ {n}) = plan(active \\ {n}) for the others). The labels are bit-identical to the
+definition's: tests/counterfactual/test_labels.py compares both on a hand-made scene and
+test_dataset.py on generated traffic, so a planner change that broke the argument fails there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from counterfactual.config import LabelConfig, Mode
+from planner import PlanResult, Scenario, Trajectory, plan_prepared, prepare
+from planner.obstacles import Decision
+
+_DEFAULT = LabelConfig()
+
+
+def ade(a: Trajectory, b: Trajectory) -> float:
+    """Average displacement error [m] between two planned trajectories (the paper's eq. 2).
+
+    Args:
+        a: A plan; x, y of shape (T,).
+        b: A plan on the same time grid; x, y of shape (T,).
+
+    Returns:
+        mean_k ||(a.x_k, a.y_k) - (b.x_k, b.y_k)||, >= 0; exactly 0 for identical plans.
+    """
+    if a.x.shape != b.x.shape:
+        raise ValueError(f"trajectories differ in length: {a.x.shape} vs {b.x.shape}")
+    return float(np.mean(np.hypot(a.x - b.x, a.y - b.y)))
+
+
+@dataclass(frozen=True)
+class Labels:
+    """Counterfactual labels of one scenario, N objects in the scenario's order.
+
+    Attributes:
+        object_ids: (N,) object ids.
+        add: (N,) add-one relevance [m] (NaN when the add mode was not asked for).
+        remove: (N,) removal relevance [m] (NaN when the remove mode was not asked for).
+        add_status: (N,) status of each add-one plan ('ok' | 'fallback'; '' when not run).
+        remove_status: (N,) status of each all-but-one plan ('' when not run).
+        decisions: (N,) the planner's decision about each object in the full scene
+            ('ignore', 'stop', 'follow', 'yield', 'pass'; '' when the full scene was not
+            planned).
+        reference_status: Status of the empty-scene plan (the add mode's reference).
+        full_status: Status of the full-scene plan (the remove mode's reference; '' when not
+            planned).
+        plans: Number of planner calls made.
+        plan_time_s: Their summed wall time [s].
+        solve_time_s: The part of it spent in the QP solver [s].
+    """
+
+    object_ids: tuple[str, ...]
+    add: np.ndarray
+    remove: np.ndarray
+    add_status: tuple[str, ...]
+    remove_status: tuple[str, ...]
+    decisions: tuple[str, ...]
+    reference_status: str
+    full_status: str
+    plans: int
+    plan_time_s: float = 0.0
+    solve_time_s: float = 0.0
+
+    def relevance(self, mode: Mode | str = Mode.ADD) -> dict[str, float]:
+        """{object id: relevance [m]} for one mode."""
+        values = self.add if Mode(mode) is Mode.ADD else self.remove
+        return {oid: float(v) for oid, v in zip(self.object_ids, values, strict=True)}
+
+
+def label(
+    scenario: Scenario,
+    modes: Iterable[Mode | str] = (Mode.ADD, Mode.REMOVE),
+    config: LabelConfig | None = None,
+) -> Labels:
+    """Labels every object of a scenario by its counterfactual relevance.
+
+    Each distinct set of objects is planned once: with one or two objects the removal and the
+    add-one scenes coincide, and the set of objects the planner does not ignore plans like the
+    full scene (module docstring).
+
+    Args:
+        scenario: A validated scenario (it is never modified).
+        modes: The counterfactuals to compute.
+        config: Planner configuration and pruning; defaults to LabelConfig().
+
+    Returns:
+        The labels; objects in the scenario's order.
+    """
+    cfg = config or _DEFAULT
+    wanted = {Mode(m) for m in modes}
+    n = len(scenario.objects)
+    ids = scenario.objects.ids
+    planner = _Planner(scenario, cfg)
+    reference = planner.plan(())
+    add = np.full(n, np.nan)
+    remove = np.full(n, np.nan)
+    add_status = [""] * n
+    remove_status = [""] * n
+    decisions = [""] * n
+    full: PlanResult | None = None
+    if n and (cfg.prune or Mode.REMOVE in wanted):
+        full = planner.plan(tuple(range(n)))
+        by_id = {d.object_id: d.decision.value for d in full.decisions}
+        decisions = [by_id.get(oid, "") for oid in ids]
+    # The objects whose counterfactual plans must be made; the planner ignores the others.
+    if cfg.prune and full is not None:
+        active = tuple(i for i in range(n) if decisions[i] != Decision.IGNORE.value)
+        if active:
+            planner.known.setdefault(active, full)
+    else:
+        active = tuple(range(n))
+    if Mode.ADD in wanted:
+        for i in range(n):
+            alone = planner.plan((i,)) if i in active else reference
+            add[i] = ade(alone.trajectory, reference.trajectory) if i in active else 0.0
+            add_status[i] = alone.status.value
+    if Mode.REMOVE in wanted and full is not None:
+        for i in range(n):
+            without = planner.plan(tuple(j for j in active if j != i)) if i in active else full
+            remove[i] = ade(without.trajectory, full.trajectory) if i in active else 0.0
+            remove_status[i] = without.status.value
+    return Labels(
+        object_ids=ids,
+        add=add,
+        remove=remove,
+        add_status=tuple(add_status),
+        remove_status=tuple(remove_status),
+        decisions=tuple(decisions),
+        reference_status=reference.status.value,
+        full_status=full.status.value if full is not None else "",
+        plans=planner.calls,
+        plan_time_s=planner.plan_time_s,
+        solve_time_s=planner.solve_time_s,
+    )
+
+
+def relevance(
+    scenario: Scenario, mode: Mode | str = Mode.ADD, config: LabelConfig | None = None
+) -> dict[str, float]:
+    """{object id: relevance [m]} of every object in a scenario.
+
+    Args:
+        scenario: A validated scenario.
+        mode: 'add' (the paper's add-one ADE) or 'remove' (the removal baseline).
+        config: Planner configuration and pruning; defaults to LabelConfig().
+
+    Returns:
+        The relevance of each object [m], >= 0, in the scenario's order.
+    """
+    return label(scenario, modes=(mode,), config=config).relevance(mode)
+
+
+class _Planner:
+    """Plans subsets of one scenario's objects, each distinct subset once, from one prepared
+    scene (planner.prepare: the route, the empty-scene plan and every object's analysis are
+    made once; plan_prepared gives the same plans as fresh scenes, bit for bit)."""
+
+    def __init__(self, scenario: Scenario, config: LabelConfig) -> None:
+        self.prepared = prepare(scenario, config.planner)
+        self.known: dict[tuple[int, ...], PlanResult] = {}
+        self.calls = 0
+        self.plan_time_s = 0.0
+        self.solve_time_s = 0.0
+
+    def plan(self, objects: tuple[int, ...]) -> PlanResult:
+        """The plan with the objects at these indices (ascending) only."""
+        if objects not in self.known:
+            result = plan_prepared(self.prepared, list(objects))
+            self.calls += 1
+            self.plan_time_s += result.plan_time_s
+            self.solve_time_s += result.solve_time_s
+            self.known[objects] = result
+        return self.known[objects]
