@@ -57,8 +57,9 @@ _MAX_BOUND_ITERATIONS = 3
 # keeping to it [m/s].
 _RAMP_TOLERANCE = 0.5
 # Where a bound falls back to the hardest stop (the speed bound raised to it, the follow rows
-# loosened to it), it is set this much above it [m/s], [m]: a bound equal to the hardest stop
-# leaves that stop as the only feasible plan, a degenerate problem on which ADMM stalls.
+# loosened to it), it is set as if that stop were this much faster [m/s]: a bound equal to the
+# hardest stop leaves that stop as the only feasible plan, a degenerate problem on which ADMM
+# stalls.
 _INTERIOR_MARGIN = 0.3
 # A QP iterate that stopped at the iteration limit is still used if it keeps every bound to
 # this (in the rows' units: m, m/s, m/s^2, m/s^3) [-].
@@ -429,7 +430,7 @@ def solve_speed(
             coef = np.where(np.isfinite(follow_base), follow_time + v_hat / rss_decel, 1.0)
             follow_max = np.maximum(
                 follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
-                brake.s + coef * brake.v + _INTERIOR_MARGIN,
+                brake.s + coef * (brake.v + _INTERIOR_MARGIN),
             )
             v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
             # A follow row that the position and speed bounds already imply is dropped: it
