@@ -8,7 +8,7 @@ import numpy as np
 
 from planner import Scenario
 from planner.lanemap import load_map
-from planner.predict import along_route
+from planner.predict import along_route, object_dict
 
 SOUTH, NORTH, EAST, WEST = -math.pi / 2, math.pi / 2, 0.0, math.pi
 # (x, y) at distance u from the junction centre on each lane, its heading and its exits.
@@ -44,18 +44,6 @@ def dense_scene(count: int = 20, seed: int = 3) -> Scenario:
             goal = at(260.0)
         x, y = at(u)
         pts = along_route(lane_map, (x, y), heading, goal, speed)
-        objects.append(
-            {
-                "id": f"o{i}",
-                "class": "vehicle",
-                "length": 5.0,
-                "width": 2.1,
-                "x": x,
-                "y": y,
-                "heading": heading,
-                "speed": speed,
-                "predicted_trajectory": {"dt": 0.5, "points": pts.tolist()},
-            }
-        )
+        objects.append(object_dict(f"o{i}", x, y, heading, speed, pts))
     ego = {"x": -2.0, "y": 60.0, "heading": SOUTH, "speed": 12.0, "goal": {"x": -2.0, "y": -250.0}}
     return Scenario.from_dict({"map": "town01_t", "ego": ego, "objects": objects})

@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 
 from planner.lanemap import load_map
-from planner.predict import along_route, standing
+from planner.predict import along_route, object_dict, standing
 
 SOUTH, NORTH, EAST = -math.pi / 2, math.pi / 2, 0.0
 BOTTOM, TOP = (-2.0, -250.0), (2.0, 250.0)
@@ -39,17 +39,7 @@ def car(oid, x, y, heading, speed, goal=None, points=None):
             else along_route(lane_map, (x, y), heading, goal, speed)
         )
         points = points.round(3).tolist()
-    return {
-        "id": oid,
-        "class": "vehicle",
-        "length": 5.0,
-        "width": 2.1,
-        "x": x,
-        "y": y,
-        "heading": heading,
-        "speed": speed,
-        "predicted_trajectory": {"dt": 0.5, "points": points},
-    }
+    return object_dict(oid, x, y, heading, speed, points)
 
 
 EXAMPLES = {

@@ -529,8 +529,9 @@ def _reintegrate(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The QP solution made exactly consistent: its jerks clipped to the tier's limits, the
     accelerations to theirs, then integrated with the QP's own constant-jerk dynamics from the
-    initial state (speed clipped at 0). ADMM meets the limits only to its tolerance (a few
-    hundredths); this removes that, and moves positions by far less than a centimetre."""
+    initial state (the speed held at 0 where it would turn negative). ADMM meets the limits
+    only to its tolerance (a few hundredths); this removes that, and moves positions by
+    centimetres at most."""
     n1 = a.size
     jerk_lo, jerk_hi = lim.min_jerk * dt, lim.max_jerk * dt
     acc_list = [float(a0)]
@@ -539,25 +540,22 @@ def _reintegrate(
         step = min(max(target - prev, jerk_lo), jerk_hi)
         acc_list.append(min(max(prev + step, lim.min_accel), lim.max_accel))
     v_list, s_list = [float(v0)], [float(s0)]
-    stopped_at = n1
     for k in range(n1 - 1):
         v_next = v_list[k] + 0.5 * (acc_list[k] + acc_list[k + 1]) * dt
         if v_next < 0.0:
-            # Stopped within the step: hold there (the acceleration ends at 0).
-            stopped_at = k + 1
-            s_list.append(s_list[k] + 0.5 * v_list[k] * dt)
+            # Standing (the QP's v >= 0 held only to its tolerance): the speed stays at 0 and
+            # the position where it is; the accelerations are left as they are, within their
+            # limits, so that a plan that waits and then goes still goes.
             v_list.append(0.0)
-            break
+            s_list.append(s_list[k] + 0.5 * v_list[k] * dt)
+            continue
         v_list.append(v_next)
         s_list.append(
             s_list[k] + v_list[k] * dt + acc_list[k] * dt**2 / 3.0 + acc_list[k + 1] * dt**2 / 6.0
         )
     acc = np.asarray(acc_list)
-    v = np.zeros(n1)
-    s = np.full(n1, s_list[-1])
-    v[: len(v_list)] = v_list
-    s[: len(s_list)] = s_list
-    acc[stopped_at:] = 0.0
+    v = np.asarray(v_list)
+    s = np.asarray(s_list)
     return s, v, acc
 
 

@@ -51,3 +51,30 @@ def along_route(
 def standing(xy: ArrayLike, steps: int = 20) -> np.ndarray:
     """Positions (steps, 2) [m] of an object that stays where it is."""
     return np.repeat(np.asarray(xy, float).reshape(1, 2), steps, axis=0)
+
+
+def object_dict(
+    oid: str,
+    x: float,
+    y: float,
+    heading: float,
+    speed: float,
+    points: ArrayLike,
+    dt: float = 0.5,
+    length: float = 5.0,
+    width: float = 2.1,
+    cls: str = "vehicle",
+) -> dict[str, object]:
+    """One object of the scenario JSON format (a 5.0 x 2.1 m car by default, the paper's only
+    object type), with its predicted centre positions `points` (K, 2) [m] at t = dt, 2 dt, ..."""
+    return {
+        "id": oid,
+        "class": cls,
+        "length": length,
+        "width": width,
+        "x": x,
+        "y": y,
+        "heading": heading,
+        "speed": speed,
+        "predicted_trajectory": {"dt": dt, "points": np.asarray(points, float).tolist()},
+    }

@@ -10,6 +10,7 @@ from pathlib import Path
 from counterfactual import ade
 from counterfactual.dataset import WorkUnit
 from planner import Scenario, plan
+from planner.predict import object_dict
 
 HALF_PI = math.pi / 2.0
 
@@ -18,17 +19,7 @@ def car(oid: str, x: float, y: float, heading: float, speed: float) -> dict[str,
     """A 5 x 2.1 m car predicted straight on at constant speed, 20 points at 0.5 s."""
     vx, vy = speed * math.cos(heading), speed * math.sin(heading)
     points = [[x + vx * 0.5 * k, y + vy * 0.5 * k] for k in range(1, 21)]
-    return {
-        "id": oid,
-        "class": "vehicle",
-        "length": 5.0,
-        "width": 2.1,
-        "x": x,
-        "y": y,
-        "heading": heading,
-        "speed": speed,
-        "predicted_trajectory": {"dt": 0.5, "points": points},
-    }
+    return object_dict(oid, x, y, heading, speed, points)
 
 
 def fig1(ego_speed: float = 8.0) -> Scenario:

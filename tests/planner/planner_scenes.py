@@ -9,7 +9,7 @@ import numpy as np
 
 from planner import PlanResult, Scenario
 from planner.lanemap import load_map
-from planner.predict import along_route, standing
+from planner.predict import along_route, object_dict, standing
 
 SOUTH = -math.pi / 2
 NORTH = math.pi / 2
@@ -48,17 +48,7 @@ def car(
         pts = standing((x, y))
     else:
         pts = along_route(lane_map, (x, y), heading, goal, speed, **motion)
-    return {
-        "id": oid,
-        "class": "vehicle",
-        "length": 5.0,
-        "width": 2.1,
-        "x": x,
-        "y": y,
-        "heading": heading,
-        "speed": speed,
-        "predicted_trajectory": {"dt": 0.5, "points": pts.tolist()},
-    }
+    return object_dict(oid, x, y, heading, speed, pts)
 
 
 def scene(ego_state: dict, *objects: dict) -> Scenario:
