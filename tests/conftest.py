@@ -1,13 +1,21 @@
 """Shared fixtures: the built-in map and a small generated two-lane crossing."""
 
+import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from planner.lanemap import LaneMap, load_map
+
+# CI runs the same hypothesis examples every time (no flaky red builds); locally each run
+# explores new ones.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @pytest.fixture(scope="session")
