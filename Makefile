@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/python -m planner.demo --out artifacts
+	$(BIN)/python -m model.demo --out artifacts
 
 test: $(STAMP) lint typecheck pytest
 

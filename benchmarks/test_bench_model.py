@@ -1,0 +1,127 @@
+"""Benchmarks of the learned relevance model (run with `pytest benchmarks --benchmark`).
+
+The model is trained on a small generated dataset with early stopping off, so that it holds
+the full tree cap (LightGBMConfig.max_rounds) like a model trained on 10,000 scenarios, and
+compiled for this CPU. Set RELEVANCE_BENCH_MODEL to a model directory to time that one instead.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compile_model, load_data
+from model.heatmap import PAPER_FIGURES, HeatmapBuilder
+from model.train import save_model, train_model
+
+SCENARIOS = 100
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from counterfactual import GenerateConfig
+    from counterfactual.dataset import generate_dataset
+
+    out = tmp_path_factory.mktemp("bench") / "dataset"
+    config = GenerateConfig(map="town01_t", scenarios=SCENARIOS, seed=3, scenarios_per_run=25)
+    generate_dataset(config, out, workers=2, progress=False)
+    return out
+
+
+@pytest.fixture(scope="module")
+def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
+    given = os.environ.get("RELEVANCE_BENCH_MODEL")
+    if given:
+        return RelevanceModel.load(given)
+    cap = LightGBMConfig().max_rounds
+    config = TrainConfig(
+        feature_set=FeatureSet.EXTENDED,
+        lightgbm=LightGBMConfig(early_stopping_rounds=cap, max_rounds=cap, min_data_in_leaf=5),
+    )
+    data = load_data(dataset, config.feature_set, config.features)
+    result = train_model(data, config)
+    out = tmp_path_factory.mktemp("bench") / "model"
+    save_model(out, data, config, result, dataset)
+    compile_model(out)
+    loaded = RelevanceModel.load(out)
+    assert loaded.compiled
+    return loaded
+
+
+@pytest.fixture(scope="module")
+def features(dataset: Path, model: RelevanceModel) -> np.ndarray:
+    return load_data(dataset, model.feature_set, model.feature_config).features
+
+
+def test_predict_one_object(benchmark, record_target, model, features) -> None:
+    one = np.ascontiguousarray(features[:1])
+    benchmark(model.predict_features, one)
+    record_target("model predict, 1 object (median)", benchmark.stats.stats.median, 200e-6, "us")
+
+
+def test_predict_a_batch_of_1100_objects(benchmark, record_target, model, features) -> None:
+    rows = np.resize(np.arange(len(features)), 1100)
+    batch = np.ascontiguousarray(features[rows])
+    benchmark(model.predict_features, batch)
+    per_object = benchmark.stats.stats.median / 1100
+    record_target("model predict, 1,100-object batch, per object", per_object, 5e-6, "us")
+
+
+def test_whole_heatmap(benchmark, record_target, model) -> None:
+    ego = PAPER_FIGURES["fig5_top_straight_50kmh"]
+    builder = HeatmapBuilder(model)
+    start = time.perf_counter()
+    grid = builder.grid("town01_t", ego)
+    cold = time.perf_counter() - start
+    assert np.isfinite(grid.relevance).sum() > 400
+    benchmark(builder.grid, "town01_t", ego)
+    record_target("heatmap, whole grid, warm (median)", benchmark.stats.stats.median, 50e-3, "ms")
+    record_target("  heatmap cold: map template + features (no target)", cold, float("inf"), "ms")
+    other = HeatmapBuilder(model)
+    other.template("town01_t", ego)
+    start = time.perf_counter()
+    other.grid("town01_t", ego)
+    record_target(
+        "  heatmap, new ego pose, template cached (no target)",
+        time.perf_counter() - start,
+        float("inf"),
+        "ms",
+    )
+
+
+def test_learned_model_against_online_counterfactuals(benchmark, record_target, model, dataset):
+    """The same objects: the model (features + prediction per scene) against a planner call
+    per object (counterfactual.label, add mode, no pruning: the paper's online analysis)."""
+    from counterfactual import LabelConfig, label
+    from counterfactual.dataset import scenarios_from_table
+    from model.data import read_rows
+
+    table, _ = read_rows(dataset)
+    scenes = [s for _, s in scenarios_from_table(table)][:10]
+    objects = sum(len(s.objects) for s in scenes)
+    config = LabelConfig(prune=False)
+    start = time.perf_counter()
+    for scene in scenes:
+        label(scene, modes=("add",), config=config)
+    online = time.perf_counter() - start
+
+    def learned() -> None:
+        for scene in scenes:
+            model.predict(scene)
+
+    benchmark.pedantic(learned, rounds=5, iterations=1)
+    ratio = benchmark.stats.stats.median / online
+    record_target(f"  model vs counterfactual time, {objects} objects (ratio)", ratio, 1.0, "x")
+    record_target(
+        "  counterfactual analysis per object (no target)", online / objects, float("inf"), "us"
+    )
+    record_target(
+        "  model.predict(scenario) per object (no target)",
+        benchmark.stats.stats.median / objects,
+        float("inf"),
+        "us",
+    )

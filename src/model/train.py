@@ -1,0 +1,332 @@
+"""Command line and API: train the relevance regressor.
+
+    python -m model.train --data DIR|FILE.csv --out MODEL_DIR [--features paper|extended]
+        [--search N] [--seed S] [--no-compile]
+
+LightGBM regression on `relevance` (add-one ADE [m]). Protocol: the scenarios are split 80/20
+(grouped: no scenario on both sides); 10% of the training scenarios are held apart for the
+early stopping (RMSE, 50 rounds) and, with --search N, for the N trials of Bayesian search
+(optuna's TPE); the test scenarios are only used for the final metrics. The paper's
+configuration is the default (75 leaves, learning rate 0.05, max depth 19, lambda_l2 1.7).
+
+Writes MODEL_DIR/model.txt (LightGBM text), metadata.json, probe.npz, split.json (the test
+scenario ids), metrics.json (test metrics, by side and by ego speed) and, unless --no-compile,
+the trees compiled for this CPU. Prints metrics.json's headline numbers as one JSON line.
+Invalid input: one line `error: ...` on stderr, exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import importlib.metadata
+import json
+import platform
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from model.config import FeatureSet, LightGBMConfig, TrainConfig
+from model.data import DataError, LabelledData, grouped_split, load_data
+from model.inference import (
+    FORMAT_VERSION,
+    METADATA_FILE,
+    METRICS_FILE,
+    MODEL_FILE,
+    PROBE_FILE,
+    ModelError,
+    compile_model,
+    sha256_of,
+)
+from model.metrics import evaluate_predictions
+
+SPLIT_FILE = "split.json"
+_PROBE_ROWS = 64
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """A trained model.
+
+    Attributes:
+        booster: The LightGBM booster (best iteration).
+        lightgbm: The configuration it was trained with (after any search).
+        best_iteration: Trees kept.
+        train_scenarios: (S_train,) scenario ids used for fitting and early stopping.
+        test_scenarios: (S_test,) held-out scenario ids.
+        metrics: Test metrics (evaluate_predictions).
+        search: The search's trials (params and validation RMSE), empty without search.
+        seconds: Wall time of the fit (search included) [s].
+    """
+
+    booster: Any
+    lightgbm: LightGBMConfig
+    best_iteration: int
+    train_scenarios: np.ndarray
+    test_scenarios: np.ndarray
+    metrics: dict[str, Any]
+    search: tuple[dict[str, Any], ...]
+    seconds: float
+
+
+def fit_booster(
+    data: LabelledData,
+    fit: np.ndarray,
+    valid: np.ndarray,
+    cfg: LightGBMConfig,
+    seed: int,
+) -> tuple[Any, float]:
+    """Fits LightGBM on the `fit` rows with early stopping on the `valid` rows.
+
+    Returns:
+        (booster at its best iteration, validation RMSE [m]).
+    """
+    import lightgbm as lgb
+
+    params = cfg.params(seed)
+    train_set = lgb.Dataset(
+        data.features[fit], data.relevance[fit], feature_name=list(data.names), free_raw_data=True
+    )
+    valid_set = lgb.Dataset(data.features[valid], data.relevance[valid], reference=train_set)
+    booster = lgb.train(
+        params,
+        train_set,
+        num_boost_round=cfg.max_rounds,
+        valid_sets=[valid_set],
+        valid_names=["valid"],
+        callbacks=[lgb.early_stopping(cfg.early_stopping_rounds, verbose=False)],
+    )
+    rmse = float(booster.best_score["valid"]["rmse"])
+    return booster, rmse
+
+
+def search_config(
+    data: LabelledData,
+    fit: np.ndarray,
+    valid: np.ndarray,
+    base: LightGBMConfig,
+    trials: int,
+    seed: int,
+) -> tuple[LightGBMConfig, tuple[dict[str, Any], ...]]:
+    """Bayesian search (optuna TPE, seeded) over the tree shape and regularisation; each trial
+    is scored by its early-stopped validation RMSE. The paper's configuration is trial 0.
+
+    Returns:
+        (the best configuration, every trial's params and RMSE).
+    """
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+
+    def objective(trial: optuna.Trial) -> float:
+        cfg = replace(
+            base,
+            num_leaves=trial.suggest_int("num_leaves", 15, 255, log=True),
+            learning_rate=trial.suggest_float("learning_rate", 0.02, 0.2, log=True),
+            max_depth=trial.suggest_int("max_depth", 4, 20),
+            lambda_l2=trial.suggest_float("lambda_l2", 1e-3, 10.0, log=True),
+            min_data_in_leaf=trial.suggest_int("min_data_in_leaf", 5, 200, log=True),
+            feature_fraction=trial.suggest_float("feature_fraction", 0.5, 1.0),
+        )
+        _, rmse = fit_booster(data, fit, valid, cfg, seed)
+        return rmse
+
+    sampler = optuna.samplers.TPESampler(seed=seed)
+    study = optuna.create_study(direction="minimize", sampler=sampler)
+    study.enqueue_trial(
+        {
+            "num_leaves": base.num_leaves,
+            "learning_rate": base.learning_rate,
+            "max_depth": base.max_depth,
+            "lambda_l2": base.lambda_l2,
+            "min_data_in_leaf": base.min_data_in_leaf,
+            "feature_fraction": base.feature_fraction,
+        }
+    )
+    study.optimize(objective, n_trials=trials)
+    best = replace(base, **study.best_params)
+    history = tuple({"params": t.params, "valid_rmse": t.value} for t in study.trials)
+    return best, history
+
+
+def train_model(data: LabelledData, config: TrainConfig) -> TrainResult:
+    """The whole protocol (module doc) on labelled data.
+
+    Raises:
+        DataError: fewer than 3 scenarios (the split needs test, validation and fit parts).
+    """
+    start = time.perf_counter()
+    if len(np.unique(data.scenario_id)) < 3:
+        raise DataError("training needs rows of at least 3 scenarios")
+    train, test = grouped_split(data.scenario_id, config.test_fraction, config.seed)
+    inner_fit, inner_valid = grouped_split(
+        data.scenario_id[train], config.validation_fraction, config.seed + 1
+    )
+    fit = np.zeros(len(data), dtype=bool)
+    valid = np.zeros(len(data), dtype=bool)
+    fit[np.flatnonzero(train)[inner_fit]] = True
+    valid[np.flatnonzero(train)[inner_valid]] = True
+    lgb_cfg = config.lightgbm
+    history: tuple[dict[str, Any], ...] = ()
+    if config.search_trials > 0:
+        lgb_cfg, history = search_config(
+            data, fit, valid, lgb_cfg, config.search_trials, config.seed
+        )
+    booster, _ = fit_booster(data, fit, valid, lgb_cfg, config.seed)
+    best = int(booster.best_iteration) or booster.current_iteration()
+    raw = booster.predict(data.features[test], num_iteration=best)
+    predicted = np.where(raw < config.relevant_threshold, 0.0, raw)
+    metrics = evaluate_predictions(
+        data.relevance[test],
+        predicted,
+        config.relevant_threshold,
+        ego_side=data.ego_side[test],
+        obj_side=data.obj_side[test],
+        ego_speed=data.ego_speed[test],
+    )
+    return TrainResult(
+        booster=booster,
+        lightgbm=lgb_cfg,
+        best_iteration=best,
+        train_scenarios=np.unique(data.scenario_id[train]),
+        test_scenarios=np.unique(data.scenario_id[test]),
+        metrics=metrics,
+        search=history,
+        seconds=time.perf_counter() - start,
+    )
+
+
+def package_versions() -> dict[str, str | None]:
+    """Versions of the packages a model depends on (None: not installed)."""
+    out: dict[str, str | None] = {"python": platform.python_version()}
+    for name in ("relevance", "numpy", "lightgbm", "pyarrow", "optuna", "lleaves", "llvmlite"):
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def save_model(
+    out: str | Path,
+    data: LabelledData,
+    config: TrainConfig,
+    result: TrainResult,
+    data_path: str | Path,
+) -> dict[str, Any]:
+    """Writes a model directory (module doc); returns the metrics written."""
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    model_path = folder / MODEL_FILE
+    result.booster.save_model(str(model_path), num_iteration=result.best_iteration)
+    test_rows = np.isin(data.scenario_id, result.test_scenarios)
+    probe = data.features[test_rows][:_PROBE_ROWS]
+    if not len(probe):
+        probe = data.features[:_PROBE_ROWS]
+    probe_pred = result.booster.predict(probe, num_iteration=result.best_iteration)
+    np.savez(folder / PROBE_FILE, features=probe, predictions=probe_pred)
+    metadata = {
+        "format": FORMAT_VERSION,
+        "feature_set": config.feature_set.value,
+        "feature_names": list(data.names),
+        "feature_config": dataclasses.asdict(config.features),
+        "relevant_threshold": config.relevant_threshold,
+        "model_sha256": sha256_of(model_path),
+        "num_trees": result.best_iteration,
+        "lightgbm": dataclasses.asdict(result.lightgbm),
+        "train": {
+            "seed": config.seed,
+            "test_fraction": config.test_fraction,
+            "validation_fraction": config.validation_fraction,
+            "search_trials": config.search_trials,
+            "seconds": result.seconds,
+        },
+        "dataset": {
+            "path": str(Path(data_path).resolve()),
+            "source": data.source,
+            "rows": len(data),
+            "scenarios": len(np.unique(data.scenario_id)),
+            "manifest": data.manifest,
+        },
+        "versions": package_versions(),
+    }
+    (folder / METADATA_FILE).write_text(json.dumps(metadata, indent=1) + "\n")
+    split = {
+        "test_scenarios": result.test_scenarios.tolist(),
+        "train_scenarios": result.train_scenarios.tolist(),
+    }
+    (folder / SPLIT_FILE).write_text(json.dumps(split) + "\n")
+    metrics = {
+        "split": "test",
+        "feature_set": config.feature_set.value,
+        "num_trees": result.best_iteration,
+        "train_rows": int((~test_rows).sum()),
+        "train_seconds": result.seconds,
+        **result.metrics,
+    }
+    if result.search:
+        metrics["search"] = list(result.search)
+    (folder / METRICS_FILE).write_text(json.dumps(metrics, indent=1) + "\n")
+    return metrics
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit code."""
+    from planner.cli import fail
+
+    parser = argparse.ArgumentParser(
+        prog="python -m model.train", description="Train the LightGBM relevance regressor."
+    )
+    parser.add_argument("--data", required=True, help="dataset directory or authors' CSV")
+    parser.add_argument("--out", required=True, help="model directory to write")
+    parser.add_argument(
+        "--features", choices=[f.value for f in FeatureSet], default=FeatureSet.PAPER.value
+    )
+    parser.add_argument("--search", type=int, default=0, help="trials of Bayesian search")
+    parser.add_argument("--seed", type=int, default=0, help="seed of split, LightGBM, search")
+    parser.add_argument(
+        "--max-trees", type=int, default=LightGBMConfig.max_rounds, help="tree count cap"
+    )
+    parser.add_argument(
+        "--compile",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="compile the trees for this CPU with lleaves (fast inference)",
+    )
+    args = parser.parse_args(argv)
+    if args.search < 0:
+        fail(f"--search must be >= 0, got {args.search}")
+    if args.seed < 0:
+        fail(f"--seed must be >= 0, got {args.seed}")
+    if args.max_trees < 1:
+        fail(f"--max-trees must be >= 1, got {args.max_trees}")
+    config = TrainConfig(
+        feature_set=FeatureSet(args.features),
+        lightgbm=LightGBMConfig(max_rounds=args.max_trees),
+        seed=args.seed,
+        search_trials=args.search,
+    )
+    try:
+        data = load_data(args.data, config.feature_set, config.features)
+        result = train_model(data, config)
+    except DataError as e:
+        fail(str(e))
+    metrics = save_model(args.out, data, config, result, args.data)
+    if args.compile:
+        try:
+            compile_model(args.out)
+        except ModelError as e:
+            sys.stderr.write(f"warning: not compiled: {e}\n")
+    headline = {k: metrics[k] for k in ("rmse", "r2", "mae", "n", "f1_relevant", "num_trees")}
+    json.dump({"out": str(args.out), **headline}, sys.stdout)
+    sys.stdout.write("\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
