@@ -190,6 +190,9 @@ class EgoConfig:
         clearance: A sampled ego whose box comes closer than this [m], lengthwise, to a
             vehicle's box in the same lane is drawn again (the ego does not sit on a car).
         max_attempts: Draws per snapshot before the scenario is recorded as failed.
+        attempts_per_lane: Position draws on one drawn lane before another lane is drawn: a
+            lane is redrawn only when it has no room, so that lanes with queues (the stem's
+            stop line) are not under-represented.
     """
 
     distance_range: tuple[float, float] = (15.0, 50.0)
@@ -199,6 +202,7 @@ class EgoConfig:
     width: float = 2.1
     clearance: float = 1.0
     max_attempts: int = 200
+    attempts_per_lane: int = 20
 
     def validate(self) -> None:
         """Raises ConfigError on empty ranges or non-positive sizes."""
@@ -210,8 +214,10 @@ class EgoConfig:
                 raise ConfigError(f"ego.{name} must be 0 <= low <= high, got {low, high}")
         if self.object_range <= 0.0 or self.length <= 0.0 or self.width <= 0.0:
             raise ConfigError("ego: object_range, length and width must be > 0")
-        if self.clearance < 0.0 or self.max_attempts < 1:
-            raise ConfigError("ego: need clearance >= 0 and max_attempts >= 1")
+        if self.clearance < 0.0 or self.max_attempts < 1 or self.attempts_per_lane < 1:
+            raise ConfigError(
+                "ego: need clearance >= 0, max_attempts >= 1 and attempts_per_lane >= 1"
+            )
 
 
 @dataclass(frozen=True)

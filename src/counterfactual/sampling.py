@@ -3,7 +3,9 @@
 The ego is sampled as the paper and its released data do:
 
 - a junction of the map (uniform among those that are not dead ends), then one of its incoming
-  lanes (uniform);
+  lanes (uniform); positions on that lane are drawn again while they overlap traffic
+  (EgoConfig.attempts_per_lane times) before another lane is drawn, so that lanes with queues
+  keep their share;
 - a driving distance d to the junction centre, uniform in EgoConfig.distance_range (15-50 m):
   the rest of the lane to its stop line plus the stop line's distance from the junction centre;
   on lanes shorter than that the ego is placed on a random predecessor;
@@ -196,10 +198,13 @@ def sample_ego(
     junctions = approach_junctions(lane_map)
     if not junctions:
         raise SamplingError(f"map {map_name} has no junction with a drivable incoming lane")
-    for _ in range(config.max_attempts):
-        junction_id = junctions[int(rng.integers(len(junctions)))]
-        lanes = approach_lanes(lane_map, junction_id)
-        lane_id = lanes[int(rng.integers(len(lanes)))]
+    junction_id, lane_id = "", ""
+    for attempt in range(config.max_attempts):
+        if attempt % config.attempts_per_lane == 0:
+            # A new lane only when the last one had no room (see EgoConfig.attempts_per_lane).
+            junction_id = junctions[int(rng.integers(len(junctions)))]
+            lanes = approach_lanes(lane_map, junction_id)
+            lane_id = lanes[int(rng.integers(len(lanes)))]
         distance = float(rng.uniform(*config.distance_range))
         start = place_before_junction(lane_map, lane_id, junction_id, distance, rng)
         speed_fraction = float(rng.uniform(0.0, 1.0))
