@@ -7,6 +7,7 @@ compiled for this CPU. Set RELEVANCE_BENCH_MODEL to a model directory to time th
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
 from pathlib import Path
@@ -81,14 +82,18 @@ def test_whole_heatmap(benchmark, record_target, model) -> None:
     benchmark(builder.grid, "town01_t", ego)
     record_target("heatmap, whole grid, warm (median)", benchmark.stats.stats.median, 50e-3, "ms")
     record_target("  heatmap cold: map template + features (no target)", cold, float("inf"), "ms")
-    other = HeatmapBuilder(model)
-    other.template("town01_t", ego)
-    start = time.perf_counter()
-    other.grid("town01_t", ego)
+    # The use the target is for: a heatmap per planning cycle while the ego drives on (a new
+    # ego pose each time; the map's cells and hypothetical objects stay cached).
+    times = []
+    for k in range(1, 11):
+        moved = dataclasses.replace(ego, y=ego.y - 1.4 * k, speed=ego.speed - 0.1 * k)
+        start = time.perf_counter()
+        builder.grid("town01_t", moved)
+        times.append(time.perf_counter() - start)
     record_target(
-        "  heatmap, new ego pose, template cached (no target)",
-        time.perf_counter() - start,
-        float("inf"),
+        "heatmap, whole grid, new ego pose each time (median)",
+        float(np.median(times)),
+        50e-3,
         "ms",
     )
 

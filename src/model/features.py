@@ -17,9 +17,12 @@ Headings are radians, 0 = +x, counter-clockwise; positions are box centres [m]; 
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pyarrow as pa
@@ -580,6 +583,34 @@ class ObjectFrenet:
     half_long: np.ndarray
 
 
+# Projections of the same points onto the same path, most recent last: a heatmap for a new ego
+# pose on the same route projects the same hypothetical objects onto the same path again.
+_PROJECTIONS: OrderedDict[tuple[int, bytes], tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = (
+    OrderedDict()
+)
+_PROJECTION_CACHE_SIZE = 8
+_PROJECTION_CACHE_MIN_POINTS = 5000  # smaller batches are projected again (cheaper than a hash)
+
+
+def _project_cached(path: Any, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(s, d, path heading at s) of points (..., 2) on path, memoised for large batches."""
+    if points.size < 2 * _PROJECTION_CACHE_MIN_POINTS:
+        s_i, d_i = path.to_frenet(points)
+        return s_i, d_i, path.sample(s_i, "heading")
+    digest = hashlib.blake2b(np.ascontiguousarray(points).tobytes(), digest_size=16).digest()
+    key = (id(path), digest)
+    hit = _PROJECTIONS.get(key)
+    if hit is not None and hit[0] is path:
+        _PROJECTIONS.move_to_end(key)
+        return hit[1], hit[2], hit[3]
+    s_i, d_i = path.to_frenet(points)
+    h_i = path.sample(s_i, "heading")
+    _PROJECTIONS[key] = (path, s_i, d_i, h_i)  # the path is kept, so its id stays unique
+    while len(_PROJECTIONS) > _PROJECTION_CACHE_SIZE:
+        _PROJECTIONS.popitem(last=False)
+    return s_i, d_i, h_i
+
+
 def object_frenet(rows: ObjectRows, motion: EgoMotion, scene: np.ndarray) -> ObjectFrenet:
     """Projects every object's positions (t = 0, 0.5, ..., 10 s) onto its ego's path.
 
@@ -596,9 +627,9 @@ def object_frenet(rows: ObjectRows, motion: EgoMotion, scene: np.ndarray) -> Obj
     for key in np.unique(row_path):
         index = np.flatnonzero(row_path == key)
         path = by_id[int(key)]
-        s_i, d_i = path.to_frenet(positions[index])
+        s_i, d_i, h_i = _project_cached(path, positions[index])
         s[index], d[index] = s_i, d_i
-        path_heading[index] = path.sample(s_i, "heading")
+        path_heading[index] = h_i
     heading = _motion_heading(rows)
     rel = _wrap(heading - path_heading)
     half_lat = 0.5 * (
