@@ -71,13 +71,16 @@ def drivable(lane: Lane) -> bool:
     return lane.drivable and not lane.is_internal
 
 
-def next_normal_lanes(lane_map: LaneMap, lane_id: str) -> list[tuple[str, float]]:
-    """Normal drivable lanes reachable from the end of a lane through internal lanes, each with
-    the length of the internal lanes in between [m], in map order."""
+def _normal_neighbours(lane_map: LaneMap, lane_id: str, forward: bool) -> list[tuple[str, float]]:
+    """Normal drivable lanes reached from a lane through internal lanes, forward (successors)
+    or backward (predecessors), each with the length of the internal lanes in between [m], in
+    map order."""
+
+    def links(lane: Lane) -> tuple[str, ...]:
+        return lane.successors if forward else lane.predecessors
+
     out: list[tuple[str, float]] = []
-    stack: list[tuple[str, float]] = [
-        (s, 0.0) for s in reversed(lane_map.lanes[lane_id].successors)
-    ]
+    stack: list[tuple[str, float]] = [(n, 0.0) for n in reversed(links(lane_map.lanes[lane_id]))]
     seen: set[str] = set()
     while stack:
         lid, gap = stack.pop()
@@ -86,31 +89,22 @@ def next_normal_lanes(lane_map: LaneMap, lane_id: str) -> list[tuple[str, float]
             continue
         seen.add(lid)
         if lane.is_internal:
-            stack.extend((s, gap + lane.length) for s in reversed(lane.successors))
+            stack.extend((n, gap + lane.length) for n in reversed(links(lane)))
         else:
             out.append((lid, gap))
     return out
+
+
+def next_normal_lanes(lane_map: LaneMap, lane_id: str) -> list[tuple[str, float]]:
+    """Normal drivable lanes reachable from the end of a lane through internal lanes, each with
+    the length of the internal lanes in between [m], in map order."""
+    return _normal_neighbours(lane_map, lane_id, forward=True)
 
 
 def previous_normal_lanes(lane_map: LaneMap, lane_id: str) -> list[tuple[str, float]]:
     """Normal drivable lanes leading into a lane through internal lanes, each with the length
     of the internal lanes in between [m], in map order."""
-    out: list[tuple[str, float]] = []
-    stack: list[tuple[str, float]] = [
-        (p, 0.0) for p in reversed(lane_map.lanes[lane_id].predecessors)
-    ]
-    seen: set[str] = set()
-    while stack:
-        lid, gap = stack.pop()
-        lane = lane_map.lanes[lid]
-        if not lane.drivable or lid in seen:
-            continue
-        seen.add(lid)
-        if lane.is_internal:
-            stack.extend((p, gap + lane.length) for p in reversed(lane.predecessors))
-        else:
-            out.append((lid, gap))
-    return out
+    return _normal_neighbours(lane_map, lane_id, forward=False)
 
 
 @dataclass(frozen=True, eq=False)
