@@ -2,26 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from planner import Scenario
 from planner.lanemap import load_map
 from planner.predict import along_route, object_dict
-
-SOUTH, NORTH, EAST, WEST = -math.pi / 2, math.pi / 2, 0.0, math.pi
-# (x, y) at distance u from the junction centre on each lane, its heading and its exits.
-APPROACHES = {
-    "top": (lambda u: (-2.0, u), SOUTH, [(-2.0, -250.0), (-250.0, 2.0)]),
-    "bottom": (lambda u: (2.0, -u), NORTH, [(2.0, 250.0), (-250.0, 2.0)]),
-    "left": (lambda u: (-u, -2.0), EAST, [(2.0, 250.0), (-2.0, -250.0)]),
-}
-EXITS = {
-    "top_out": (lambda u: (2.0, u), NORTH),
-    "bottom_out": (lambda u: (-2.0, -u), SOUTH),
-    "left_out": (lambda u: (-u, 2.0), WEST),
-}
+from planner.town01_t import APPROACHES, EXITS, SOUTH
 
 
 def dense_scene(count: int = 20, seed: int = 3) -> Scenario:

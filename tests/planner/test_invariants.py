@@ -8,24 +8,13 @@ import numpy as np
 import shapely
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, WEST, car, ego, scene
+from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, car, ego, scene
 
 from planner import PlanStatus, Scenario, plan
 from planner.planner import clear_caches
 from planner.scenario import box_corners
+from planner.town01_t import APPROACHES, EXITS
 
-# Approach lanes: (point at distance u [m] before the junction centre, heading, exits).
-APPROACHES = {
-    "top": (lambda u: (-2.0, u), SOUTH, [(-2.0, -250.0), (-250.0, 2.0)]),
-    "bottom": (lambda u: (2.0, -u), NORTH, [(2.0, 250.0), (-250.0, 2.0)]),
-    "left": (lambda u: (-u, -2.0), EAST, [(2.0, 250.0), (-2.0, -250.0)]),
-}
-# Exit lanes, where objects may also be: (point at distance u after the centre, heading).
-EXITS = {
-    "top_out": (lambda u: (2.0, u), NORTH),
-    "bottom_out": (lambda u: (-2.0, -u), SOUTH),
-    "left_out": (lambda u: (-u, 2.0), WEST),
-}
 DT = 0.1
 
 
