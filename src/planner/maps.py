@@ -1,0 +1,88 @@
+"""Map tools.
+
+    python -m planner.maps import-opendrive MAP.xodr --out maps/NAME/
+
+imports an OpenDRIVE map (e.g. CARLA's Town01) into maps/NAME/NAME.net.xml with netconvert:
+traffic-light programs discarded (the paper's junctions have none), no U-turns, driving lanes
+only (netconvert skips sidewalks and shoulders unless asked), detailed internal junction lanes.
+Coordinates are netconvert's default: the OpenDRIVE coordinates plus the net offset it reports
+(for CARLA's Town01, (0.06, 328.61): the frame the relevance paper's authors used).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from planner.cli import fail
+from planner.lanemap import MapError, load_map
+
+
+def netconvert_binary() -> str:
+    """The netconvert of this environment (the eclipse-sumo package's, next to python)."""
+    here = Path(sys.executable).parent / "netconvert"
+    if here.exists():
+        return str(here)
+    found = shutil.which("netconvert")
+    if found is None:
+        raise MapError("netconvert not found (install the eclipse-sumo package)")
+    return found
+
+
+def import_opendrive(xodr: Path, out_dir: Path) -> Path:
+    """Converts an OpenDRIVE file to out_dir/<out_dir name>.net.xml; returns its path.
+
+    Raises:
+        MapError: the input is missing or netconvert fails (its last message says why).
+    """
+    if not xodr.is_file():
+        raise MapError(f"no such OpenDRIVE file: {xodr}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    net = out_dir / f"{out_dir.resolve().name}.net.xml"
+    command = [
+        netconvert_binary(),
+        "--opendrive-files",
+        str(xodr),
+        "--output-file",
+        str(net),
+        "--tls.discard-loaded",
+        "true",
+        "--no-turnarounds",
+        "true",
+        "--junctions.internal-link-detail",
+        "20",
+        "--no-warnings",
+        "true",
+    ]
+    proc = subprocess.run(command, capture_output=True, text=True, check=False)
+    if proc.returncode != 0 or not net.is_file():
+        lines = (proc.stderr or proc.stdout).strip().splitlines()
+        raise MapError(f"netconvert failed on {xodr}: {lines[-1] if lines else proc.returncode}")
+    load_map(net)  # it must load as a lane graph
+    return net
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit code."""
+    parser = argparse.ArgumentParser(prog="python -m planner.maps", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    imp = sub.add_parser("import-opendrive", help="import an OpenDRIVE map with netconvert")
+    imp.add_argument("xodr", type=Path, help="the .xodr file")
+    imp.add_argument("--out", required=True, type=Path, help="the map folder to write")
+    args = parser.parse_args(argv)
+    try:
+        net = import_opendrive(args.xodr, args.out)
+    except MapError as e:
+        fail(str(e))
+    lane_map = load_map(net)
+    junctions = [j for j in lane_map.junctions.values() if j.type not in ("dead_end", "internal")]
+    print(f"wrote {net}: {len(lane_map.lanes)} lanes, {len(junctions)} junctions")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
