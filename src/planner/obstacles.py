@@ -34,7 +34,7 @@ import numpy as np
 from planner.config import ObstacleConfig
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap
-from planner.scenario import ObjectTracks
+from planner.scenario import ObjectTracks, segment_headings
 
 
 class Decision(StrEnum):
@@ -144,23 +144,6 @@ class EgoTiming:
 
 def _wrap(angle: np.ndarray) -> np.ndarray:
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
-
-
-def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
-    """Heading (N, K) [rad] of each predicted segment (knot k to k + 1) of knots (N, K+1, 2).
-
-    A segment shorter than 1 cm keeps the previous segment's heading (the first keeps
-    heading0 (N,)): objects standing still, and the padding after the last predicted point.
-    """
-    delta = np.diff(knots, axis=1)
-    moving = np.hypot(delta[..., 0], delta[..., 1]) > 1.0e-2
-    tangent = np.arctan2(delta[..., 1], delta[..., 0])
-    if tangent.shape[1] == 0:
-        return tangent
-    idx = np.where(moving, np.arange(moving.shape[1]), -1)
-    idx = np.maximum.accumulate(idx, axis=1)
-    picked = np.take_along_axis(tangent, np.maximum(idx, 0), axis=1)
-    return np.where(idx >= 0, picked, heading0[:, None])
 
 
 def _interpolate_knots(

@@ -37,6 +37,23 @@ def box_corners(x: float, y: float, heading: float, length: float, width: float)
     return half @ rot.T + [x, y]
 
 
+def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
+    """Heading (N, K) [rad] of each predicted segment (knot k to k + 1) of knots (N, K+1, 2).
+
+    A segment shorter than 1 cm keeps the previous segment's heading (the first keeps
+    heading0 (N,)): objects standing still, and the padding after the last predicted point.
+    """
+    delta = np.diff(knots, axis=1)
+    moving = np.hypot(delta[..., 0], delta[..., 1]) > 1.0e-2
+    tangent = np.arctan2(delta[..., 1], delta[..., 0])
+    if tangent.shape[1] == 0:
+        return tangent
+    idx = np.where(moving, np.arange(moving.shape[1]), -1)
+    idx = np.maximum.accumulate(idx, axis=1)
+    picked = np.take_along_axis(tangent, np.maximum(idx, 0), axis=1)
+    return np.where(idx >= 0, picked, heading0[:, None])
+
+
 class ScenarioError(ValueError):
     """Invalid scenario input; `field` names the offending field (e.g. 'ego.speed')."""
 
@@ -153,23 +170,15 @@ class ObjectTracks:
         return out
 
     def headings_at(self, positions: np.ndarray) -> np.ndarray:
-        """Headings (N, T) [rad] from the tangent of positions (N, T, 2); where an object does
-        not move (< 1 cm a step) it keeps its previous heading, starting from `heading`."""
-        n, steps = positions.shape[:2]
-        if steps == 0:
-            return np.zeros((n, 0))
-        delta = np.diff(positions, axis=1, append=positions[:, -1:, :])
-        delta[:, -1] = delta[:, -2] if steps > 1 else 0.0
-        moving = np.hypot(delta[..., 0], delta[..., 1]) > 1.0e-2
-        tangent = np.arctan2(delta[..., 1], delta[..., 0])
-        out = np.empty((n, steps))
-        for i in range(n):
-            last = float(self.heading[i])
-            for k in range(steps):
-                if moving[i, k]:
-                    last = float(tangent[i, k])
-                out[i, k] = last
-        return out
+        """Headings (N, T) [rad] from the tangent of positions (N, T, 2): sample k takes the
+        heading of the step k -> k + 1 (the last sample that of the step before it); where an
+        object does not move (< 1 cm a step) it keeps its previous heading, starting from
+        `heading`."""
+        steps = positions.shape[1]
+        if steps < 2:
+            return np.repeat(np.asarray(self.heading, float)[:, None], steps, axis=1)
+        heads = segment_headings(positions, np.asarray(self.heading, float))
+        return np.concatenate([heads, heads[:, -1:]], axis=1)
 
 
 @dataclass(frozen=True)
