@@ -2,10 +2,10 @@
 profiles in time. They give the QP its speed bounds and its warm start, and the planner its
 fallback.
 
-Envelopes use the classic two-pass construction over the path samples, vectorised: with constant
+The envelope is the backward pass of the classic construction, vectorised: with constant
 deceleration b > 0, the largest speed at s_i from which every later limit v_k (at s_k >= s_i) can
 still be met is  v(s_i)^2 = min_k (v_k^2 + 2 b (s_k - s_i)),  a reversed cumulative minimum of
-(v_k^2 + 2 b s_k) minus 2 b s_i. The forward pass is the mirror image with acceleration.
+(v_k^2 + 2 b s_k) minus 2 b s_i.
 """
 
 from __future__ import annotations
@@ -61,29 +61,6 @@ def backward_envelope(
     running_min = np.minimum.accumulate(key[::-1])[::-1]
     budget = np.maximum(running_min - s, 0.0)  # F(v) at each s
     return decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel))
-
-
-def forward_envelope(
-    s: np.ndarray, v_limit: np.ndarray, s0: float, v0: float, accel: float
-) -> np.ndarray:
-    """Largest speed at each s reachable from (s0, v0) accelerating at most at `accel`.
-
-    Args:
-        s: (K,) increasing arc length [m].
-        v_limit: (K,) speed limit at s [m/s].
-        s0: Start position [m].
-        v0: Start speed [m/s].
-        accel: Acceleration a > 0 [m/s^2].
-
-    Returns:
-        (K,) envelope [m/s]; points before s0 get v0.
-    """
-    reach = np.sqrt(v0**2 + 2.0 * accel * np.maximum(s - s0, 0.0))
-    key = np.minimum(v_limit, 1.0e3) ** 2 - 2.0 * accel * s
-    key = np.where(s >= s0, key, np.inf)
-    running_min = np.minimum.accumulate(key)
-    forward = np.sqrt(np.maximum(running_min + 2.0 * accel * s, 0.0))
-    return np.minimum(reach, forward)
 
 
 def time_parameterise(
@@ -239,12 +216,3 @@ def emergency_stop(
         s[k:], v[k:], a[k:] = s[k], 0.0, 0.0
         return JerkLimitedProfile(t, s, v, a)
     return prof
-
-
-def braking_distance(v0: float, decel: float, jerk: float) -> float:
-    """Distance to stop from speed v0 at zero acceleration, jerk-limited [m].
-
-    With the deceleration ramped at `jerk` up to `decel`:  v0^2 / (2 b) + v0 b / (2 j)
-    (exact when the ramp completes, i.e. v0 >= b^2 / j; otherwise an upper bound).
-    """
-    return v0**2 / (2.0 * decel) + v0 * decel / (2.0 * jerk)
