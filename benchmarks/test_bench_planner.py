@@ -8,18 +8,18 @@ import numpy as np
 
 from dense_scene import dense_scene
 from planner import Scenario, plan
-from planner.planner import free_plan
+from planner.planner import clear_ego_caches
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def test_plan_free_road(benchmark, record_target) -> None:
-    """The QP is solved every call: the free-plan cache is emptied before each (the map,
+    """The QP is solved every call: the per-ego caches are emptied before each (the map,
     route and OSQP set-up stay cached, as they do in any process that plans more than once)."""
     scenario = Scenario.load(EXAMPLES / "free_road.json")
     plan(scenario)
     result = benchmark.pedantic(
-        plan, args=(scenario,), setup=free_plan.cache_clear, rounds=500, warmup_rounds=5
+        plan, args=(scenario,), setup=clear_ego_caches, rounds=500, warmup_rounds=5
     )
     assert result.status.value == "ok" and result.iterations > 0
     record_target("plan, free road (median)", benchmark.stats.stats.median, 1.0e-3, "ms")
@@ -39,7 +39,7 @@ def test_plan_standstill_start(benchmark) -> None:
     scenario = Scenario.load(EXAMPLES / "standstill_start.json")
     plan(scenario)
     # No target of its own: reported for comparison.
-    benchmark.pedantic(plan, args=(scenario,), setup=free_plan.cache_clear, rounds=300)
+    benchmark.pedantic(plan, args=(scenario,), setup=clear_ego_caches, rounds=300)
 
 
 def test_plan_one_crossing_object(benchmark) -> None:

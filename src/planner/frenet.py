@@ -72,6 +72,22 @@ class _NearestSample:
         self._origin, self._cell = low, cell
         return np.asarray(owner[nearest[0], nearest[1]])
 
+    def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
+        """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
+        [m] from the polyline through the samples (from the grid alone: no KD-tree query)."""
+        if self._grid is None:
+            self._grid = self._build_grid()
+        cells = np.floor((p - self._origin) / self._cell).astype(np.intp)
+        inside = np.all((cells >= 0) & (cells < self._grid.shape), axis=1)
+        # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
+        # lies within ds / 2 of a sample.
+        slack = 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
+        out = np.full(len(p), radius + slack >= _GRID_MARGIN)
+        owner = self._grid[cells[inside, 0], cells[inside, 1]]
+        gap = p[inside] - self._points[owner]
+        out[inside] = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= (radius + slack) ** 2
+        return out
+
     def query(self, p: np.ndarray) -> np.ndarray:
         """(N,) sample indices near the (N, 2) points ``p`` [m]."""
         if self._grid is None:
@@ -209,6 +225,20 @@ class ReferencePath:
         x = cx - d_arr * np.sin(heading)
         y = cy + d_arr * np.cos(heading)
         return x.reshape(shape), y.reshape(shape), _wrap(heading).reshape(shape)
+
+    def may_be_within(self, xy: ArrayLike, radius: float) -> np.ndarray:
+        """A cheap prefilter: False where points are certainly farther than ``radius`` [m]
+        from the path (between its ends); True may still be farther.
+
+        Args:
+            xy: (..., 2) points [m].
+            radius: [m].
+
+        Returns:
+            (...) bool.
+        """
+        points = np.asarray(xy, dtype=float)
+        return self._nearest.may_be_within(points.reshape(-1, 2), radius).reshape(points.shape[:-1])
 
     def to_frenet(self, xy: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frenet coordinates of Cartesian points.

@@ -179,8 +179,13 @@ def occupancy(
         return occ
     # Knots: the current centre and the predicted points (padded with the last one).
     knots = np.concatenate([np.stack([objects.x, objects.y], axis=-1)[:, None], objects.traj], 1)
-    s_k, d_k = path.to_frenet(knots)
     reach = 0.5 * np.hypot(objects.length, objects.width) + half_width + config.prefilter_margin
+    # Objects whose every knot is far from the path are never projected.
+    candidates = np.flatnonzero(np.any(path.may_be_within(knots, float(np.max(reach))), axis=1))
+    s_k = np.full(knots.shape[:2], np.nan)
+    d_k = np.full(knots.shape[:2], np.inf)
+    if candidates.size:
+        s_k[candidates], d_k[candidates] = path.to_frenet(knots[candidates])
     near = np.min(np.abs(d_k), axis=1) <= reach
     for dt in np.unique(objects.traj_dt[near]):
         rows = np.flatnonzero(near & (objects.traj_dt == dt))
@@ -188,8 +193,7 @@ def occupancy(
         dc, _ = _interpolate_knots(d_k[rows], float(dt), t)
         heads = segment_headings(knots[rows], objects.heading[rows])
         psi = heads[:, seg] if heads.shape[1] else np.repeat(objects.heading[rows, None], steps, 1)
-        _, _, path_heading = path.to_cartesian(sc)
-        phi = _wrap(psi - path_heading)
+        phi = _wrap(psi - path.sample(sc, "heading"))
         # Clip only the boxes whose centre is within reach of the band.
         length = np.broadcast_to(objects.length[rows, None], sc.shape)
         width = np.broadcast_to(objects.width[rows, None], sc.shape)
@@ -205,9 +209,21 @@ def occupancy(
         block_hi[close] = np.where(ok, hi, np.nan)
         inside[rows], s_lo[rows], s_hi[rows] = block_inside, block_lo, block_hi
         aligned[rows] = np.abs(phi) < config.lead_heading_threshold
-        ds = np.gradient(sc, t, axis=1) if steps > 1 else np.zeros_like(sc)
-        speed_along[rows] = np.maximum(ds, 0.0)
+        speed_along[rows] = np.maximum(_time_derivative(sc, t), 0.0)
     return occ
+
+
+def _time_derivative(values: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """d/dt of rows (N, T) sampled at the uniform times t (T,): central differences inside,
+    one-sided at the ends (0 for a single sample)."""
+    out = np.zeros_like(values)
+    if t.size < 2:
+        return out
+    dt = float(t[1] - t[0])
+    out[:, 1:-1] = (values[:, 2:] - values[:, :-2]) / (2.0 * dt)
+    out[:, 0] = (values[:, 1] - values[:, 0]) / dt
+    out[:, -1] = (values[:, -1] - values[:, -2]) / dt
+    return out
 
 
 def clip_boxes_to_band(
@@ -433,8 +449,16 @@ def analyse(
     t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
     half_width = 0.5 * ego.width + config.lateral_margin
     occ = occupancy(path, objects, t_an, half_width, config)
+    half_len = 0.5 * ego.length
+    valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, s0 - half_len, s_end)
+    ignored = _ignored(valid, occ.inside, occ.s_hi, s0 + half_len, config.behind_tolerance)
+    # Most objects are ignored: they share one read-only unconstrained bound.
+    none = np.full(t_plan.size, np.inf)
+    none.setflags(write=False)
     parts = tuple(
-        object_constraint(
+        ObjectConstraint(ObjectDecision(oid, Decision.IGNORE), none, none)
+        if ignored[i] and oid not in nudged
+        else object_constraint(
             lane_map,
             path,
             occ,
@@ -451,6 +475,24 @@ def analyse(
         for i, oid in enumerate(objects.ids)
     )
     return SceneAnalysis(occupancy=occ, parts=parts, t_analysis=t_an, t_plan=t_plan)
+
+
+def _valid_occupancy(
+    inside: np.ndarray, s_lo: np.ndarray, s_hi: np.ndarray, rear0: float, s_end: float
+) -> np.ndarray:
+    """(..., T) the occupancy that can matter: not behind the ego's rear at t = 0 [m], not
+    beyond its goal [m]."""
+    return np.asarray(inside & (s_hi > rear0) & (s_lo < s_end))
+
+
+def _ignored(
+    valid: np.ndarray, inside: np.ndarray, s_hi: np.ndarray, front0: float, tolerance: float
+) -> np.ndarray:
+    """(...) objects (rows of (..., T) arrays) to ignore: none of their occupancy matters, or
+    they are alongside or behind the ego's front at t = 0 in its corridor (following
+    traffic)."""
+    behind = inside[..., 0] & (s_hi[..., 0] <= front0 + tolerance)
+    return np.asarray(~np.any(valid, axis=-1) | behind)
 
 
 def object_constraint(
@@ -474,7 +516,7 @@ def object_constraint(
     half_len = 0.5 * ego.length
     front0, rear0 = s0 + half_len, s0 - half_len
     none = np.full(n1, np.inf)
-    plan_idx = np.clip(np.rint(t_plan / dt_an).astype(int), 0, t_an.size - 1)
+    plan_idx = np.minimum(np.rint(t_plan / dt_an).astype(np.intp), t_an.size - 1)
 
     def part(
         decision: ObjectDecision,
@@ -490,11 +532,8 @@ def object_constraint(
 
     if nudged:
         return part(ObjectDecision(oid, Decision.NUDGE))
-    inside = occ.inside[i]
-    # Occupancy behind the ego's rear, or beyond its goal, never matters; an object alongside
-    # or behind the ego's front at t = 0 in its corridor is following traffic: ignored.
-    valid = inside & (occ.s_hi[i] > rear0) & (occ.s_lo[i] < s_end)
-    if not valid.any() or (inside[0] and occ.s_hi[i, 0] <= front0 + config.behind_tolerance):
+    valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
+    if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
         return part(ObjectDecision(oid, Decision.IGNORE))
     k_in = int(np.argmax(valid))
     ks = np.flatnonzero(valid)

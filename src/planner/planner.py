@@ -356,6 +356,39 @@ class SpeedSolution:
     iterations: int
 
 
+@dataclass(frozen=True, eq=False)
+class TierStart:
+    """What one tier's QP needs that depends on the ego alone (arrays read-only).
+
+    Attributes:
+        brake_full: The tier's hardest jerk-limited stop from the initial state, sampled at
+            dt until standstill (or the horizon, if later).
+        brake: Its first N+1 samples.
+        guess: The initial guess (s, v, a), each (N+1,), under the road's own envelope.
+    """
+
+    brake_full: JerkLimitedProfile
+    brake: JerkLimitedProfile
+    guess: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+@functools.lru_cache(maxsize=4096)
+def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: str) -> TierStart:
+    """The ego-only part of a tier (cached like the free plan: every counterfactual of an ego
+    starts from the same)."""
+    tier = next(tr for tr in limit_tiers(config.limits) if tr.name == tier_name)
+    lim, n, dt = tier.limits, config.horizon.steps, config.horizon.dt
+    t = np.arange(n + 1) * dt
+    a0 = 0.0
+    brake_full = emergency_stop(
+        _stop_times(v0, lim, dt, t[-1]), road.s0, v0, a0, lim.min_accel, lim.max_jerk
+    )
+    guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim)
+    for array in (brake_full.t, brake_full.s, brake_full.v, brake_full.a, *guess):
+        array.setflags(write=False)
+    return TierStart(brake_full, _head(brake_full, n + 1), guess)
+
+
 def solve_speed(
     road: RoadContext,
     v0: float,
@@ -384,14 +417,9 @@ def solve_speed(
     for tier in limit_tiers(config.limits):
         lim = tier.limits
         decel, jerk = -lim.min_accel, -lim.min_jerk
-        if road_limit is road.road_limit:
-            envelope = road.envelopes[decel]
-        else:
-            envelope = backward_envelope(path.s, road_limit, decel, jerk)
-        brake_full = emergency_stop(
-            _stop_times(v0, lim, config.horizon.dt, t[-1]), s0, v0, a0, lim.min_accel, lim.max_jerk
-        )
-        brake = _head(brake_full, n + 1)
+        start = tier_start(road, v0, config, tier.name)
+        brake_full, brake = start.brake_full, start.brake
+        own_road = road_limit is road.road_limit
         if not _brake_feasible(
             brake_full, None if tier.raise_speed_bound else road_limit, path, s_stop
         ):
@@ -409,7 +437,12 @@ def solve_speed(
             if tier.name == "comfortable":
                 continue
             relaxed = (*relaxed, "rss")
-        s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
+        if own_road:
+            envelope = road.envelopes[decel]
+            s_g, v_g, a_g = start.guess
+        else:
+            envelope = backward_envelope(path.s, road_limit, decel, jerk)
+            s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
         # The guess knows the envelope but not the time-dependent holds: where it runs past
         # one, the solution will be at the hold (or behind it).
         s_g = np.maximum(np.minimum(s_g, s_max), brake.s)
@@ -500,11 +533,13 @@ def free_plan(road: RoadContext, v0: float, config: PlannerConfig) -> SpeedSolut
     return solve_speed(road, v0, config)
 
 
+@functools.lru_cache(maxsize=4096)
 def ego_timing(
-    road: RoadContext, free: SpeedSolution, config: PlannerConfig, length: float, width: float
+    road: RoadContext, v0: float, config: PlannerConfig, length: float, width: float
 ) -> EgoTiming:
     """When the ego of the free plan reaches each s: the plan, then a Ruckig continuation under
-    the comfortable envelope up to the obstacle analysis horizon."""
+    the comfortable envelope up to the obstacle analysis horizon (cached per ego)."""
+    free = free_plan(road, v0, config)
     dt = config.horizon.dt
     lim = limit_tiers(config.limits)[0].limits
     extra = max(config.obstacles.analysis_horizon - free.s.size * dt, 0.0) + 2.0
@@ -521,7 +556,10 @@ def ego_timing(
     s_all = np.concatenate([free.s, s_ext[1:]])
     t_all = np.concatenate([np.arange(free.s.size) * dt, free.s.size * dt - dt + t_ext[1:]])
     keep = np.concatenate([[True], np.diff(s_all) > 1.0e-9])
-    return EgoTiming(s=s_all[keep], t=t_all[keep], length=length, width=width)
+    s_keep, t_keep = s_all[keep], t_all[keep]
+    s_keep.setflags(write=False)
+    t_keep.setflags(write=False)
+    return EgoTiming(s=s_keep, t=t_keep, length=length, width=width)
 
 
 def _reintegrate(
@@ -650,7 +688,7 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     timing: EgoTiming | None = None
     analysis: SceneAnalysis | None = None
     if len(scenario.objects):
-        timing = ego_timing(road, free, cfg, ego.length, ego.width)
+        timing = ego_timing(road, ego.speed, cfg, ego.length, ego.width)
         lane_map = load_map(scenario.map)
         analysis = analyse(
             lane_map,
@@ -828,11 +866,19 @@ def _nudge(
     return lateral, tuple(stopping)
 
 
+def clear_ego_caches() -> None:
+    """Empties what the planner keeps per ego state (free plans, tier starts, timings), not the
+    routes or the OSQP objects: the next plan of any ego solves its empty scene again."""
+    free_plan.cache_clear()
+    tier_start.cache_clear()
+    ego_timing.cache_clear()
+
+
 def clear_caches() -> None:
-    """Empties the planner's caches (road contexts, free plans, OSQP objects). Plans do not
+    """Empties the planner's caches (road contexts, per-ego plans, OSQP objects). Plans do not
     depend on them: the same input gives the same output with or without."""
     road_context.cache_clear()
-    free_plan.cache_clear()
+    clear_ego_caches()
     clear_qp_cache()
 
 

@@ -35,6 +35,8 @@ class QuadraticProgram:
         A: (m, n) sparse CSC constraint matrix.
         l: (m,) lower bounds (-inf allowed).
         u: (m,) upper bounds (+inf allowed).
+        matrix_key: A digest of P and A (pattern and values) from a builder that knows them
+            by a few numbers; None to hash the matrices themselves.
     """
 
     P: sparse.csc_matrix
@@ -42,6 +44,7 @@ class QuadraticProgram:
     A: sparse.csc_matrix
     l: np.ndarray
     u: np.ndarray
+    matrix_key: bytes | None = None
 
     @property
     def num_variables(self) -> int:
@@ -95,6 +98,9 @@ _OSQP_STATUS = {
 }
 
 
+# OSQP's infinity: bounds beyond it are clipped to it, as the wrapper's own update does.
+_OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
+
 # OSQP objects, one per (sparsity pattern, matrix values, settings), least recently used
 # first. Matrices are never updated in place: OSQP re-scales the whole problem on a matrix
 # update, and the rounding of that would make a solve depend on the matrices solved before.
@@ -119,17 +125,36 @@ def clear_qp_cache() -> None:
 def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
     """A digest of the sparsity pattern, the matrix values and the settings."""
     h = hashlib.blake2b(digest_size=16)
-    for array in (
-        problem.P.indptr,
-        problem.P.indices,
-        problem.P.data,
-        problem.A.indptr,
-        problem.A.indices,
-        problem.A.data,
-    ):
-        h.update(np.ascontiguousarray(array).tobytes())
+    if problem.matrix_key is not None:
+        h.update(problem.matrix_key)
+    else:
+        for array in (
+            problem.P.indptr,
+            problem.P.indices,
+            problem.P.data,
+            problem.A.indptr,
+            problem.A.indices,
+            problem.A.data,
+        ):
+            h.update(np.ascontiguousarray(array).tobytes())
     h.update(repr((problem.P.shape, problem.A.shape, settings)).encode())
     return h.digest()
+
+
+def _update_osqp(solver: Any, problem: QuadraticProgram, rho: float) -> None:
+    """New vectors and the initial rho for a cached solver. Through the extension object
+    when the wrapper exposes it (osqp 1.x: `_solver`; the wrapper's own update methods
+    re-validate every setting, ~80 us a solve), else through the wrapper."""
+    ext = getattr(solver, "_solver", None)
+    if ext is None or not hasattr(ext, "update_data_vec") or not hasattr(ext, "update_rho"):
+        solver.update(q=problem.q, l=problem.l, u=problem.u)
+        solver.update_settings(rho=rho)
+        return
+    infinity = _OSQP_INFINITY
+    ext.update_data_vec(
+        q=problem.q, l=np.maximum(problem.l, -infinity), u=np.minimum(problem.u, infinity)
+    )
+    ext.update_rho(rho)
 
 
 def _osqp_status(info: Any) -> str:
@@ -172,8 +197,7 @@ def solve_osqp(
             _osqp_cache.popitem(last=False)
     else:
         _osqp_cache.move_to_end(key)
-        solver.update(q=problem.q, l=problem.l, u=problem.u)
-        solver.update_settings(rho=settings.rho)
+        _update_osqp(solver, problem, settings.rho)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
     solver.warm_start(x=x0, y=y_start)
     result = solver.solve(raise_error=False)
