@@ -2,8 +2,8 @@
 
 The problem is  minimise 1/2 x^T P x + q^T x  subject to  l <= A x <= u.
 
-The OSQP wrapper keeps one solver object per problem matrix (sparsity pattern and values) and
-only updates the vectors, so repeated plans skip the set-up. It never lets state
+The OSQP wrapper keeps one solver object per cost matrix and constraint pattern and updates
+the constraint values and vectors in place, so repeated plans skip the set-up. It never lets state
 carry over from one call to the next: before each solve it resets the step size rho, and warm
 starts from the caller's guess with zero duals. OSQP's data scaling is off (see
 SolverConfig). Adaptive rho runs on a fixed iteration interval,
@@ -35,8 +35,8 @@ class QuadraticProgram:
         A: (m, n) sparse CSC constraint matrix.
         l: (m,) lower bounds (-inf allowed).
         u: (m,) upper bounds (+inf allowed).
-        matrix_key: A digest of P and A (pattern and values) from a builder that knows them
-            by a few numbers; None to hash the matrices themselves.
+        pattern_key: A digest of P (pattern and values) and of A's pattern, from a builder
+            that knows them by a few numbers; None to hash the matrices themselves.
     """
 
     P: sparse.csc_matrix
@@ -44,7 +44,7 @@ class QuadraticProgram:
     A: sparse.csc_matrix
     l: np.ndarray
     u: np.ndarray
-    matrix_key: bytes | None = None
+    pattern_key: bytes | None = None
 
     @property
     def num_variables(self) -> int:
@@ -101,10 +101,21 @@ _OSQP_STATUS = {
 # OSQP's infinity: bounds beyond it are clipped to it, as the wrapper's own update does.
 _OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
 
-# OSQP objects, one per (sparsity pattern, matrix values, settings), least recently used
-# first. Matrices are never updated in place: OSQP re-scales the whole problem on a matrix
-# update, and the rounding of that would make a solve depend on the matrices solved before.
-_osqp_cache: OrderedDict[bytes, Any] = OrderedDict()
+
+@dataclass
+class _CachedSolver:
+    """An OSQP object and the values of A it was last given."""
+
+    solver: Any
+    a_data: np.ndarray
+
+
+# OSQP objects, one per (P, sparsity pattern of A, settings), least recently used first. New
+# values of A (the follow rows' coefficients change with every problem) are updated in place:
+# with OSQP's scaling off that is a numeric refactorisation of the same KKT pattern, which
+# gives bit for bit the solver a fresh set-up would (tests/planner/test_qp.py), at a third of
+# its cost.
+_osqp_cache: OrderedDict[bytes, _CachedSolver] = OrderedDict()
 _OSQP_CACHE_SIZE = 64
 
 
@@ -123,10 +134,10 @@ def clear_qp_cache() -> None:
 
 
 def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
-    """A digest of the sparsity pattern, the matrix values and the settings."""
+    """A digest of P, the sparsity pattern of A and the settings."""
     h = hashlib.blake2b(digest_size=16)
-    if problem.matrix_key is not None:
-        h.update(problem.matrix_key)
+    if problem.pattern_key is not None:
+        h.update(problem.pattern_key)
     else:
         for array in (
             problem.P.indptr,
@@ -134,7 +145,6 @@ def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
             problem.P.data,
             problem.A.indptr,
             problem.A.indices,
-            problem.A.data,
         ):
             h.update(np.ascontiguousarray(array).tobytes())
     h.update(repr((problem.P.shape, problem.A.shape, settings)).encode())
@@ -171,8 +181,8 @@ def solve_osqp(
     rho reset first."""
     key = _problem_key(problem, settings)
     start = time.perf_counter()
-    solver = _osqp_cache.get(key)
-    if solver is None:
+    entry = _osqp_cache.get(key)
+    if entry is None:
         solver = osqp.OSQP()
         solver.setup(
             problem.P,
@@ -192,11 +202,15 @@ def solve_osqp(
             check_termination=settings.check_termination,
             scaling=0,
         )
-        _osqp_cache[key] = solver
+        _osqp_cache[key] = _CachedSolver(solver, problem.A.data.copy())
         if len(_osqp_cache) > _OSQP_CACHE_SIZE:
             _osqp_cache.popitem(last=False)
     else:
         _osqp_cache.move_to_end(key)
+        solver = entry.solver
+        if not np.array_equal(entry.a_data, problem.A.data):
+            solver.update(Ax=problem.A.data)
+            entry.a_data = problem.A.data.copy()
         _update_osqp(solver, problem, settings.rho)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
     solver.warm_start(x=x0, y=y_start)

@@ -264,13 +264,10 @@ def build_speed_qp(
     layout = SpeedLayout(problem.steps)
     n, n1, dt = layout.steps, layout.n1, problem.dt
     P, A, coef_index = speed_qp_matrices(n, dt, cost)
-    # The matrices are fixed by (N, dt, cost) and the follow coefficients alone.
-    digest = hashlib.blake2b(repr((n, dt, cost)).encode(), digest_size=16)
     if not np.array_equal(A.data[coef_index], problem.follow_coef):
         data = A.data.copy()
         data[coef_index] = problem.follow_coef
         A = sparse.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
-        digest.update(np.ascontiguousarray(problem.follow_coef, dtype=float).tobytes())
     q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
     lower = np.concatenate(
         [
@@ -297,5 +294,7 @@ def build_speed_qp(
     lower[s_row] = upper[s_row] = problem.s0
     lower[v_row] = upper[v_row] = problem.v0
     lower[a_row] = upper[a_row] = problem.a0
-    qp = QuadraticProgram(P=P, q=q, A=A, l=lower, u=upper, matrix_key=digest.digest())
+    # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
+    key = hashlib.blake2b(repr((n, dt, cost)).encode(), digest_size=16).digest()
+    qp = QuadraticProgram(P=P, q=q, A=A, l=lower, u=upper, pattern_key=key)
     return qp, layout
