@@ -58,3 +58,26 @@ def test_plan_dense_scene_of_20_objects(benchmark, record_target) -> None:
     # How much of a plan is the QP solve itself.
     solve = np.median([plan(scenario).solve_time_s for _ in range(50)])
     record_target("  of which QP solve (median, no target)", float(solve), float("inf"), "ms")
+
+
+def test_plan_new_dense_scenes(benchmark, record_target) -> None:
+    """20 objects, a different scene every call (other speeds, so other follow rows) with the
+    per-ego caches emptied: what a planner on the road pays each cycle (routes and OSQP
+    objects stay cached)."""
+    scenes = [dense_scene(20, seed=k) for k in range(25)]
+    for scenario in scenes:
+        plan(scenario)
+    turn = iter(range(10**9))
+
+    def next_scene():
+        clear_ego_caches()
+        return (scenes[next(turn) % len(scenes)],), {}
+
+    result = benchmark.pedantic(plan, setup=next_scene, rounds=200, warmup_rounds=5)
+    assert result.status.value == "ok"
+    record_target(
+        "plan, 20 objects, new scene (median, no target)",
+        benchmark.stats.stats.median,
+        float("inf"),
+        "ms",
+    )
