@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint typecheck pytest map benchmark clean
+.PHONY: demo reproduce test lint typecheck pytest map benchmark clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -15,6 +15,11 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(BIN)/python -m model.demo --out artifacts
+
+# The paper's experiment at its size (10,000 scenarios; at most 30 minutes on 2 cores):
+# artifacts/reproduce/report.md. Re-running resumes the dataset.
+reproduce: $(STAMP)
+	$(BIN)/python -m model.reproduce --out artifacts/reproduce
 
 test: $(STAMP) lint typecheck pytest
 

@@ -127,6 +127,35 @@ def summarise_reference(path: str | Path) -> LabelSummary:
     )
 
 
+def comparison_columns(
+    table: pa.Table,
+    reference: str | Path | None = None,
+    density: tuple[float, float] | None = None,
+) -> dict[str, LabelSummary]:
+    """The columns of the comparison: our add and remove labels, our add labels of the runs
+    with a density [veh/km^2] in [low, high) when `density` is given, the authors' CSV when
+    `reference` is given.
+
+    Raises:
+        ValueError: no rows in the density range.
+        OSError, pyarrow.ArrowInvalid, KeyError: the reference cannot be read.
+    """
+    columns = {
+        "ours, add (paper)": summarise_table(table, "relevance"),
+        "ours, remove (baseline)": summarise_table(table, "relevance_remove"),
+    }
+    if density is not None:
+        low, high = density
+        drawn = table.column("density_veh_per_km2").to_numpy()
+        subset = table.filter(pa.array((drawn >= low) & (drawn < high)))
+        if subset.num_rows == 0:
+            raise ValueError(f"no rows with a density in [{low:g}, {high:g}) veh/km^2")
+        columns[f"ours, add, {low:g}-{high:g} veh/km^2"] = summarise_table(subset, "relevance")
+    if reference is not None:
+        columns["authors"] = summarise_reference(reference)
+    return columns
+
+
 def _bin_names(bins: Sequence[float], unit: str) -> list[str]:
     names = []
     for lo, hi in itertools.pairwise(bins):
@@ -198,17 +227,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     table = read_dataset(args.dataset)
     if table.num_rows == 0:
         fail(f"{args.dataset}: no rows")
-    columns = {
-        "ours, add (paper)": summarise_table(table, "relevance"),
-        "ours, remove (baseline)": summarise_table(table, "relevance_remove"),
-    }
-    if args.density:
+    density = (args.density[0], args.density[1]) if args.density else None
+    try:
+        columns = comparison_columns(table, density=density)
+    except ValueError:
         low, high = args.density
-        density = table.column("density_veh_per_km2").to_numpy()
-        subset = table.filter(pa.array((density >= low) & (density < high)))
-        if subset.num_rows == 0:
-            fail(f"--density {low:g} {high:g}: no rows in that range")
-        columns[f"ours, add, {low:g}-{high:g} veh/km^2"] = summarise_table(subset, "relevance")
+        fail(f"--density {low:g} {high:g}: no rows in that range")
     if args.reference:
         try:
             columns["authors"] = summarise_reference(args.reference)

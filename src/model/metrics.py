@@ -34,9 +34,12 @@ def regression_metrics(truth: np.ndarray, predicted: np.ndarray) -> dict[str, fl
     }
 
 
-def f1_relevant(truth: np.ndarray, predicted: np.ndarray, threshold: float) -> float:
-    """F1 of the 'relevant' class: label ADE > 0 (the paper), prediction > threshold [m]."""
-    actual = np.asarray(truth) > 0.0
+def f1_relevant(
+    truth: np.ndarray, predicted: np.ndarray, threshold: float, label_threshold: float = 0.0
+) -> float:
+    """F1 of the 'relevant' class: label ADE > label_threshold [m] (0: the paper's ADE > 0),
+    prediction > threshold [m]."""
+    actual = np.asarray(truth) > label_threshold
     guess = np.asarray(predicted) > threshold
     tp = float(np.sum(actual & guess))
     fp = float(np.sum(~actual & guess))
