@@ -32,6 +32,7 @@ import platform
 import subprocess
 import sys
 import time
+from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -39,8 +40,15 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 
-from model.config import FeatureSet
-from model.pipeline import Evaluated, draw_heatmaps, generate_step, step, train_and_evaluate
+from model.config import FeatureSet, LightGBMConfig
+from model.pipeline import (
+    TRAIN_THREADS,
+    Evaluated,
+    draw_heatmaps,
+    generate_step,
+    step,
+    train_and_evaluate,
+)
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_REFERENCE = REPO_ROOT.parent / "shared" / "reference" / "authors-causal-dataset-sample.csv"
@@ -50,6 +58,7 @@ LATENCY_SCENES = 100  # held-out scenes timed per object (online analysis ~0.4 m
 SINGLE_CALLS = 300  # single-object predictions timed
 HEATMAP_POSES = 10  # new ego poses per figure ego state timed
 LOW_DENSITY = (50.0, 100.0)  # [veh/km^2] the extra column of the comparison with the authors
+NEAR_M = 40.0  # [m] objects this close to the junction centre: nearer the authors' selection
 
 # The paper's numbers (Self-Supervised Relevance Modelling in Autonomous Driving via
 # Counterfactual Analysis) and of the authors' released data (../shared/reference/README.md).
@@ -81,7 +90,8 @@ PAIR_FIGURES: dict[str, tuple[str, str]] = {
 
 
 def git_commit() -> dict[str, Any]:
-    """{"commit": HEAD or "unknown", "dirty": uncommitted changes in the checkout}."""
+    """{"commit": HEAD or "unknown", "dirty": uncommitted changes to tracked files,
+    "changed": their paths}."""
     try:
         head = subprocess.run(
             ["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, check=True
@@ -94,8 +104,9 @@ def git_commit() -> dict[str, Any]:
             check=True,
         ).stdout
     except (OSError, subprocess.CalledProcessError):
-        return {"commit": "unknown", "dirty": None}
-    return {"commit": head, "dirty": bool(status.strip())}
+        return {"commit": "unknown", "dirty": None, "changed": []}
+    changed = sorted(line[3:] for line in status.splitlines() if line.strip())
+    return {"commit": head, "dirty": bool(changed), "changed": changed}
 
 
 def dataset_summary(table: pa.Table, manifest: dict[str, Any]) -> dict[str, Any]:
@@ -109,6 +120,10 @@ def dataset_summary(table: pa.Table, manifest: dict[str, Any]) -> dict[str, Any]
         "scenarios": counts["scenarios"],
         "labelled": counts["labelled"],
         "failed": counts["failed"],
+        "failed_by_stage": counts["failed_by_stage"],
+        "failure_reasons": dict(
+            Counter(f"{f['stage']}: {f['error']}" for f in manifest["failures"]).most_common(3)
+        ),
         "objects": counts["rows"],
         "objects_per_scenario": counts["objects_per_labelled_scenario"],
         "with_fallback": counts["with_fallback"],
@@ -125,10 +140,13 @@ def dataset_summary(table: pa.Table, manifest: dict[str, Any]) -> dict[str, Any]
 
 
 def model_summary(result: Evaluated) -> dict[str, Any]:
-    """Test metrics of one feature set, with the F1 of objects relevant above 0.1 m."""
-    from model.metrics import f1_relevant
+    """Test metrics of one feature set, with the F1 of objects relevant above 0.1 m and the
+    metrics of the objects within NEAR_M of the junction centre."""
+    from model.metrics import f1_relevant, regression_metrics
 
     truth, predicted = result.test.relevance, result.predicted
+    distance = result.test.features[:, result.test.names.index("obj_initial_distance")]
+    near = distance < NEAR_M
     return {
         "features": len(result.model.feature_names),
         "rmse_m": result.metrics["rmse"],
@@ -138,6 +156,7 @@ def model_summary(result: Evaluated) -> dict[str, Any]:
         "f1_relevant_ade_gt_0": result.metrics["f1_relevant"],
         "test_objects": result.metrics["n"],
         "test_scenarios": len(result.test_scenarios),
+        "near": regression_metrics(truth[near], predicted[near]),
         "test_ade_range_m": [float(truth.min()), float(truth.max())],
         "predicted_range_m": [float(predicted.min()), float(predicted.max())],
         "num_trees": result.num_trees,
@@ -322,7 +341,10 @@ def authors_comparison(table: pa.Table, reference: Path, seed: int) -> dict[str,
     except ValueError:  # no run drew a density that low (a small dataset)
         columns = comparison_columns(table, reference)
     data = load_data(reference, FeatureSet.PAPER)
-    result = train_model(data, TrainConfig(feature_set=FeatureSet.PAPER, seed=seed))
+    lightgbm = LightGBMConfig(num_threads=TRAIN_THREADS)
+    result = train_model(
+        data, TrainConfig(feature_set=FeatureSet.PAPER, seed=seed, lightgbm=lightgbm)
+    )
     return {
         "available": True,
         "reference": str(reference),
@@ -366,6 +388,7 @@ def run_reproduce(
             "python": platform.python_version(),
         },
         "paper": PAPER,
+        "max_trees": LightGBMConfig().max_rounds,
     }
 
     t0 = step(f"1. causal dataset: {scenarios} scenarios on {map_name}, {workers} workers")
@@ -496,6 +519,12 @@ def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
         ("R^2, paper features", f"{p['r2']:g}", _num(paper_m["r2"])),
         ("R^2, extended features", "-", _num(ext_m["r2"])),
         (
+            f"RMSE [m] / R^2, objects within {NEAR_M:g} m of the junction, paper / extended",
+            "-",
+            f"{_num(paper_m['near']['rmse'])} / {_num(paper_m['near']['r2'])},"
+            f" {_num(ext_m['near']['rmse'])} / {_num(ext_m['near']['r2'])}",
+        ),
+        (
             f"F1 relevant (> {RELEVANT_M:g} m), paper / extended",
             "-",
             f"{_num(paper_m['f1_relevant_0_1m'])} / {_num(ext_m['f1_relevant_0_1m'])}",
@@ -586,8 +615,7 @@ def render_report(report: dict[str, Any]) -> str:
         "",
         f"On the {lat['objects']:,} objects of {lat['scenes']} held-out scenes. Online"
         " counterfactual analysis: `counterfactual.label` in add mode without pruning"
-        f" ({lat['online']['planner_calls']:,} planner calls; its labels differ from the"
-        f" dataset's by at most {lat['online']['max_abs_diff_to_dataset_m']:.2g} m);"
+        f" ({lat['online']['planner_calls']:,} planner calls; {_agreement(lat)});"
         " the dataset's labeller, which plans only the objects the planner reacts to, takes"
         f" {lat['online_pruned_ms_per_object']:.3f} ms per object.",
         "",
@@ -678,14 +706,18 @@ def render_report(report: dict[str, Any]) -> str:
         "",
         f"Seed {s['seed']}, {s['scenarios']:,} scenarios, {s['workers']} workers, map"
         f" `{s['map']}`, commit `{s['commit']}`"
-        + (" (with uncommitted changes in the checkout)" if s["dirty"] else "")
+        + (
+            f" with uncommitted changes to {', '.join(f'`{c}`' for c in s['changed'])}"
+            if s["dirty"]
+            else ""
+        )
         + f", started {s['started']} on {s['host']} ({s['cpus']} CPUs, load average"
         f" {s['load_average_start'][0]:.1f} at the start, {s['load_average_end'][0]:.1f} at the"
         f" end). Dataset: {d['units_run']} shards generated, {d['units_resumed']} resumed.",
         "",
         *_table(
             ("step", "wall time"),
-            [(name, _minutes(sec)) for name, sec in report["wall_s"].items()],
+            [(STEP_NAMES.get(name, name), _minutes(sec)) for name, sec in report["wall_s"].items()],
         ),
         "",
         f"Target: the whole run within {BUDGET_S / 60:.0f} minutes on these 2-core machines:"
@@ -709,9 +741,48 @@ def render_report(report: dict[str, Any]) -> str:
         "- **Latency.** Measured in Python on a shared 2-core machine; the paper's hardware is"
         " not the same. Model times include the per-scene features (one empty-scene plan for"
         " the extended set) where stated.",
+        *_notes(report),
         "",
     ]
     return "\n".join(lines)
+
+
+STEP_NAMES = {
+    "1_dataset": "1. causal dataset (generated or resumed)",
+    "2_train_paper": "2. paper features: load, train, compile, evaluate",
+    "2_train_extended": "2. extended features: load, train, compile, evaluate",
+    "3_latency": "3. latency",
+    "4_figures": "4. figures",
+    "5_authors": "5. the authors' labels",
+    "total": "total",
+}
+
+
+def _notes(report: dict[str, Any]) -> list[str]:
+    """Further notes on this run: failed scenarios, models that reached the tree cap."""
+    d, m = report["dataset"], report["models"]
+    notes = []
+    if d["failed"]:
+        reasons = "; ".join(f"{n} x {why}" for why, n in d["failure_reasons"].items())
+        notes.append(
+            f"- **Failed scenarios.** {d['failed']:,} of {d['scenarios']:,} scenarios have no"
+            f" labels ({reasons}); dataset/manifest.json lists each."
+        )
+    capped = [kind for kind, r in m.items() if r["num_trees"] >= report["max_trees"] - 5]
+    if capped:
+        notes.append(
+            f"- **Tree cap.** {', '.join(capped)}: {report['max_trees']} trees at most (the"
+            " latency grows with them), reached before early stopping (50 rounds) ended the"
+            " fit."
+        )
+    return notes
+
+
+def _agreement(latency: dict[str, Any]) -> str:
+    diff = latency["online"]["max_abs_diff_to_dataset_m"]
+    if diff == 0.0:
+        return "its labels are the dataset's, bit for bit"
+    return f"its labels differ from the dataset's by up to {diff:.2g} m"
 
 
 def _authors_section(authors: dict[str, Any]) -> list[str]:
