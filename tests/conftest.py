@@ -1,4 +1,6 @@
-"""Shared fixtures: the built-in map and a small generated two-lane crossing."""
+"""Shared fixtures: the built-in map, a small generated two-lane crossing, and CARLA's real
+Town01 imported into a temporary folder with a small dataset at the paper's junction (both
+skipped when ../shared/maps is absent; nothing derived from Town01 is kept)."""
 
 import os
 import shutil
@@ -9,6 +11,7 @@ from pathlib import Path
 import pytest
 from hypothesis import settings
 
+from carla_support import CARLA_TOWN01_XODR, PAPER_JUNCTION_ID
 from planner.lanemap import LaneMap, load_map
 
 # CI runs the same hypothesis examples every time (no flaky red builds); locally each run
@@ -52,3 +55,33 @@ def crossing(tmp_path_factory: pytest.TempPathFactory) -> LaneMap:
     args += ["--no-turnarounds", "true", "--offset.disable-normalization", "true"]
     subprocess.run([netconvert, *args], cwd=folder, check=True, capture_output=True)
     return load_map(folder / "x.net.xml")
+
+
+@pytest.fixture(scope="session")
+def carla_town01_xodr() -> Path:
+    """CARLA's Town01 OpenDRIVE file; skips the test when ../shared/maps is absent."""
+    if not CARLA_TOWN01_XODR.is_file():
+        pytest.skip(f"{CARLA_TOWN01_XODR} is absent")
+    return CARLA_TOWN01_XODR
+
+
+@pytest.fixture(scope="session")
+def carla_town01(carla_town01_xodr: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Town01 imported with planner.maps into a temporary map folder: its .net.xml."""
+    from planner.maps import import_opendrive
+
+    return import_opendrive(carla_town01_xodr, tmp_path_factory.mktemp("carla") / "town01")
+
+
+@pytest.fixture(scope="session")
+def carla_town01_dataset(carla_town01: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """40 scenarios generated on Town01 at the paper's junction (two runs, one worker, through
+    the command line with the map folder as --map)."""
+    from counterfactual.generate import main
+
+    out = tmp_path_factory.mktemp("carla-dataset") / "town01-278"
+    args = ["--map", str(carla_town01.parent), "--junction", PAPER_JUNCTION_ID]
+    args += ["--scenarios", "40"]
+    args += ["--seed", "1", "--scenarios-per-run", "20", "--workers", "1", "--out", str(out)]
+    assert main([*args, "--no-progress"]) == 0
+    return out

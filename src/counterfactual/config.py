@@ -179,6 +179,10 @@ class EgoConfig:
     The ego is not a SUMO vehicle: traffic does not see it.
 
     Attributes:
+        junction: Id of the junction every ego approaches (e.g. '278', the paper's T on CARLA's
+            Town01); None: a junction drawn uniformly per scenario among those an ego can
+            approach (the paper's one junction on the built-in map). Checked against the map
+            when a dataset is generated.
         distance_range: (low, high) driving distance [m] from the ego's centre to the junction
             centre, drawn uniformly (the paper's data: 15 to 50 m).
         goal_distance_range: (low, high) driving distance [m] from the ego to its goal along a
@@ -195,6 +199,7 @@ class EgoConfig:
             stop line) are not under-represented.
     """
 
+    junction: str | None = None
     distance_range: tuple[float, float] = (15.0, 50.0)
     goal_distance_range: tuple[float, float] = (200.0, 250.0)
     object_range: float = 300.0
@@ -205,7 +210,11 @@ class EgoConfig:
     attempts_per_lane: int = 20
 
     def validate(self) -> None:
-        """Raises ConfigError on empty ranges or non-positive sizes."""
+        """Raises ConfigError on empty ranges, non-positive sizes or an empty junction id."""
+        if self.junction is not None and (
+            not isinstance(self.junction, str) or not self.junction.strip()
+        ):
+            raise ConfigError(f"ego.junction must be a non-empty id, got {self.junction!r}")
         for name, (low, high) in (
             ("distance_range", self.distance_range),
             ("goal_distance_range", self.goal_distance_range),

@@ -43,6 +43,7 @@ from counterfactual.sampling import (
     EgoSample,
     SamplingError,
     build_scenario,
+    ego_junctions,
     sample_ego,
     select_objects,
 )
@@ -572,11 +573,13 @@ def generate_dataset(
     Raises:
         DatasetError: out holds another dataset or is not a dataset directory; Ray is missing.
         planner.lanemap.MapError: the map does not exist.
+        counterfactual.config.ConfigError: config.ego.junction is not a junction of the map an
+            ego can approach.
     """
     started = time.perf_counter()
     kind = ExecutorKind(executor)
     root = Path(out)
-    load_map(config.map)
+    ego_junctions(load_map(config.map), config.map, config.ego)  # a junction egos can approach
     identity = _identity(config)
     _check_directory(root, identity)
     root.mkdir(parents=True, exist_ok=True)

@@ -1,15 +1,19 @@
 """Command line: generate (or resume) the causal dataset.
 
     python -m counterfactual.generate --map town01_t --scenarios N --seed S --out DIR
-        [--workers K] [--executor local|ray] [--ray-address ADDR] [--scenarios-per-run R]
-        [--progress | --no-progress]
+        [--junction ID] [--workers K] [--executor local|ray] [--ray-address ADDR]
+        [--scenarios-per-run R] [--progress | --no-progress]
 
 Writes DIR/shards/part-*.parquet and DIR/manifest.json (docs/counterfactual.md) and prints the
 manifest's counts as one JSON line on stdout. Run again with the same arguments after an
 interruption (SIGKILL included), it resumes and ends with exactly the rows of an uninterrupted
-run. Invalid input (unknown map, bad numbers, DIR holding another dataset, Ray missing or
-unreachable): one line `error: ...` on stderr, exit code 2; a worker process that died: one line,
-exit code 1 (run the same command again).
+run. --junction ID places every ego on the approaches of that junction (e.g. 278, the paper's T
+on CARLA's Town01); without it a junction is drawn per scenario. A --map path (a folder or a
+.net.xml) is recorded as an absolute path, a map name under maps/ as given. Invalid input
+(unknown map, a junction id that is not the map's or names a junction without a drivable
+approach, bad numbers, DIR holding another dataset, Ray missing or unreachable): one line
+`error: ...` on stderr, exit code 2; a worker process that died: one line, exit code 1 (run
+the same command again).
 """
 
 from __future__ import annotations
@@ -19,12 +23,28 @@ import json
 import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
-from counterfactual.config import ConfigError, ExecutorKind, GenerateConfig
+from counterfactual.config import ConfigError, EgoConfig, ExecutorKind, GenerateConfig
 from counterfactual.dataset import WorkerError, generate_dataset
 from counterfactual.shards import DatasetError
 from planner.cli import fail
-from planner.lanemap import MapError
+from planner.lanemap import MapError, resolve_map_path
+
+
+def map_argument(text: str) -> str:
+    """--map as the dataset records it: a map name under maps/ as given, a path (a folder
+    holding one .net.xml, or the file) made absolute, so that the rows' `map` resolves from
+    any working directory (training, heatmaps).
+
+    Raises:
+        planner.lanemap.MapError: no such map.
+    """
+    net = resolve_map_path(text)
+    path = Path(text).expanduser()
+    if path.exists() and path.resolve() in (net, net.parent):
+        return str(path.resolve())
+    return text
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -33,7 +53,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         prog="python -m counterfactual.generate",
         description="SUMO traffic, random egos, counterfactual labels: the causal dataset.",
     )
-    parser.add_argument("--map", default="town01_t", help="map name under maps/ or a .net.xml")
+    parser.add_argument(
+        "--map",
+        default="town01_t",
+        help="map name under maps/, a folder holding one .net.xml, or a .net.xml file",
+    )
+    parser.add_argument(
+        "--junction",
+        metavar="ID",
+        help="id of the junction every ego approaches (default: one drawn per scenario among "
+        "the map's junctions with an approach)",
+    )
     parser.add_argument("--scenarios", type=int, required=True, help="number of scenarios")
     parser.add_argument("--seed", type=int, required=True, help="seed of the whole dataset")
     parser.add_argument("--out", required=True, help="dataset directory (created or resumed)")
@@ -66,10 +96,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         fail("--ray-address needs --executor ray")
     try:
         config = GenerateConfig(
-            map=args.map,
+            map=map_argument(args.map),
             scenarios=args.scenarios,
             seed=args.seed,
             scenarios_per_run=args.scenarios_per_run,
+            ego=EgoConfig(junction=args.junction),
         )
         manifest = generate_dataset(
             config,

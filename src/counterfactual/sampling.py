@@ -2,8 +2,9 @@
 
 The ego is sampled as the paper and its released data do:
 
-- a junction of the map (uniform among those that are not dead ends), then one of its incoming
-  lanes (uniform); positions on that lane are drawn again while they overlap traffic
+- a junction of the map: EgoConfig.junction when given (e.g. the paper's T on CARLA's Town01),
+  else uniform among those that are not dead ends; then one of its incoming lanes (uniform);
+  positions on that lane are drawn again while they overlap traffic
   (EgoConfig.attempts_per_lane times) before another lane is drawn, so that lanes with queues
   keep their share;
 - a driving distance d to the junction centre, uniform in EgoConfig.distance_range (15-50 m):
@@ -29,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from counterfactual.config import EgoConfig
+from counterfactual.config import ConfigError, EgoConfig
 from counterfactual.network import (
     LanePoint,
     RoadGraph,
@@ -114,6 +115,30 @@ def approach_lanes(lane_map: LaneMap, junction_id: str) -> list[str]:
     ]
 
 
+def ego_junctions(lane_map: LaneMap, map_name: str, config: EgoConfig) -> list[str]:
+    """The junctions egos are sampled at: [config.junction] when given, else every junction
+    an ego can approach (approach_junctions).
+
+    Raises:
+        ConfigError: config.junction is not a junction of the map, or has no drivable
+            incoming lane that leads on (a dead end, say).
+    """
+    if config.junction is None:
+        return approach_junctions(lane_map)
+    if config.junction not in lane_map.junctions:
+        raise ConfigError(
+            f"ego.junction {config.junction!r} is not a junction of map {map_name} "
+            f"(junctions egos can approach: {', '.join(approach_junctions(lane_map)) or 'none'})"
+        )
+    junction = lane_map.junctions[config.junction]
+    if junction.type == "dead_end" or not approach_lanes(lane_map, junction.id):
+        raise ConfigError(
+            f"ego.junction {junction.id!r} of map {map_name} has no drivable approach "
+            f"(a {junction.type} junction without an incoming car lane that leads on)"
+        )
+    return [junction.id]
+
+
 def stop_line_offset(lane_map: LaneMap, lane_id: str, junction_id: str) -> float:
     """Distance [m] from the end of an incoming lane to the junction centre."""
     end = lane_map.lanes[lane_id].shape[-1]
@@ -194,8 +219,9 @@ def sample_ego(
 
     Raises:
         SamplingError: after config.max_attempts failed draws.
+        ConfigError: config.junction is not a junction an ego can approach (ego_junctions).
     """
-    junctions = approach_junctions(lane_map)
+    junctions = ego_junctions(lane_map, map_name, config)
     if not junctions:
         raise SamplingError(f"map {map_name} has no junction with a drivable incoming lane")
     junction_id, lane_id = "", ""

@@ -264,6 +264,26 @@ class LaneMap:
         return matches
 
 
+def nearest_junction(lane_map: LaneMap, xy: ArrayLike) -> Junction:
+    """The junction whose centre is nearest to a point, dead ends left out.
+
+    E.g. the relevance paper's T on CARLA's Town01, at (336.7, 197.0) in the authors' SUMO
+    coordinates, is junction '278' (centre (331.3, 196.5)) of a netconvert import
+    (planner.maps).
+
+    Args:
+        xy: (2,) point [m].
+
+    Raises:
+        MapError: the map has no junction other than dead ends.
+    """
+    point = np.asarray(xy, dtype=float).reshape(2)
+    junctions = [j for j in lane_map.junctions.values() if j.type != "dead_end"]
+    if not junctions:
+        raise MapError(f"map {lane_map.path.name} has no junction")
+    return min(junctions, key=lambda j: float(np.hypot(*(j.center - point))))
+
+
 def _repo_root() -> Path:
     return Path(__file__).resolve().parents[2]
 

@@ -20,7 +20,7 @@ import pyarrow as pa
 import pytest
 from cf_support import SMALL, by_definition, cli_args, exit_on_unit_one
 
-from counterfactual import DatasetError, GenerateConfig, TrafficConfig
+from counterfactual import DatasetError, EgoConfig, GenerateConfig, TrafficConfig
 from counterfactual.dataset import (
     WorkerError,
     WorkUnit,
@@ -29,6 +29,7 @@ from counterfactual.dataset import (
     scenarios_from_table,
     work_units,
 )
+from counterfactual.generate import map_argument
 from counterfactual.shards import SCHEMA, read_dataset, shard_path
 from planner.lanemap import LaneMap
 
@@ -288,6 +289,10 @@ def test_another_configuration_is_refused(small_dataset: Path, tmp_path: Path) -
     other = GenerateConfig(**{**SMALL, "seed": 99})  # type: ignore[arg-type]
     with pytest.raises(DatasetError, match="seed differs"):
         generate_dataset(other, copy, progress=False)
+    # The same egos, but now named as sampled at junction C: still another configuration.
+    named = GenerateConfig(**SMALL, ego=EgoConfig(junction="C"))  # type: ignore[arg-type]
+    with pytest.raises(DatasetError, match=r"ego\.junction differs"):
+        generate_dataset(named, copy, progress=False)
     stranger = tmp_path / "stranger"
     stranger.mkdir()
     (stranger / "notes.txt").write_text("mine")
@@ -311,6 +316,8 @@ def test_sumo_failures_are_recorded_not_fatal(tmp_path: Path) -> None:
     ("args", "message"),
     [
         (["--map", "nowhere"], "unknown map"),
+        (["--junction", "Z"], "ego.junction 'Z' is not a junction of map town01_t"),
+        (["--junction", "left"], "ego.junction 'left' of map town01_t has no drivable approach"),
         (["--scenarios", "0"], "scenarios must be >= 1"),
         (["--workers", "0"], "--workers must be >= 1"),
         (["--ray-address", "auto"], "--ray-address needs --executor ray"),
@@ -336,6 +343,18 @@ def test_invalid_command_lines_exit_2_with_one_line(
     assert proc.stderr.startswith("error: ") and proc.stderr.count("\n") == 1
     assert message in proc.stderr
     assert not (tmp_path / "out" / "shards").exists()
+
+
+def test_a_map_path_is_recorded_absolute(
+    town01: LaneMap, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    shutil.copy(town01.path, folder / "mine.net.xml")
+    monkeypatch.chdir(tmp_path)
+    assert map_argument("town01_t") == "town01_t"  # a name under maps/ stays a name
+    assert map_argument("mine") == str(folder)
+    assert map_argument("./mine/mine.net.xml") == str(folder / "mine.net.xml")
 
 
 def test_unreachable_ray_cluster_fails_fast(tmp_path: Path) -> None:

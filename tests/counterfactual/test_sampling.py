@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from counterfactual.config import EgoConfig
+from counterfactual.config import ConfigError, EgoConfig
 from counterfactual.network import lane_point, road_graph
 from counterfactual.sampling import (
     EgoSample,
@@ -15,6 +15,7 @@ from counterfactual.sampling import (
     approach_junctions,
     approach_lanes,
     build_scenario,
+    ego_junctions,
     place_before_junction,
     place_goal,
     sample_ego,
@@ -55,6 +56,17 @@ def test_approaches_of_the_t_junction(town01: LaneMap) -> None:
     assert approach_junctions(town01) == ["C"]
     assert set(approach_lanes(town01, "C")) == {"top_in_0", "bottom_in_0", "left_in_0"}
     assert stop_line_offset(town01, "left_in_0", "C") == pytest.approx(math.hypot(8.0, 2.0))
+
+
+def test_a_chosen_junction_must_have_an_approach(town01: LaneMap) -> None:
+    assert ego_junctions(town01, "town01_t", EgoConfig()) == ["C"]
+    assert ego_junctions(town01, "town01_t", EgoConfig(junction="C")) == ["C"]
+    with pytest.raises(ConfigError, match="'top' of map town01_t has no drivable approach"):
+        ego_junctions(town01, "town01_t", EgoConfig(junction="top"))  # a dead end
+    with pytest.raises(ConfigError, match=r"'X' is not a junction of map town01_t \(.*: C\)"):
+        ego_junctions(town01, "town01_t", EgoConfig(junction="X"))
+    with pytest.raises(ConfigError, match="non-empty"):
+        EgoConfig(junction=" ").validate()
 
 
 @pytest.mark.parametrize("distance", [15.0, 32.5, 50.0])
@@ -101,6 +113,17 @@ def test_sampled_ego_follows_the_papers_ranges(town01: LaneMap, seed: int) -> No
     assert ego.route[0] == ego.start.lane_id and ego.route[-1] == ego.goal.lane_id
     state = ego.state()
     assert (state.x, state.y, state.heading) == (ego.start.x, ego.start.y, ego.start.heading)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_chosen_junction_changes_nothing_on_a_one_junction_map(
+    town01: LaneMap, seed: int
+) -> None:
+    snap = snapshot(town01, [])
+    drawn = sample_ego(town01, "town01_t", snap, EgoConfig(), np.random.default_rng(seed))
+    chosen = EgoConfig(junction="C")
+    named = sample_ego(town01, "town01_t", snap, chosen, np.random.default_rng(seed))
+    assert (named.start, named.goal, named.speed) == (drawn.start, drawn.goal, drawn.speed)
 
 
 def test_same_generator_state_gives_the_same_ego(town01: LaneMap) -> None:

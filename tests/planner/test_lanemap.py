@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planner.lanemap import LaneMap, MapError, load_map, resolve_map_path
+from planner.lanemap import LaneMap, MapError, load_map, nearest_junction, resolve_map_path
 
 NET = Path(__file__).resolve().parents[2] / "maps" / "town01_t" / "town01_t.net.xml"
 NORMAL = ["top_in_0", "top_out_0", "bottom_in_0", "bottom_out_0", "left_in_0", "left_out_0"]
@@ -232,3 +232,10 @@ def test_two_lane_traffic_light_crossing(crossing: LaneMap) -> None:
     for lane in crossing.lanes.values():
         for foe in lane.foe_lanes:
             assert lane.id in crossing.lane(foe).foe_lanes
+
+
+def test_nearest_junction_leaves_dead_ends_out(town01: LaneMap) -> None:
+    assert nearest_junction(town01, (5.0, -3.0)).id == "C"
+    # Beside the dead end of the top arm, the T is still the nearest junction.
+    assert nearest_junction(town01, (0.0, 299.0)).id == "C"
+    assert town01.junctions["top"].type == "dead_end"

@@ -8,26 +8,23 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from carla_support import PAPER_JUNCTION_ID, PAPER_JUNCTION_XY
 from planner import PlanStatus, Scenario, plan
-from planner.lanemap import load_map
+from planner.lanemap import load_map, nearest_junction
 from planner.maps import main
 
-TOWN01 = Path(__file__).resolve().parents[3] / "shared" / "maps" / "carla-town01" / "Town01.xodr"
-needs_town01 = pytest.mark.skipif(not TOWN01.is_file(), reason="../shared/maps is absent")
-# The paper's junction, in the authors' SUMO coordinates (../shared/maps/carla-town01/README.md).
-PAPER_JUNCTION = np.array([336.7, 197.0])
 
-
-@needs_town01
-def test_town01_imports_and_plans_at_the_papers_junction(tmp_path: Path) -> None:
-    assert main(["import-opendrive", str(TOWN01), "--out", str(tmp_path / "town01")]) == 0
+def test_town01_imports_and_plans_at_the_papers_junction(
+    carla_town01_xodr: Path, tmp_path: Path
+) -> None:
+    assert (
+        main(["import-opendrive", str(carla_town01_xodr), "--out", str(tmp_path / "town01")]) == 0
+    )
     net = tmp_path / "town01" / "town01.net.xml"
     lane_map = load_map(net)
-    junction = min(
-        lane_map.junctions.values(),
-        key=lambda j: np.hypot(*(np.asarray(j.center) - PAPER_JUNCTION)),
-    )
-    assert np.hypot(*(np.asarray(junction.center) - PAPER_JUNCTION)) < 6.0
+    junction = nearest_junction(lane_map, PAPER_JUNCTION_XY)
+    assert junction.id == PAPER_JUNCTION_ID
+    assert np.hypot(*(junction.center - PAPER_JUNCTION_XY)) < 6.0
     assert junction.type == "priority" and len(junction.incoming_lanes) == 3  # a T
     assert all(lane_map.lanes[lid].width == pytest.approx(4.0) for lid in junction.incoming_lanes)
     # The ego 20 m before the end of the northern arm's southbound lane, going straight on.
