@@ -133,8 +133,8 @@ class HeatmapConfig:
 
     Attributes:
         cell: Cell size [m] (the paper: 2 m).
-        half_extent: The grid covers the square of this half-size [m] around the junction
-            the ego approaches.
+        half_extent: The grid covers the square of this half-size [m] around the heatmap's
+            junction (the one the ego approaches unless one is named).
         speeds: Speeds [m/s] of the hypothetical objects (capped at each lane's limit).
         length: Hypothetical objects' box length [m] (the paper's single car).
         width: Box width [m].

@@ -67,7 +67,8 @@ class ObjectRows:
         map: The map all rows live on (name under maps/ or a .net.xml path).
         scenario_id: (N,) int64 scene of each row; rows of one scene share the ego columns.
         object_id: (N,) object ids (str).
-        junction_id: (N,) id of the junction the ego approaches (str).
+        junction_id: (N,) id of the junction the features are centred on (str): the one the
+            ego approaches (the dataset's sampled junction).
         junction_xy: (N, 2) its centre [m].
         ego_xy: (N, 2) ego box centre [m].
         ego_heading: (N,) [rad].
@@ -176,16 +177,25 @@ class ObjectRows:
         )
 
     @classmethod
-    def from_scenario(cls, scenario: Scenario, scenario_id: int = 0) -> ObjectRows:
+    def from_scenario(
+        cls, scenario: Scenario, scenario_id: int = 0, junction: str | None = None
+    ) -> ObjectRows:
         """Rows of one planner scenario: its objects, their predictions resampled to the
         dataset's grid (t = 0.5, ..., 10 s; an object stays at its last point).
 
+        Args:
+            scenario: The scene.
+            scenario_id: The rows' scenario id.
+            junction: Id of the junction the features are centred on; None: the one the ego
+                approaches (approached_junction).
+
         Raises:
             planner.route.RouteError: the ego has no route to its goal.
+            FeatureError: `junction` is not a junction of the map.
         """
         lane_map = load_map(scenario.map)
         ego = scenario.ego
-        junction_id, junction_xy = approached_junction(lane_map, ego)
+        junction_id, junction_xy = select_junction(lane_map, ego, junction)
         objs = scenario.objects
         n = len(objs)
         t = np.arange(1, TRAJ_STEPS + 1) * TRAJ_DT
@@ -270,6 +280,25 @@ def approached_junction(lane_map: LaneMap, ego: EgoState) -> tuple[str, np.ndarr
                 continue
             return junction.id, np.array(junction.center, dtype=float)
     raise FeatureError("the ego's route crosses no junction")
+
+
+def select_junction(
+    lane_map: LaneMap, ego: EgoState, junction: str | None = None
+) -> tuple[str, np.ndarray]:
+    """The junction features are centred on and its centre (2,) [m]: `junction` when given
+    (a junction id of the map), else the one the ego approaches (approached_junction).
+
+    Raises:
+        FeatureError: `junction` is not a junction of the map, or (without one) the ego's
+            route crosses no junction.
+        planner.route.RouteError: without `junction`, the ego has no route.
+    """
+    if junction is None:
+        return approached_junction(lane_map, ego)
+    found = lane_map.junctions.get(junction)
+    if found is None or found.type == "dead_end":
+        raise FeatureError(f"{junction!r} is not a junction of map {lane_map.path.name}")
+    return found.id, np.array(found.center, dtype=float)
 
 
 def junction_arms(lane_map: LaneMap, junction_id: str, probe: float = 20.0) -> np.ndarray:
@@ -440,7 +469,8 @@ class EgoMotion:
             ego keeps its last planned speed).
         xy: (S, G, 2) free-plan centre positions [m].
         speed: (S, G) free-plan speed [m/s].
-        junction_entry_s: (S,) path position where the route enters its first junction [m].
+        junction_entry_s: (S,) path position where the route enters the scene's junction (the
+            one its features are centred on) [m]; the path's end when it does not cross it.
         junction_exit_s: (S,) where it leaves that junction [m].
         turn: (S,) heading change [rad] across that junction, left positive (0 straight).
         minor: (S,) 1 when the ego's link through the junction must yield (SUMO link state
@@ -464,16 +494,22 @@ def motion_grid() -> np.ndarray:
     return np.arange(TRAJ_STEPS + 1) * TRAJ_DT
 
 
-def ego_motion(map_name: str, egos: Sequence[EgoState]) -> EgoMotion:
+def ego_motion(
+    map_name: str, egos: Sequence[EgoState], junctions: Sequence[str | None] | None = None
+) -> EgoMotion:
     """Plans each ego in its empty scene (one planner call per scene, never per object).
 
     Args:
         map_name: The map.
         egos: S ego states with goals.
+        junctions: S junction ids, the junction each scene's features are centred on (the
+            rows' junction_id); None, or a None entry: the first junction on the route.
 
     Returns:
         Their routes and free plans.
     """
+    if junctions is not None and len(junctions) != len(egos):
+        raise FeatureError(f"need one junction per ego, got {len(junctions)} for {len(egos)}")
     lane_map = load_map(map_name)
     grid = motion_grid()
     count = len(egos)
@@ -499,7 +535,8 @@ def ego_motion(map_name: str, egos: Sequence[EgoState]) -> EgoMotion:
         speed[k, ~inside] = planned_v[-1]
         x, y, _ = path.to_cartesian(s[k])
         xy[k] = np.stack([x, y], axis=-1)
-        entry[k], exit_[k], turn[k], minor[k] = _junction_crossing(lane_map, path)
+        junction = junctions[k] if junctions is not None else None
+        entry[k], exit_[k], turn[k], minor[k] = _junction_crossing(lane_map, path, junction)
         paths.append(path)
     return EgoMotion(
         paths=tuple(paths),
@@ -515,11 +552,18 @@ def ego_motion(map_name: str, egos: Sequence[EgoState]) -> EgoMotion:
     )
 
 
-def _junction_crossing(lane_map: LaneMap, path: ReferencePath) -> tuple[float, float, float, float]:
-    """(entry s [m], exit s [m], heading change [rad], minor 0/1) of the path's first junction;
-    a path without one enters it at its end."""
+def _junction_crossing(
+    lane_map: LaneMap, path: ReferencePath, junction_id: str | None = None
+) -> tuple[float, float, float, float]:
+    """(entry s [m], exit s [m], heading change [rad], minor 0/1) of the path's crossing of
+    junction_id (None: its first junction); a path that does not cross it enters it at its
+    end."""
     lanes = [lane_map.lanes[lid] for lid in path.lane_ids]
-    internal = [i for i, lane in enumerate(lanes) if lane.is_internal]
+    internal = [
+        i
+        for i, lane in enumerate(lanes)
+        if lane.is_internal and junction_id in (None, lane.junction_id)
+    ]
     if not internal:
         end = float(path.s[-1])
         return end, end, 0.0, 0.0
@@ -901,7 +945,8 @@ def compute_features(
     if kind is FeatureSet.EXTENDED and len(rows):
         first, scene = scene_index(rows)
         if motion is None:
-            motion = ego_motion(rows.map, egos_of(rows, first))
+            junctions = [str(rows.junction_id[i]) for i in first]
+            motion = ego_motion(rows.map, egos_of(rows, first), junctions)
         frenet = object_frenet(rows, motion, scene)
         columns |= ego_route_features(rows, motion, scene, cfg)
         columns |= frenet_features(rows, frenet, motion, scene, cfg)

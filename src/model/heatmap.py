@@ -2,11 +2,12 @@
 cell, for one ego state (the paper's Fig. 5 and 6).
 
     python -m model.heatmap SCENARIO.json --model MODEL_DIR --out heatmap.png
-        [--grid out.npz] [--cell 2.0] [--extent 80]
+        [--grid out.npz] [--cell 2.0] [--extent 80] [--junction ID]
 
 The ego state (position, heading, speed, goal) comes from the scenario; its objects are
 ignored. The grid covers the square of half-size --extent [m] around the junction the ego
-approaches, in cells of --cell metres. A cell is on the road when its centre lies in a lane
+approaches (or the junction --junction names; the paper's features are centred on it too), in
+cells of --cell metres. A cell is on the road when its centre lies in a lane
 (the lane's centre line widened to its width). In each road cell, for every lane through it
 (its direction), every movement possible from that lane (the lane sequences its successors
 lead to) and every speed of HeatmapConfig.speeds (capped at the lane's limit), one
@@ -40,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from model.config import HeatmapConfig
-from model.features import ObjectRows, approached_junction
+from model.features import ObjectRows, select_junction
 from model.inference import RelevanceModel
 from planner.lanemap import Lane, LaneMap, load_map
 from planner.scenario import EgoState
@@ -255,9 +256,10 @@ def _along(line: np.ndarray, cum: np.ndarray, s: np.ndarray, d: np.ndarray) -> n
     return np.asarray(base + d[..., None] * normal)
 
 
-def _ego_key(map_name: str, ego: EgoState) -> tuple[Any, ...]:
+def _ego_key(map_name: str, ego: EgoState, junction: str | None) -> tuple[Any, ...]:
     return (
         map_name,
+        junction,
         ego.x,
         ego.y,
         ego.heading,
@@ -275,6 +277,9 @@ class HeatmapBuilder:
     Caches (explicit, per builder): the road cells and hypothetical objects per (map, junction
     window), and the hypotheticals' feature matrix per ego pose (the last 16 poses). A warm
     heatmap (same ego) costs one batch prediction and a maximum per cell.
+
+    Every method takes an optional `junction`: the id of the junction the window and the
+    features are centred on; None: the one the ego approaches (the first on its route).
     """
 
     def __init__(self, model: RelevanceModel, config: HeatmapConfig | None = None) -> None:
@@ -286,11 +291,15 @@ class HeatmapBuilder:
         self._features: OrderedDict[tuple[Any, ...], np.ndarray] = OrderedDict()
 
     def template(
-        self, map_name: str, ego: EgoState
+        self, map_name: str, ego: EgoState, junction: str | None = None
     ) -> tuple[RoadCells, Hypotheticals, str, np.ndarray]:
-        """(cells, hypothetical objects, junction id, junction centre) of the ego's window."""
+        """(cells, hypothetical objects, junction id, junction centre) of the ego's window.
+
+        Raises:
+            model.features.FeatureError: `junction` is not a junction of the map.
+        """
         lane_map = load_map(map_name)
-        junction_id, centre = approached_junction(lane_map, ego)
+        junction_id, centre = select_junction(lane_map, ego, junction)
         key = (str(lane_map.path), junction_id, self.config)
         if key not in self._templates:
             cells = road_cells(lane_map, centre, self.config)
@@ -298,13 +307,13 @@ class HeatmapBuilder:
             self._templates[key] = (cells, objects, junction_id, centre)
         return self._templates[key]
 
-    def features(self, map_name: str, ego: EgoState) -> np.ndarray:
+    def features(self, map_name: str, ego: EgoState, junction: str | None = None) -> np.ndarray:
         """(H, F) features of the window's hypothetical objects around this ego."""
-        key = _ego_key(map_name, ego)
+        key = _ego_key(map_name, ego, junction)
         if key in self._features:
             self._features.move_to_end(key)
             return self._features[key]
-        _, objects, junction_id, centre = self.template(map_name, ego)
+        _, objects, junction_id, centre = self.template(map_name, ego, junction)
         h = len(objects)
         cfg = self.config
         rows = ObjectRows.for_ego(
@@ -326,10 +335,10 @@ class HeatmapBuilder:
             self._features.popitem(last=False)
         return features
 
-    def grid(self, map_name: str, ego: EgoState) -> HeatmapGrid:
+    def grid(self, map_name: str, ego: EgoState, junction: str | None = None) -> HeatmapGrid:
         """The heatmap of one ego state (module doc)."""
-        cells, objects, _, _ = self.template(map_name, ego)
-        predicted = self.model.predict_features(self.features(map_name, ego))
+        cells, objects, _, _ = self.template(map_name, ego, junction)
+        predicted = self.model.predict_features(self.features(map_name, ego, junction))
         best = np.full(len(cells.centre), -np.inf)
         np.maximum.at(best, objects.cell, predicted)
         relevance = np.full((len(cells.x_edges) - 1, len(cells.y_edges) - 1), np.nan)
@@ -444,6 +453,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--extent", type=float, default=HeatmapConfig.half_extent, help="window half-size [m]"
     )
+    parser.add_argument(
+        "--junction",
+        metavar="ID",
+        help="junction the grid and the features are centred on (default: the one the ego "
+        "approaches)",
+    )
     parser.add_argument("--title", help="figure title")
     args = parser.parse_args(argv)
     if not (math.isfinite(args.cell) and args.cell > 0.0):
@@ -459,9 +474,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     builder = HeatmapBuilder(model, config)
     try:
         t0 = time.perf_counter()
-        grid = builder.grid(scenario.map, scenario.ego)
+        grid = builder.grid(scenario.map, scenario.ego, args.junction)
         t1 = time.perf_counter()
-        builder.grid(scenario.map, scenario.ego)
+        builder.grid(scenario.map, scenario.ego, args.junction)
         t2 = time.perf_counter()
     except (RouteError, ValueError) as e:
         fail(str(e))

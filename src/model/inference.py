@@ -284,10 +284,17 @@ class RelevanceModel:
         """(N,) predicted relevance [m] of (ego, object) rows."""
         return self.predict_features(self.features_of(rows))
 
-    def predict(self, scenario: Scenario) -> dict[str, float]:
-        """{object id: predicted relevance [m]} of every object of a scenario."""
+    def predict(self, scenario: Scenario, junction: str | None = None) -> dict[str, float]:
+        """{object id: predicted relevance [m]} of every object of a scenario.
+
+        Args:
+            scenario: The scene.
+            junction: Id of the junction the features are centred on; None: the one the ego
+                approaches (as in the dataset, whose egos approach the junction they were
+                sampled at).
+        """
         if not len(scenario.objects):
             return {}
-        rows = ObjectRows.from_scenario(scenario)
+        rows = ObjectRows.from_scenario(scenario, junction=junction)
         values = self.predict_rows(rows)
         return {str(oid): float(v) for oid, v in zip(rows.object_id, values, strict=True)}

@@ -14,8 +14,10 @@ from model.features import (
     TRAJ_STEPS,
     FeatureError,
     _time_to_reach,
+    ego_motion,
     heading_bin,
     junction_arms,
+    select_junction,
     side_index,
 )
 from planner import EgoState
@@ -146,6 +148,28 @@ def test_ego_turn_and_right_of_way_from_the_stem() -> None:
     assert f["ego_turn_rad"][0] == pytest.approx(math.pi / 2, abs=0.05)
     assert f["ego_link_minor"][0] == 1.0
     assert f["ego_angle"][0] == 1
+
+
+def test_the_features_junction_is_the_approached_one_unless_named(town01) -> None:
+    junction_id, centre = select_junction(town01, EGO)
+    assert junction_id == "C"
+    np.testing.assert_array_equal(centre, [0.0, 0.0])
+    assert select_junction(town01, EGO, "C")[0] == "C"
+    with pytest.raises(FeatureError, match="'nowhere' is not a junction of map"):
+        select_junction(town01, EGO, "nowhere")
+    with pytest.raises(FeatureError, match="'top' is not a junction"):
+        select_junction(town01, EGO, "top")  # a dead end
+
+
+def test_the_route_features_measure_the_named_junction() -> None:
+    # Named or not, C's entry is at y = 8, 32 m ahead. A junction the route does not cross (a
+    # dead end behind the ego, for the sake of the test) is entered at the end of the path.
+    motion = ego_motion("town01_t", [EGO] * 3, ["C", None, "top"])
+    np.testing.assert_allclose(motion.junction_entry_s[:2] - motion.s0[:2], 32.0, atol=0.5)
+    assert motion.junction_entry_s[2] == pytest.approx(float(motion.paths[2].s[-1]))
+    assert motion.turn[2] == 0.0 and motion.minor[2] == 0.0
+    with pytest.raises(FeatureError, match="one junction per ego"):
+        ego_motion("town01_t", [EGO], ["C", "C"])
 
 
 def test_time_to_reach_interpolates() -> None:

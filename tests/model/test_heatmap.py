@@ -73,10 +73,14 @@ def test_a_trained_models_grid(corridor_model: Path) -> None:
 
 
 def test_a_real_models_grid_is_finite_on_the_road(extended_model: Path) -> None:
-    grid = HeatmapBuilder(RelevanceModel.load(extended_model), SMALL).grid("town01_t", EGO)
+    builder = HeatmapBuilder(RelevanceModel.load(extended_model), SMALL)
+    grid = builder.grid("town01_t", EGO)
     road = np.isfinite(grid.relevance)
     assert 200 < road.sum() < 300
     assert (grid.relevance[road] >= 0.0).all()
+    # Naming the junction the ego approaches anyway changes nothing.
+    named = builder.grid("town01_t", EGO, junction="C")
+    np.testing.assert_array_equal(named.relevance, grid.relevance)
 
 
 def run(*args: str) -> subprocess.CompletedProcess[str]:
@@ -106,7 +110,7 @@ def test_heatmap_cli(extended_model: Path, tmp_path: Path) -> None:
         assert np.isfinite(grid["relevance"]).sum() == report["road_cells"]
 
 
-@pytest.mark.parametrize("bad", ["scenario", "model", "cell"])
+@pytest.mark.parametrize("bad", ["scenario", "model", "cell", "junction"])
 def test_heatmap_cli_rejects_bad_input(bad: str, extended_model: Path, tmp_path: Path) -> None:
     scenario = tmp_path / "ego.json"
     scenario.write_text('{"map": "town01_t", "ego": {"x": 1}}' if bad == "scenario" else "{}")
@@ -121,8 +125,13 @@ def test_heatmap_cli_rejects_bad_input(bad: str, extended_model: Path, tmp_path:
         scenario.write_text(json.dumps({"map": "town01_t", "ego": ego}))
     model = tmp_path if bad == "model" else extended_model
     cell = "-1" if bad == "cell" else "2"
+    junction = "nowhere" if bad == "junction" else "C"
     done = run(
-        str(scenario), "--model", str(model), "--out", str(tmp_path / "h.png"), "--cell", cell
+        str(scenario),
+        *("--model", str(model), "--out", str(tmp_path / "h.png")),
+        *("--cell", cell, "--junction", junction),
     )
     assert done.returncode == 2
     assert done.stderr.startswith("error: ") and done.stderr.count("\n") == 1
+    if bad == "junction":
+        assert "'nowhere' is not a junction of map town01_t.net.xml" in done.stderr
