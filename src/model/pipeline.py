@@ -89,14 +89,22 @@ def progress_lines(
 
 
 def generate_step(
-    out: Path, map_name: str, scenarios: int, seed: int, workers: int
+    out: Path,
+    map_name: str,
+    scenarios: int,
+    seed: int,
+    workers: int,
+    junction: str | None = None,
 ) -> dict[str, Any]:
     """Generates, or resumes, the causal dataset in `out` (the dataset's default traffic,
-    ego sampling and labeller: counterfactual.config). Returns its manifest."""
-    from counterfactual import GenerateConfig
+    ego sampling and labeller: counterfactual.config; egos at `junction` when given, else at a
+    junction drawn per scenario). Returns its manifest."""
+    from counterfactual import EgoConfig, GenerateConfig
     from counterfactual.dataset import generate_dataset, work_units
 
-    config = GenerateConfig(map=map_name, scenarios=scenarios, seed=seed)
+    config = GenerateConfig(
+        map=map_name, scenarios=scenarios, seed=seed, ego=EgoConfig(junction=junction)
+    )
     units = {u.index: u.scenarios for u in work_units(config)}
     with progress_lines(out, units):
         manifest = generate_dataset(config, out, workers=workers)

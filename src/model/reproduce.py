@@ -1,7 +1,7 @@
 """`make reproduce`: the paper's experiment at its size, side by side with the paper's numbers.
 
     python -m model.reproduce [--out artifacts/reproduce] [--scenarios 10000] [--seed 0]
-        [--workers K] [--map town01_t] [--reference CSV]
+        [--workers K] [--map town01_t] [--junction ID] [--reference CSV]
 
 1. generates (or resumes) the causal dataset: SUMO traffic at 50-400 veh/km^2, the
    counterfactual labels of every object (OUT/dataset; a killed run loses no finished shard);
@@ -17,7 +17,11 @@
 6. OUT/report.md (a table "quantity | paper | this run", the comparison, the figures, the
    settings and the wall time per step) and OUT/report.json with the same numbers.
 
-Re-running with the same arguments resumes the dataset and redoes the rest. Invalid arguments:
+--junction ID samples every ego at that junction (e.g. `--map town01 --junction 278`, the
+paper's T on CARLA's Town01 once imported: README, "Maps"); the Fig. 3-6 ego states are those
+of the built-in map, so on another map Fig. 3 and 4 are planned on the built-in one and the
+heatmaps are skipped. Re-running with the same arguments resumes the dataset and redoes the
+rest. Invalid arguments:
 one line `error: ...` on stderr, exit code 2.
 """
 
@@ -367,6 +371,7 @@ def run_reproduce(
     workers: int,
     map_name: str = "town01_t",
     reference: Path = DEFAULT_REFERENCE,
+    junction: str | None = None,
 ) -> dict[str, Any]:
     """Runs the whole experiment (module doc); returns the report's numbers (report.json)."""
     from model.data import read_rows
@@ -380,6 +385,7 @@ def run_reproduce(
             "seed": seed,
             "workers": workers,
             "map": map_name,
+            "junction": junction,
             **git_commit(),
             "started": time.strftime("%Y-%m-%d %H:%M:%S %z"),
             "host": platform.node(),
@@ -393,7 +399,7 @@ def run_reproduce(
 
     t0 = step(f"1. causal dataset: {scenarios} scenarios on {map_name}, {workers} workers")
     dataset = out / "dataset"
-    manifest = generate_step(dataset, map_name, scenarios, seed, workers)
+    manifest = generate_step(dataset, map_name, scenarios, seed, workers, junction)
     table, manifest = read_rows(dataset)
     report["dataset"] = dataset_summary(table, manifest)
     wall["1_dataset"] = time.perf_counter() - t0
@@ -476,21 +482,23 @@ def _minutes(seconds: float) -> str:
     return f"{seconds / 60.0:.1f} min ({seconds:.0f} s)"
 
 
-def _map_text(map_name: str) -> str:
+def _map_text(map_name: str, junction: str | None) -> str:
+    text = f"`{map_name}`"
     if map_name == "town01_t":
-        return "`town01_t`, the built-in T-junction modelled on it"
-    return f"`{map_name}`"
+        text += ", the built-in T-junction modelled on it"
+    return text + (f", egos at junction {junction}" if junction else "")
 
 
 def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
     """The rows (quantity, paper, this run) of the report's main table."""
     p, d, m = report["paper"], report["dataset"], report["models"]
+    s = report["settings"]
     paper_m, ext_m = m["paper"], m["extended"]
     lat = report["latency"]
     heat = report["heatmap"]
     lo, hi = p["density_veh_per_km2"]
     rows = [
-        ("map", p["map"], _map_text(report["settings"]["map"])),
+        ("map", p["map"], _map_text(s["map"], s.get("junction"))),
         ("scenarios", f"{p['scenarios']:,}", f"{d['labelled']:,} labelled of {d['scenarios']:,}"),
         (
             "labelled objects (per scenario)",
@@ -569,7 +577,9 @@ def render_report(report: dict[str, Any]) -> str:
         "# The paper reproduced",
         "",
         f"`python -m model.reproduce --scenarios {s['scenarios']} --seed {s['seed']}"
-        f" --workers {s['workers']} --map {s['map']}`: the experiment of *Self-Supervised"
+        f" --workers {s['workers']} --map {s['map']}"
+        + (f" --junction {s['junction']}" if s.get("junction") else "")
+        + "`: the experiment of *Self-Supervised"
         " Relevance Modelling in Autonomous Driving via Counterfactual Analysis* at its size,"
         " on this project's planner, traffic and map.",
         "",
@@ -726,10 +736,7 @@ def render_report(report: dict[str, Any]) -> str:
         "",
         "## Where this setting differs from the paper's",
         "",
-        "- **Map.** The paper ran CARLA's Town01 and analysed one T-junction; this run uses"
-        " the built-in `town01_t`, a T-junction modelled on it (one 4 m lane per direction,"
-        " 13.89 m/s, the through road has the right of way), with SUMO traffic instead of"
-        " CARLA's.",
+        _map_note(s["map"], s.get("junction")),
         "- **Which objects are labelled.** Our labeller labels every car within 300 m of road"
         f" distance ({d['objects_per_scenario']:.0f} per scenario, most far away and exactly"
         " irrelevant); the authors' data holds ~3 per scenario near the junction. Our share of"
@@ -745,6 +752,23 @@ def render_report(report: dict[str, Any]) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def _map_note(map_name: str, junction: str | None) -> str:
+    if map_name == "town01_t":
+        return (
+            "- **Map.** The paper ran CARLA's Town01 and analysed one T-junction; this run uses"
+            " the built-in `town01_t`, a T-junction modelled on it (one 4 m lane per direction,"
+            " 13.89 m/s, the through road has the right of way), with SUMO traffic instead of"
+            " CARLA's."
+        )
+    at = f" at junction {junction}" if junction else " at junctions drawn per scenario"
+    return (
+        f"- **Map.** This run's dataset and models are on `{map_name}`{at}, with SUMO traffic"
+        " instead of CARLA's. Fig. 3 and 4 are the example scenes of the built-in `town01_t`;"
+        " the Fig. 5 and 6 heatmaps and their timing are skipped (their ego states are the"
+        " built-in map's)."
+    )
 
 
 STEP_NAMES = {
@@ -815,7 +839,8 @@ def _authors_section(authors: dict[str, Any]) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    from counterfactual import ConfigError, DatasetError
+    from counterfactual import ConfigError, DatasetError, EgoConfig
+    from counterfactual.sampling import ego_junctions
     from model.data import DataError
     from model.inference import ModelError
     from planner.cli import fail
@@ -830,6 +855,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--map", default="town01_t", help="map name or .net.xml")
+    parser.add_argument(
+        "--junction", metavar="ID", help="junction every ego approaches (default: drawn)"
+    )
     parser.add_argument(
         "--reference",
         type=Path,
@@ -849,13 +877,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out} is not a directory")
     try:
-        load_map(args.map)
-    except MapError as e:
+        ego_junctions(load_map(args.map), args.map, EgoConfig(junction=args.junction))
+    except (MapError, ConfigError) as e:
         fail(str(e))
     start = time.perf_counter()
     try:
         report = run_reproduce(
-            args.out, args.scenarios, args.seed, args.workers, args.map, args.reference
+            args.out,
+            args.scenarios,
+            args.seed,
+            args.workers,
+            args.map,
+            args.reference,
+            args.junction,
         )
     except (DatasetError, ConfigError, DataError, ModelError) as e:
         fail(str(e))
