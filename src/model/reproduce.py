@@ -21,8 +21,7 @@
 paper's T on CARLA's Town01 once imported: README, "Maps"); the Fig. 3-6 ego states are those
 of the built-in map, so on another map Fig. 3 and 4 are planned on the built-in one and the
 heatmaps are skipped. Re-running with the same arguments resumes the dataset and redoes the
-rest. Invalid arguments:
-one line `error: ...` on stderr, exit code 2.
+rest. Invalid arguments: one line `error: ...` on stderr, exit code 2.
 """
 
 from __future__ import annotations
@@ -80,7 +79,7 @@ PAPER: dict[str, Any] = {
     "heatmap_hz": 1.0,
 }
 
-# The ego states of the paper's Fig. 3 and 4 (examples/, planned on the built-in map).
+# The scenes of the paper's Fig. 3 and 4 (examples/, on the built-in map): file, title.
 PAIR_FIGURES: dict[str, tuple[str, str]] = {
     "fig3_crossing_left_turn": (
         "fig3_crossing_left_turn.json",
