@@ -6,7 +6,8 @@ model.predict(scenario)          # {object id: predicted relevance [m]}
 model.predict_features(X)        # (N,) from an (N, F) feature matrix: the batch form
 
 Command lines: `python -m model.train`, `python -m model.evaluate`, `python -m model.heatmap`,
-`python -m model.demo`; see docs/model.md. Only this package imports lightgbm.
+`python -m model.demo` (`make demo`), `python -m model.reproduce` (`make reproduce`); see
+docs/model.md. Only this package imports lightgbm.
 """
 
 from model.config import FeatureConfig, FeatureSet, HeatmapConfig, LightGBMConfig, TrainConfig

@@ -63,7 +63,10 @@ class LightGBMConfig:
             rounds (the paper: 50).
         max_rounds: At most this many trees: the latency of a prediction grows with the tree
             count (docs/model.md, "Inference").
-        num_threads: LightGBM threads (these machines have 2 cores).
+        num_threads: LightGBM threads of a fit. One: on these shared 2-core machines two
+            OpenMP threads fitted the paper's features on 10,000 scenarios in 5 s when the
+            machine was quiet but in 350-670 s while another process kept a core busy (each
+            barrier waits for a descheduled thread); one thread took 11 s, same trees.
     """
 
     num_leaves: int = 75
@@ -76,7 +79,7 @@ class LightGBMConfig:
     bagging_freq: int = 0
     early_stopping_rounds: int = 50
     max_rounds: int = 600
-    num_threads: int = 2
+    num_threads: int = 1
 
     def params(self, seed: int) -> dict[str, object]:
         """LightGBM's parameter dict (RMSE objective and metric, deterministic)."""

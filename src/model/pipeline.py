@@ -27,11 +27,6 @@ from model.inference import ModelError, RelevanceModel, compile_model
 from model.train import save_model, train_model
 
 PROGRESS_INTERVAL_S = 15.0  # [s] between two progress lines of the dataset generation
-# LightGBM threads of the pipelines' training. One: on these shared 2-core machines two OpenMP
-# threads fitted the paper's features on 10,000 scenarios in 5 s when the machine was quiet
-# but 350-670 s while another process kept a core busy (each barrier waits for a descheduled
-# thread), one thread in 11 s; the trees are the same.
-TRAIN_THREADS = 1
 
 
 def step(name: str) -> float:
@@ -155,7 +150,7 @@ def train_and_evaluate(
     kind: FeatureSet,
     seed: int,
     compile_trees: bool,
-    threads: int = TRAIN_THREADS,
+    threads: int = LightGBMConfig.num_threads,
 ) -> Evaluated:
     """Trains one feature set with the paper's protocol (model.train), evaluates it on the
     held-out scenarios and writes OUT/models/KIND and OUT/predictions/KIND.parquet.
@@ -168,7 +163,7 @@ def train_and_evaluate(
             dataset the same way.
         compile_trees: Compile the trees for this CPU (lleaves, without inlining: a quick
             compile); a failure leaves LightGBM's predictor and prints a warning.
-        threads: LightGBM threads of the fit (TRAIN_THREADS).
+        threads: LightGBM threads of the fit (LightGBMConfig's default: one).
     """
     config = TrainConfig(feature_set=kind, seed=seed, lightgbm=LightGBMConfig(num_threads=threads))
     data = load_data(dataset, kind, config.features)

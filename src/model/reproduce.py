@@ -45,7 +45,6 @@ import pyarrow as pa
 
 from model.config import FeatureSet, LightGBMConfig
 from model.pipeline import (
-    TRAIN_THREADS,
     Evaluated,
     draw_heatmaps,
     generate_step,
@@ -344,7 +343,7 @@ def authors_comparison(table: pa.Table, reference: Path, seed: int) -> dict[str,
     except ValueError:  # no run drew a density that low (a small dataset)
         columns = comparison_columns(table, reference)
     data = load_data(reference, FeatureSet.PAPER)
-    lightgbm = LightGBMConfig(num_threads=TRAIN_THREADS)
+    lightgbm = LightGBMConfig()
     result = train_model(
         data, TrainConfig(feature_set=FeatureSet.PAPER, seed=seed, lightgbm=lightgbm)
     )
