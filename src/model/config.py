@@ -144,6 +144,10 @@ class HeatmapConfig:
         horizon_steps: Points of each predicted trajectory.
         dt: Step of the predicted trajectories [s] (as the dataset's).
         route_length: Movements are followed this far [m] from each cell.
+        ego_clearance: A hypothetical object whose box comes closer than this [m], lengthwise,
+            to the ego's box at t = 0 is left out: the dataset never starts an ego that close
+            to a car (counterfactual EgoConfig.clearance, the same rule), so the model knows
+            nothing of it. Cells left without any object are NaN.
     """
 
     cell: float = 2.0
@@ -154,3 +158,4 @@ class HeatmapConfig:
     horizon_steps: int = 20
     dt: float = 0.5
     route_length: float = 200.0
+    ego_clearance: float = 1.0

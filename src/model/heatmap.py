@@ -12,8 +12,10 @@ cells of --cell metres. A cell is on the road when its centre lies in a lane
 (its direction), every movement possible from that lane (the lane sequences its successors
 lead to) and every speed of HeatmapConfig.speeds (capped at the lane's limit), one
 hypothetical car starts at the cell centre with the lane's heading and drives the movement at
-constant speed, keeping its offset from the lane centre. The cell's value is the maximum of the
-model's predictions over them; NaN off the road.
+constant speed, keeping its offset from the lane centre. Cars that would start on or right
+beside the ego (within HeatmapConfig.ego_clearance lengthwise, as no ego of the dataset does)
+are left out. The cell's value is the maximum of the model's predictions over the others; NaN
+off the road and under the ego.
 
 The PNG draws the road, the ego and its goal, and the cells on a colour scale in metres. The
 grid file holds x_edges (NX+1,), y_edges (NY+1,) and relevance (NX, NY) for the cell
@@ -109,7 +111,8 @@ class HeatmapGrid:
         x_edges: (NX + 1,) [m].
         y_edges: (NY + 1,) [m].
         relevance: (NX, NY) maximum predicted relevance [m] of the cell
-            [x_edges[i], x_edges[i+1]) x [y_edges[j], y_edges[j+1]); NaN off the road.
+            [x_edges[i], x_edges[i+1]) x [y_edges[j], y_edges[j+1]); NaN off the road and where
+            every hypothetical object would start on the ego (HeatmapConfig.ego_clearance).
         hypotheticals: Number of hypothetical objects predicted.
     """
 
@@ -339,11 +342,22 @@ class HeatmapBuilder:
         """The heatmap of one ego state (module doc)."""
         cells, objects, _, _ = self.template(map_name, ego, junction)
         predicted = self.model.predict_features(self.features(map_name, ego, junction))
+        beside = near_ego(objects.xy, ego, self.config)
         best = np.full(len(cells.centre), -np.inf)
-        np.maximum.at(best, objects.cell, predicted)
+        np.maximum.at(best, objects.cell[~beside], predicted[~beside])
         relevance = np.full((len(cells.x_edges) - 1, len(cells.y_edges) - 1), np.nan)
         relevance[cells.i, cells.j] = np.where(np.isfinite(best), best, np.nan)
         return HeatmapGrid(cells.x_edges, cells.y_edges, relevance, len(objects))
+
+
+def near_ego(xy: np.ndarray, ego: EgoState, cfg: HeatmapConfig) -> np.ndarray:
+    """(H,) whether hypothetical objects at xy (H, 2) [m] start within cfg.ego_clearance [m],
+    lengthwise, of the ego's box (boxes aligned with the ego, as the ego sampling checks)."""
+    c, s = math.cos(ego.heading), math.sin(ego.heading)
+    dx, dy = xy[:, 0] - ego.x, xy[:, 1] - ego.y
+    along = np.abs(dx * c + dy * s) < 0.5 * (ego.length + cfg.length) + cfg.ego_clearance
+    across = np.abs(-dx * s + dy * c) < 0.5 * (ego.width + cfg.width)
+    return np.asarray(along & across)
 
 
 def plot_heatmap(

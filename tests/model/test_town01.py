@@ -129,10 +129,11 @@ def test_a_heatmap_around_the_papers_junction(model: RelevanceModel, town01: Lan
     road = np.isfinite(grid.relevance)
     assert 250 < road.sum() < 600 and (grid.relevance[road] >= 0.0).all()
     assert math.isnan(grid.value_at(centre[0] + 25.0, centre[1] + 25.0))  # a block, no road
-    for lane_id in SIDES:  # every approach, 20 m before its end
+    for lane_id in SIDES:  # every approach, 8 m before its end (10 m ahead of the ego on its own)
         lane = town01.lanes[lane_id]
-        p = lane_point(lane, lane.length - 20.0)
+        p = lane_point(lane, lane.length - 8.0)
         assert math.isfinite(grid.value_at(p.x, p.y)), lane_id
+    assert math.isnan(grid.value_at(ego.x, ego.y))  # no car starts on the ego
     # The junction the ego approaches, named: the same grid; another one: its own window.
     named = builder.grid(str(town01.path), ego, junction="278")
     np.testing.assert_array_equal(named.relevance, grid.relevance)
