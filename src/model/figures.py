@@ -19,7 +19,7 @@ from counterfactual import ade
 from model.metrics import regression_metrics
 from planner import PlanResult, Scenario, plan
 from planner.lanemap import load_map
-from planner.plot import draw_box, draw_map
+from planner.plot import draw_map, draw_scene
 
 # [m] bins of the object's distance from the junction centre for the error breakdown
 DISTANCE_BINS: tuple[float, ...] = (0.0, 20.0, 40.0, 80.0, 150.0, math.inf)
@@ -57,25 +57,8 @@ def plot_counterfactual_pair(
     plt = _pyplot()
     fig, (ax, speed_ax) = plt.subplots(1, 2, figsize=(11.0, 5.0), width_ratios=(1.1, 1.0))
     draw_map(ax, load_map(scenario.map))
-    objs = scenario.objects
-    for i, oid in enumerate(objs.ids):
-        draw_box(
-            ax,
-            objs.x[i],
-            objs.y[i],
-            objs.heading[i],
-            objs.length[i],
-            objs.width[i],
-            color="tab:red",
-            alpha=0.8,
-            zorder=3,
-        )
-        pts = objs.traj[i][objs.valid[i]]
-        if pts.size:
-            ax.plot(pts[:, 0], pts[:, 1], ".", color="tab:red", markersize=3, zorder=3)
-        ax.annotate(oid, (objs.x[i], objs.y[i]), xytext=(4, 4), textcoords="offset points")
-    ego = scenario.ego
-    draw_box(ax, ego.x, ego.y, ego.heading, ego.length, ego.width, color="tab:green", zorder=3)
+    draw_scene(ax, scenario)
+    ego, objs = scenario.ego, scenario.objects
     styles = (("without the object", empty, "tab:blue", "-"), ("with it", full, "tab:orange", "--"))
     for name, result, colour, line in styles:
         tr = result.trajectory

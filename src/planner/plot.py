@@ -57,6 +57,36 @@ def draw_box(
     ax.fill(corners[:, 0], corners[:, 1], **style)
 
 
+def draw_scene(ax: Axes, scenario: Scenario) -> None:
+    """The objects (red boxes, their predicted points, their ids) and the ego (green box)."""
+    objs = scenario.objects
+    for i, oid in enumerate(objs.ids):
+        draw_box(
+            ax,
+            objs.x[i],
+            objs.y[i],
+            objs.heading[i],
+            objs.length[i],
+            objs.width[i],
+            color="tab:red",
+            alpha=0.8,
+            zorder=3,
+        )
+        pts = objs.traj[i][objs.valid[i]]
+        if pts.size:
+            ax.plot(pts[:, 0], pts[:, 1], ".", color="tab:red", markersize=3, zorder=3)
+        ax.annotate(
+            oid,
+            (objs.x[i], objs.y[i]),
+            fontsize=8,
+            zorder=4,
+            xytext=(4, 4),
+            textcoords="offset points",
+        )
+    ego = scenario.ego
+    draw_box(ax, ego.x, ego.y, ego.heading, ego.length, ego.width, color="tab:green", zorder=3)
+
+
 def plot_plan(
     scenario: Scenario,
     result: PlanResult,
@@ -84,32 +114,8 @@ def plot_plan(
     draw_map(ax, lane_map)
     path = result.path
     ax.plot(path.x, path.y, color="tab:blue", linewidth=0.8, alpha=0.5, label="route")
-    objs = scenario.objects
-    for i, oid in enumerate(objs.ids):
-        draw_box(
-            ax,
-            objs.x[i],
-            objs.y[i],
-            objs.heading[i],
-            objs.length[i],
-            objs.width[i],
-            color="tab:red",
-            alpha=0.8,
-            zorder=3,
-        )
-        pts = objs.traj[i][objs.valid[i]]
-        if pts.size:
-            ax.plot(pts[:, 0], pts[:, 1], ".", color="tab:red", markersize=3, zorder=3)
-        ax.annotate(
-            oid,
-            (objs.x[i], objs.y[i]),
-            fontsize=8,
-            zorder=4,
-            xytext=(4, 4),
-            textcoords="offset points",
-        )
+    draw_scene(ax, scenario)
     ego = scenario.ego
-    draw_box(ax, ego.x, ego.y, ego.heading, ego.length, ego.width, color="tab:green", zorder=3)
     tr = result.trajectory
     sc = ax.scatter(
         tr.x,
