@@ -46,7 +46,7 @@ from planner.profiles import (
 )
 from planner.qp import clear_qp_cache, solve
 from planner.route import find_route
-from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
+from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners, boxes_overlap
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
@@ -626,6 +626,40 @@ def _satisfies(
     return True
 
 
+def _box_collisions(
+    trajectory: Trajectory, ego: EgoState, objects: ObjectTracks
+) -> tuple[str, ...]:
+    """Objects whose predicted box overlaps the ego's planned box at a planned step (exact
+    oriented boxes: in curves the ego's box leaves the corridor the analysis clips to)."""
+    t = trajectory.t
+    # Only objects with a predicted point near the box around the plan can touch it (the
+    # points are at most one step of the prediction apart).
+    knots = np.concatenate([np.stack([objects.x, objects.y], axis=-1)[:, None], objects.traj], 1)
+    step = np.max(np.hypot(*np.diff(knots, axis=1).transpose(2, 0, 1)), initial=0.0)
+    margin = np.hypot(ego.length, ego.width) + float(
+        np.max(np.hypot(objects.length, objects.width))
+    )
+    lo = np.array([trajectory.x.min(), trajectory.y.min()]) - margin - step
+    hi = np.array([trajectory.x.max(), trajectory.y.max()]) + margin + step
+    close = np.any(np.all((knots >= lo) & (knots <= hi), axis=-1), axis=1)
+    if not close.any():
+        return ()
+    objects = objects.subset(close)
+    positions = objects.positions_at(np.concatenate([[0.0], t]))
+    heading = objects.headings_at(positions)[:, 1:]
+    px, py = positions[:, 1:, 0], positions[:, 1:, 1]
+    reach = 0.5 * (np.hypot(ego.length, ego.width) + np.hypot(objects.length, objects.width))
+    near = np.hypot(px - trajectory.x, py - trajectory.y) <= reach[:, None]
+    hit = np.zeros(near.shape, dtype=bool)
+    i, k = np.nonzero(near)
+    if i.size:
+        hit[i, k] = boxes_overlap(
+            (trajectory.x[k], trajectory.y[k], trajectory.heading[k], ego.length, ego.width),
+            (px[i, k], py[i, k], heading[i, k], objects.length[i], objects.width[i]),
+        )
+    return tuple(oid for oid, h in zip(objects.ids, np.any(hit, axis=1), strict=True) if h)
+
+
 def _collisions(
     constraints: ObstacleConstraints,
     solution: SpeedSolution,
@@ -724,6 +758,8 @@ def plan_prepared(
     else:
         d = lateral.at(solution.s)
     trajectory = _trajectory(road.path, t, solution.s, solution.v, solution.a, d)
+    if prepared.analysis is not None and index.size:
+        collisions = _box_collisions(trajectory, ego, prepared.scenario.objects.subset(index))
     return PlanResult(
         status=solution.status,
         trajectory=trajectory,

@@ -37,6 +37,36 @@ def box_corners(x: float, y: float, heading: float, length: float, width: float)
     return half @ rot.T + [x, y]
 
 
+def boxes_overlap(
+    a: tuple[np.ndarray, np.ndarray, np.ndarray, float, float],
+    b: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+) -> np.ndarray:
+    """Whether oriented boxes overlap or touch, element-wise (separating axis theorem).
+
+    Args:
+        a, b: (x, y, heading, length, width) of the boxes [m, rad], broadcast against each
+            other.
+
+    Returns:
+        Bool array of the broadcast shape.
+    """
+    ax, ay, ah, al, aw = a
+    bx, by, bh, bl, bw = b
+    dx, dy = bx - ax, by - ay
+    ca, sa, cb, sb = np.cos(ah), np.sin(ah), np.cos(bh), np.sin(bh)
+    # |cos| and |sin| of the angle between the boxes give each box's extent on the other's axes.
+    cos_ab = np.abs(ca * cb + sa * sb)
+    sin_ab = np.abs(sa * cb - ca * sb)
+    hal, haw, hbl, hbw = 0.5 * al, 0.5 * aw, 0.5 * bl, 0.5 * bw
+    apart = (
+        (np.abs(dx * ca + dy * sa) > hal + hbl * cos_ab + hbw * sin_ab)
+        | (np.abs(-dx * sa + dy * ca) > haw + hbl * sin_ab + hbw * cos_ab)
+        | (np.abs(dx * cb + dy * sb) > hbl + hal * cos_ab + haw * sin_ab)
+        | (np.abs(-dx * sb + dy * cb) > hbw + hal * sin_ab + haw * cos_ab)
+    )
+    return np.asarray(~apart)
+
+
 def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
     """Heading (N, K) [rad] of each predicted segment (knot k to k + 1) of knots (N, K+1, 2).
 
@@ -156,17 +186,30 @@ class ObjectTracks:
     def positions_at(self, t: np.ndarray) -> np.ndarray:
         """Centre positions (N, T, 2) [m] at times t (T,) [s], linear between predicted points.
 
-        t = 0 is the current position; after the last valid point an object stays there.
+        t = 0 is the current position; after the last valid point an object stays there
+        (the valid points are a prefix of each row, as Scenario.from_dict builds them).
         """
         n = len(self)
-        t = np.asarray(t, dtype=float)
+        t = np.asarray(t, dtype=float).reshape(-1)
         out = np.empty((n, t.size, 2))
-        for i in range(n):
-            pts = self.traj[i][self.valid[i]]
-            knots_t = np.arange(pts.shape[0] + 1) * self.traj_dt[i]
-            knots = np.vstack([[self.x[i], self.y[i]], pts])
-            out[i, :, 0] = np.interp(t, knots_t, knots[:, 0])
-            out[i, :, 1] = np.interp(t, knots_t, knots[:, 1])
+        if n == 0:
+            return out
+        # Knots: the current position, then the valid points (a prefix of each row), the last
+        # one repeated to the end.
+        knots = np.concatenate([np.stack([self.x, self.y], axis=-1)[:, None], self.traj], 1)
+        count = self.valid.sum(axis=1) if self.valid.size else np.zeros(n, dtype=np.intp)
+        held = np.minimum(np.arange(knots.shape[1])[None, :], count[:, None])
+        knots = knots[np.arange(n)[:, None], held]
+        segments = knots.shape[1] - 1
+        if segments == 0:
+            return np.repeat(knots, t.size, axis=1)
+        for dt in np.unique(self.traj_dt):
+            rows = np.flatnonzero(self.traj_dt == dt)
+            u = np.maximum(t / dt, 0.0) if dt > 0.0 else np.zeros_like(t)
+            seg = np.minimum(np.floor(u).astype(np.intp), segments - 1)
+            w = np.clip(u - seg, 0.0, 1.0)[None, :, None]
+            block = knots[rows]
+            out[rows] = block[:, seg] * (1.0 - w) + block[:, seg + 1] * w
         return out
 
     def headings_at(self, positions: np.ndarray) -> np.ndarray:

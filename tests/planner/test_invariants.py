@@ -12,6 +12,7 @@ from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, car, ego, scene
 
 from planner import PlanStatus, Scenario, plan
 from planner.planner import clear_caches
+from planner.predict import object_dict
 from planner.scenario import box_corners
 from planner.town01_t import APPROACHES, EXITS
 
@@ -125,3 +126,25 @@ def test_the_caches_are_not_what_makes_plans_equal() -> None:
     again = plan(sc).trajectory
     assert np.array_equal(first.x, again.x) and np.array_equal(first.speed, again.speed)
     assert math.isfinite(float(again.x[-1]))
+
+
+def test_a_car_turning_across_an_emergency_stop_in_a_curve_is_reported() -> None:
+    # Found by the invariant above: the ego turns right from the top arm into the stem and
+    # brakes to a stop in the junction (fallback); a car from the bottom turns left into the
+    # same exit across it. The overlap is at a corner of the ego's box that the curved
+    # corridor does not cover; the exact box check reports it.
+    turn = [(1.79503115, -5.385919), (-0.09176164, -0.95852646), (-3.94489408, 1.4709044)]
+    slowing = [-8.27123312, -12.39623312, -16.27123312, -19.89623312, -23.27123312]
+    slowing += [-26.39623312, -29.27123312, -31.89623312, -34.27123312, -36.39623312]
+    slowing += [-38.27123312, -39.89623312, -41.27123312, -42.39623312, -43.27123312]
+    slowing += [-43.89623312, -44.27123312]
+    points = turn + [(x, 2.0) for x in slowing]
+    sc = scene(
+        ego(-2.0, 20.0, SOUTH, 9.21875, (-250.0, 2.0)),
+        object_dict("o0", 2.0, -10.5, NORTH, 10.5, points),
+    )
+    result = plan(sc)
+    ego_poly = ego_boxes(sc, result)
+    boxes = object_boxes(sc, result.trajectory.t)[0]
+    assert np.any(shapely.intersects(ego_poly, boxes))
+    assert result.collisions == ("o0",)

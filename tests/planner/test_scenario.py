@@ -8,8 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely
 
-from planner.scenario import Scenario
+from planner.scenario import Scenario, box_corners, boxes_overlap
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
@@ -81,3 +82,26 @@ def test_duplicate_ids_are_rejected() -> None:
 def test_heading_is_radians_counter_clockwise_from_x() -> None:
     sc = Scenario.load(EXAMPLES / "free_road.json")
     assert sc.ego.heading == pytest.approx(-math.pi / 2, abs=1e-6)
+
+
+def test_boxes_overlap_agrees_with_shapely_on_random_boxes() -> None:
+    rng = np.random.default_rng(7)
+    n = 3000
+    a = (rng.uniform(-3, 3, n), rng.uniform(-3, 3, n), rng.uniform(-4, 4, n), 4.5, 2.0)
+    b = (
+        rng.uniform(-3, 3, n),
+        rng.uniform(-3, 3, n),
+        rng.uniform(-4, 4, n),
+        rng.uniform(1, 6, n),
+        rng.uniform(1, 3, n),
+    )
+    got = boxes_overlap(a, b)
+    poly_a = shapely.polygons(
+        [box_corners(a[0][i], a[1][i], a[2][i], a[3], a[4]) for i in range(n)]
+    )
+    poly_b = shapely.polygons(
+        [box_corners(b[0][i], b[1][i], b[2][i], b[3][i], b[4][i]) for i in range(n)]
+    )
+    expected = shapely.intersects(poly_a, poly_b)
+    assert 0.2 < expected.mean() < 0.8  # both outcomes are well represented
+    np.testing.assert_array_equal(got, expected)
