@@ -72,30 +72,33 @@ class _NearestSample:
         self._origin, self._cell = low, cell
         return np.asarray(owner[nearest[0], nearest[1]])
 
-    def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
-        """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
-        [m] from the polyline through the samples (from the grid alone: no KD-tree query)."""
+    def _cells(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The lookup grid (built on first use), the (N, 2) cells of the points ``p`` [m] and
+        (N,) whether each lies in the grid."""
         if self._grid is None:
             self._grid = self._build_grid()
         cells = np.floor((p - self._origin) / self._cell).astype(np.intp)
         inside = np.all((cells >= 0) & (cells < self._grid.shape), axis=1)
+        return self._grid, cells, inside
+
+    def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
+        """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
+        [m] from the polyline through the samples (from the grid alone: no KD-tree query)."""
+        grid, cells, inside = self._cells(p)
         # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
         # lies within ds / 2 of a sample.
         slack = 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
         out = np.full(len(p), radius + slack >= _GRID_MARGIN)
-        owner = self._grid[cells[inside, 0], cells[inside, 1]]
+        owner = grid[cells[inside, 0], cells[inside, 1]]
         gap = p[inside] - self._points[owner]
         out[inside] = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= (radius + slack) ** 2
         return out
 
     def query(self, p: np.ndarray) -> np.ndarray:
         """(N,) sample indices near the (N, 2) points ``p`` [m]."""
-        if self._grid is None:
-            self._grid = self._build_grid()
-        cells = np.floor((p - self._origin) / self._cell).astype(np.intp)
-        inside = np.all((cells >= 0) & (cells < self._grid.shape), axis=1)
+        grid, cells, inside = self._cells(p)
         index = np.empty(len(p), dtype=np.intp)
-        index[inside] = self._grid[cells[inside, 0], cells[inside, 1]]
+        index[inside] = grid[cells[inside, 0], cells[inside, 1]]
         if not inside.all():
             if self._tree is None:
                 self._tree = cKDTree(self._points)

@@ -34,7 +34,7 @@ import numpy as np
 from planner.config import ObstacleConfig
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap
-from planner.scenario import ObjectTracks, segment_headings
+from planner.scenario import ObjectTracks, interpolate_knots, segment_headings
 
 
 class Decision(StrEnum):
@@ -146,20 +146,6 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
 
 
-def _interpolate_knots(
-    values: np.ndarray, dt: float, t: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Linear interpolation of knot values (N, K+1) at knot times k dt, sampled at t (T,),
-    holding the last knot; also the segment index (T,) of each sample."""
-    segments = values.shape[1] - 1
-    if segments == 0:
-        return np.repeat(values, t.size, axis=1), np.zeros(t.size, dtype=np.intp)
-    u = t / dt
-    seg = np.minimum(np.floor(u).astype(np.intp), segments - 1)
-    w = np.clip(u - seg, 0.0, 1.0)
-    return values[:, seg] * (1.0 - w) + values[:, seg + 1] * w, seg
-
-
 def occupancy(
     path: ReferencePath,
     objects: ObjectTracks,
@@ -177,8 +163,7 @@ def occupancy(
     occ = Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
     if n == 0:
         return occ
-    # Knots: the current centre and the predicted points (padded with the last one).
-    knots = np.concatenate([np.stack([objects.x, objects.y], axis=-1)[:, None], objects.traj], 1)
+    knots = objects.knots
     reach = 0.5 * np.hypot(objects.length, objects.width) + half_width + config.prefilter_margin
     # Objects whose every knot is far from the path are never projected.
     candidates = np.flatnonzero(np.any(path.may_be_within(knots, float(np.max(reach))), axis=1))
@@ -189,8 +174,8 @@ def occupancy(
     near = np.min(np.abs(d_k), axis=1) <= reach
     for dt in np.unique(objects.traj_dt[near]):
         rows = np.flatnonzero(near & (objects.traj_dt == dt))
-        sc, seg = _interpolate_knots(s_k[rows], float(dt), t)
-        dc, _ = _interpolate_knots(d_k[rows], float(dt), t)
+        sc, seg = interpolate_knots(s_k[rows], float(dt), t)
+        dc, _ = interpolate_knots(d_k[rows], float(dt), t)
         heads = segment_headings(knots[rows], objects.heading[rows])
         psi = heads[:, seg] if heads.shape[1] else np.repeat(objects.heading[rows, None], steps, 1)
         phi = _wrap(psi - path.sample(sc, "heading"))

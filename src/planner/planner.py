@@ -634,7 +634,7 @@ def _box_collisions(
     t = trajectory.t
     # Only objects with a predicted point near the box around the plan can touch it (the
     # points are at most one step of the prediction apart).
-    knots = np.concatenate([np.stack([objects.x, objects.y], axis=-1)[:, None], objects.traj], 1)
+    knots = objects.knots
     step = np.max(np.hypot(*np.diff(knots, axis=1).transpose(2, 0, 1)), initial=0.0)
     margin = np.hypot(ego.length, ego.width) + float(
         np.max(np.hypot(objects.length, objects.width))
@@ -660,7 +660,7 @@ def _box_collisions(
     return tuple(oid for oid, h in zip(objects.ids, np.any(hit, axis=1), strict=True) if h)
 
 
-def _collisions(
+def _corridor_hits(
     constraints: ObstacleConstraints,
     solution: SpeedSolution,
     t: np.ndarray,
@@ -668,7 +668,9 @@ def _collisions(
     ids: tuple[str, ...],
     analysis_dt: float,
 ) -> tuple[str, ...]:
-    """Objects whose corridor occupancy overlaps the ego box at a planned step."""
+    """Objects whose corridor occupancy overlaps the ego box at a planned step: those the
+    ego meant to pass first and now meets (the reported collisions are checked box against
+    box, _box_collisions)."""
     occ = constraints.occupancy
     idx = np.clip(np.rint(t / analysis_dt).astype(int), 0, occ.t.size - 1)
     front = solution.s + 0.5 * length
@@ -751,15 +753,16 @@ def plan_prepared(
     lateral: LateralPlan | None = None
     count = len(prepared.scenario.objects)
     index = np.arange(count) if objects is None else np.asarray(objects, dtype=int)
+    present = prepared.scenario.objects.subset(index)
     if prepared.analysis is not None and index.size:
-        solution, decisions, collisions, lateral = _plan_with_objects(prepared, index)
+        solution, decisions, lateral = _plan_with_objects(prepared, index, present)
     if lateral is None:
         d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
     else:
         d = lateral.at(solution.s)
     trajectory = _trajectory(road.path, t, solution.s, solution.v, solution.a, d)
     if prepared.analysis is not None and index.size:
-        collisions = _box_collisions(trajectory, ego, prepared.scenario.objects.subset(index))
+        collisions = _box_collisions(trajectory, ego, present)
     return PlanResult(
         status=solution.status,
         trajectory=trajectory,
@@ -790,15 +793,14 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
 
 
 def _plan_with_objects(
-    prepared: PreparedScene, index: np.ndarray
-) -> tuple[SpeedSolution, tuple[ObjectDecision, ...], tuple[str, ...], LateralPlan | None]:
-    """Decisions, the constrained speed plan, a lateral nudge if any, and the collisions left,
-    for the objects at `index`."""
+    prepared: PreparedScene, index: np.ndarray, objects: ObjectTracks
+) -> tuple[SpeedSolution, tuple[ObjectDecision, ...], LateralPlan | None]:
+    """Decisions, the constrained speed plan and a lateral nudge if any, for the objects at
+    `index` (`objects`, the scene's objects at `index`)."""
     assert prepared.analysis is not None and prepared.timing is not None
     cfg, road, free, t = prepared.config, prepared.road, prepared.free, prepared.t
     timing = prepared.timing
     ego = prepared.scenario.ego
-    objects = prepared.scenario.objects.subset(index)
     analysis = prepared.analysis.subset(index)
     lane_map = load_map(prepared.scenario.map)
 
@@ -829,14 +831,13 @@ def _plan_with_objects(
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
-    check = functools.partial(
-        _collisions, t=t, length=ego.length, ids=objects.ids, analysis_dt=cfg.obstacles.analysis_dt
+    in_the_way = _corridor_hits(
+        constraints, solution, t, ego.length, objects.ids, cfg.obstacles.analysis_dt
     )
-    collisions = check(constraints, solution)
     passed = [
         j
         for j, d in enumerate(constraints.decisions)
-        if d.decision is Decision.PASS and d.object_id in collisions
+        if d.decision is Decision.PASS and d.object_id in in_the_way
     ]
     if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
@@ -844,8 +845,7 @@ def _plan_with_objects(
         analysis = redo({j: {"force_yield": True} for j in passed})
         constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)
-        collisions = check(constraints, solution)
-    return solution, constraints.decisions, collisions, lateral
+    return solution, constraints.decisions, lateral
 
 
 def _nudge(

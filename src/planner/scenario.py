@@ -67,6 +67,24 @@ def boxes_overlap(
     return np.asarray(~apart)
 
 
+def interpolate_knots(
+    values: np.ndarray, dt: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Linear interpolation of knot values (N, K+1, ...) at knot times k dt [s], sampled at
+    t >= 0 (T,) [s] and holding the last knot; also the segment index (T,) of each sample.
+
+    Returns:
+        (N, T, ...) values and (T,) segment indices.
+    """
+    segments = values.shape[1] - 1
+    if segments == 0:
+        return np.repeat(values, t.size, axis=1), np.zeros(t.size, dtype=np.intp)
+    u = t / dt
+    seg = np.minimum(np.floor(u).astype(np.intp), segments - 1)
+    w = np.clip(u - seg, 0.0, 1.0).reshape((t.size,) + (1,) * (values.ndim - 2))
+    return values[:, seg] * (1.0 - w) + values[:, seg + 1] * w, seg
+
+
 def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
     """Heading (N, K) [rad] of each predicted segment (knot k to k + 1) of knots (N, K+1, 2).
 
@@ -189,28 +207,23 @@ class ObjectTracks:
         t = 0 is the current position; after the last valid point an object stays there
         (the valid points are a prefix of each row, as Scenario.from_dict builds them).
         """
+        t = np.maximum(np.asarray(t, dtype=float).reshape(-1), 0.0)
+        knots = self.knots
+        out = np.empty((len(self), t.size, 2))
+        for dt in np.unique(self.traj_dt):
+            rows = np.flatnonzero(self.traj_dt == dt)
+            out[rows] = interpolate_knots(knots[rows], float(dt), t)[0]
+        return out
+
+    @property
+    def knots(self) -> np.ndarray:
+        """(N, K+1, 2) the current centre, then the predicted points [m], the last valid one
+        repeated where a row has fewer (the valid points are a prefix of each row)."""
         n = len(self)
-        t = np.asarray(t, dtype=float).reshape(-1)
-        out = np.empty((n, t.size, 2))
-        if n == 0:
-            return out
-        # Knots: the current position, then the valid points (a prefix of each row), the last
-        # one repeated to the end.
         knots = np.concatenate([np.stack([self.x, self.y], axis=-1)[:, None], self.traj], 1)
         count = self.valid.sum(axis=1) if self.valid.size else np.zeros(n, dtype=np.intp)
         held = np.minimum(np.arange(knots.shape[1])[None, :], count[:, None])
-        knots = knots[np.arange(n)[:, None], held]
-        segments = knots.shape[1] - 1
-        if segments == 0:
-            return np.repeat(knots, t.size, axis=1)
-        for dt in np.unique(self.traj_dt):
-            rows = np.flatnonzero(self.traj_dt == dt)
-            u = np.maximum(t / dt, 0.0) if dt > 0.0 else np.zeros_like(t)
-            seg = np.minimum(np.floor(u).astype(np.intp), segments - 1)
-            w = np.clip(u - seg, 0.0, 1.0)[None, :, None]
-            block = knots[rows]
-            out[rows] = block[:, seg] * (1.0 - w) + block[:, seg + 1] * w
-        return out
+        return np.asarray(knots[np.arange(n)[:, None], held])
 
     def headings_at(self, positions: np.ndarray) -> np.ndarray:
         """Headings (N, T) [rad] from the tangent of positions (N, T, 2): sample k takes the
