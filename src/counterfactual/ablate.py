@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from counterfactual.compare import markdown_table
 from counterfactual.config import GenerateConfig, LabelConfig
 from counterfactual.dataset import DatasetError, generate_dataset
 from counterfactual.shards import read_dataset
@@ -125,18 +126,37 @@ def report(results: Sequence[AblationResult], scenarios: int, seed: int) -> str:
         "agreement is with the default planner's relevant/irrelevant labels; R^2 and RMSE of "
         "the model on held-out scenarios.",
         "",
-        "| configuration | objects | relevant | mean ADE [m] | max ADE [m] | agreement "
-        "| mean abs diff [m] | fallbacks | R^2 | RMSE [m] | planning [ms/scenario] |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for r in results:
-        lines.append(
-            f"| {r.name} | {r.objects} | {100 * r.share_relevant:.1f}% | {r.mean_ade:.3f} "
-            f"| {r.max_ade:.2f} | {100 * r.agreement:.1f}% | {r.mean_abs_difference:.3f} "
-            f"| {100 * r.fallback_share:.1f}% | {r.r2:.3f} | {r.rmse:.3f} "
-            f"| {r.planning_ms_per_scenario:.1f} |"
+    head = (
+        "configuration",
+        "objects",
+        "relevant",
+        "mean ADE [m]",
+        "max ADE [m]",
+        "agreement",
+        "mean abs diff [m]",
+        "fallbacks",
+        "R^2",
+        "RMSE [m]",
+        "planning [ms/scenario]",
+    )
+    rows = [
+        (
+            r.name,
+            r.objects,
+            f"{100 * r.share_relevant:.1f}%",
+            f"{r.mean_ade:.3f}",
+            f"{r.max_ade:.2f}",
+            f"{100 * r.agreement:.1f}%",
+            f"{r.mean_abs_difference:.3f}",
+            f"{100 * r.fallback_share:.1f}%",
+            f"{r.r2:.3f}",
+            f"{r.rmse:.3f}",
+            f"{r.planning_ms_per_scenario:.1f}",
         )
-    return "\n".join(lines) + "\n"
+        for r in results
+    ]
+    return "\n".join([*lines, *markdown_table(head, rows)]) + "\n"
 
 
 def plot(results: Sequence[AblationResult], path: Path) -> None:

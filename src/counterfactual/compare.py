@@ -163,6 +163,16 @@ def _bin_names(bins: Sequence[float], unit: str) -> list[str]:
     return names
 
 
+def markdown_table(head: Sequence[str], rows: Sequence[Sequence[object]]) -> list[str]:
+    """The lines of a markdown table: the header, the rule, one line per row (an empty cell
+    is written "| |")."""
+
+    def line(cells: Sequence[object]) -> str:
+        return "|" + "|".join(f" {c} " if str(c) else " " for c in cells) + "|"
+
+    return [line(head), "|" + "---|" * len(head), *(line(row) for row in rows)]
+
+
 def markdown(columns: dict[str, LabelSummary]) -> str:
     """A markdown table with one column per summary."""
 
@@ -202,10 +212,8 @@ def markdown(columns: dict[str, LabelSummary]) -> str:
                 ],
             )
         )
-    head = "| | " + " | ".join(columns) + " |"
-    rule = "|---|" + "---|" * len(columns)
-    body = ["| " + name + " | " + " | ".join(values) + " |" for name, values in rows]
-    return "\n".join([head, rule, *body])
+    table = markdown_table(["", *columns], [[name, *values] for name, values in rows])
+    return "\n".join(table)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

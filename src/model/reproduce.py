@@ -43,6 +43,7 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 
+from counterfactual.compare import RELEVANT, comparison_columns, markdown, markdown_table
 from model.config import FeatureSet, LightGBMConfig
 from model.pipeline import (
     Evaluated,
@@ -55,7 +56,6 @@ from model.pipeline import (
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_REFERENCE = REPO_ROOT.parent / "shared" / "reference" / "authors-causal-dataset-sample.csv"
 BUDGET_S = 30 * 60.0  # [s] the whole run's target on these 2-core machines (issue #6)
-RELEVANT_M = 0.1  # [m] an object counts as relevant above this ADE (the F1 and the shares)
 LATENCY_SCENES = 100  # held-out scenes timed per object (online analysis ~0.4 ms per object)
 SINGLE_CALLS = 300  # single-object predictions timed
 HEATMAP_POSES = 10  # new ego poses per figure ego state timed
@@ -133,7 +133,7 @@ def dataset_summary(table: pa.Table, manifest: dict[str, Any]) -> dict[str, Any]
         "density_drawn_veh_per_km2": [drawn["min"], drawn["max"]],
         "ade_range_m": [float(finite.min()), float(finite.max())],
         "share_zero": float(np.mean(finite == 0.0)),
-        "share_relevant": float(np.mean(finite > RELEVANT_M)),
+        "share_relevant": float(np.mean(finite > RELEVANT)),
         "share_above_1m": float(np.mean(finite > 1.0)),
         "units_run": manifest["last_invocation"]["units_run"],
         "units_resumed": manifest["last_invocation"]["units_resumed"],
@@ -154,7 +154,7 @@ def model_summary(result: Evaluated) -> dict[str, Any]:
         "rmse_m": result.metrics["rmse"],
         "r2": result.metrics["r2"],
         "mae_m": result.metrics["mae"],
-        "f1_relevant_0_1m": f1_relevant(truth, predicted, RELEVANT_M, RELEVANT_M),
+        "f1_relevant_0_1m": f1_relevant(truth, predicted, RELEVANT, RELEVANT),
         "f1_relevant_ade_gt_0": result.metrics["f1_relevant"],
         "test_objects": result.metrics["n"],
         "test_scenarios": len(result.test_scenarios),
@@ -331,7 +331,6 @@ def draw_figures(out: Path, models: dict[FeatureSet, Evaluated], map_name: str) 
 def authors_comparison(table: pa.Table, reference: Path, seed: int) -> dict[str, Any]:
     """Our labels beside the authors' released sample (counterfactual.compare), and the
     paper's features trained and tested with our protocol on the sample itself."""
-    from counterfactual.compare import comparison_columns, markdown
     from model.config import TrainConfig
     from model.data import load_data
     from model.train import train_model
@@ -516,7 +515,7 @@ def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
             "[{:g}, {:.1f}]".format(*d["ade_range_m"]),
         ),
         (
-            f"share relevant (ADE > {RELEVANT_M:g} m)",
+            f"share relevant (ADE > {RELEVANT:g} m)",
             f"{_pct(p['share_relevant_sample'])} (authors' released sample)",
             _pct(d["share_relevant"]),
         ),
@@ -531,7 +530,7 @@ def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
             f" {_num(ext_m['near']['rmse'])} / {_num(ext_m['near']['r2'])}",
         ),
         (
-            f"F1 relevant (> {RELEVANT_M:g} m), paper / extended",
+            f"F1 relevant (> {RELEVANT:g} m), paper / extended",
             "-",
             f"{_num(paper_m['f1_relevant_0_1m'])} / {_num(ext_m['f1_relevant_0_1m'])}",
         ),
@@ -561,12 +560,6 @@ def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
     return rows
 
 
-def _table(head: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return lines
-
-
 def render_report(report: dict[str, Any]) -> str:
     """report.md from the report's numbers."""
     s, d, m = report["settings"], report["dataset"], report["models"]
@@ -583,7 +576,7 @@ def render_report(report: dict[str, Any]) -> str:
         "",
         "## The paper and this run",
         "",
-        *_table(("quantity", "paper", "this run"), comparison_rows(report)),
+        *markdown_table(("quantity", "paper", "this run"), comparison_rows(report)),
         "",
         "## Both feature sets on the same held-out scenarios",
         "",
@@ -593,7 +586,7 @@ def render_report(report: dict[str, Any]) -> str:
         f" {'yes' if report['same_split'] else 'NO'}. F1 at ADE > 0 is the paper's definition"
         " (prediction > 0.05 m); F1 at 0.1 m counts both label and prediction above 0.1 m.",
         "",
-        *_table(
+        *markdown_table(
             (
                 "features",
                 "RMSE [m]",
@@ -627,7 +620,7 @@ def render_report(report: dict[str, Any]) -> str:
         " the dataset's labeller, which plans only the objects the planner reacts to, takes"
         f" {lat['online_pruned_ms_per_object']:.3f} ms per object.",
         "",
-        *_table(
+        *markdown_table(
             ("per object [ms]", "paper features", "extended features"),
             [
                 (
@@ -702,7 +695,7 @@ def render_report(report: dict[str, Any]) -> str:
         "",
         f"![error by distance]({figs['files']['error_by_distance']})",
         "",
-        *_table(
+        *markdown_table(
             ("object distance", "n", "share > 0.1 m", *(f"RMSE {k} [m]" for k in m)),
             [
                 (r["bin"], f"{r['n']:,}", _pct(r["share_relevant"]), *(_num(r[k]) for k in m))
@@ -723,7 +716,7 @@ def render_report(report: dict[str, Any]) -> str:
         f" {s['load_average_start'][0]:.1f} at the start, {s['load_average_end'][0]:.1f} at the"
         f" end). Dataset: {d['units_run']} shards generated, {d['units_resumed']} resumed.",
         "",
-        *_table(
+        *markdown_table(
             ("step", "wall time"),
             [(STEP_NAMES.get(name, name), _minutes(sec)) for name, sec in report["wall_s"].items()],
         ),
