@@ -6,7 +6,7 @@ import numpy as np
 
 from planner import Scenario
 from planner.lanemap import load_map
-from planner.predict import along_route, object_dict
+from planner.predict import along_route, ego_dict, object_dict
 from planner.town01_t import APPROACHES, EXITS, SOUTH
 
 
@@ -31,5 +31,5 @@ def dense_scene(count: int = 20, seed: int = 3) -> Scenario:
         x, y = at(u)
         pts = along_route(lane_map, (x, y), heading, goal, speed)
         objects.append(object_dict(f"o{i}", x, y, heading, speed, pts))
-    ego = {"x": -2.0, "y": 60.0, "heading": SOUTH, "speed": 12.0, "goal": {"x": -2.0, "y": -250.0}}
+    ego = ego_dict(-2.0, 60.0, SOUTH, 12.0, (-2.0, -250.0))
     return Scenario.from_dict({"map": "town01_t", "ego": ego, "objects": objects})

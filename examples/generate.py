@@ -14,20 +14,11 @@ from pathlib import Path
 
 from planner.lanemap import load_map
 from planner.predict import along_route, object_dict, standing
+from planner.predict import ego_dict as ego
 
 SOUTH, NORTH, EAST = -math.pi / 2, math.pi / 2, 0.0
 BOTTOM, TOP = (-2.0, -250.0), (2.0, 250.0)
 HERE = Path(__file__).resolve().parent
-
-
-def ego(x, y, heading, speed, goal):
-    return {
-        "x": x,
-        "y": y,
-        "heading": heading,
-        "speed": speed,
-        "goal": {"x": goal[0], "y": goal[1]},
-    }
 
 
 def car(oid, x, y, heading, speed, goal=None, points=None):

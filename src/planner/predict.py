@@ -53,6 +53,20 @@ def standing(xy: ArrayLike, steps: int = 20) -> np.ndarray:
     return np.repeat(np.asarray(xy, float).reshape(1, 2), steps, axis=0)
 
 
+def ego_dict(
+    x: float, y: float, heading: float, speed: float, goal: tuple[float, float]
+) -> dict[str, object]:
+    """The ego of the scenario JSON format: position [m], heading [rad], speed [m/s] and the
+    goal (x, y) [m] (the default 5.0 x 2.1 m box, DEFAULT_EGO_LENGTH and _WIDTH)."""
+    return {
+        "x": x,
+        "y": y,
+        "heading": heading,
+        "speed": speed,
+        "goal": {"x": goal[0], "y": goal[1]},
+    }
+
+
 def object_dict(
     oid: str,
     x: float,

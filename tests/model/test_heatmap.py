@@ -69,11 +69,11 @@ def test_a_trained_models_grid(corridor_model: Path) -> None:
         for y in (21.0, 15.0, 9.0):
             assert grid.value_at(x, y) == pytest.approx(3.0, abs=0.3), (x, y)
     # Cells whose cars would start on the ego or within 1 m of its ends are left out (NaN):
-    # the dataset has no such scene. The ego is 4.5 m long, a hypothetical car 5 m.
+    # the dataset has no such scene. The ego and a hypothetical car are 5 m long.
     for y in (31.0, 29.0, 27.0, 33.0, 35.0):
         assert math.isnan(grid.value_at(-1.0, y)), y
-    assert grid.value_at(-1.0, 23.0) == pytest.approx(3.0, abs=0.3)  # 2.25 m ahead of its front
-    assert grid.value_at(-1.0, 37.0) == 0.0  # 2.25 m behind its rear
+    assert grid.value_at(-1.0, 23.0) == pytest.approx(3.0, abs=0.3)  # 2 m ahead of its front
+    assert grid.value_at(-1.0, 37.0) == 0.0  # 2 m behind its rear
     again = builder.grid("town01_t", EGO)  # warm: the cached features
     np.testing.assert_array_equal(grid.relevance, again.relevance)
 

@@ -9,11 +9,12 @@ import numpy as np
 
 from planner import PlanResult, Scenario
 from planner.lanemap import load_map
-from planner.predict import along_route, object_dict, standing
+from planner.predict import along_route, ego_dict, object_dict, standing
 
 SOUTH = -math.pi / 2
 NORTH = math.pi / 2
 EAST = 0.0
+ego = ego_dict  # the scene builders' name for it
 WEST = math.pi
 V_LIMIT = 13.89  # [m/s]
 STOP_LINE_STEM_X = -8.0  # [m] the stem's lane ends at the junction's edge
@@ -21,16 +22,6 @@ STOP_LINE_STEM_X = -8.0  # [m] the stem's lane ends at the junction's edge
 GOAL_BOTTOM = (-2.0, -250.0)
 GOAL_TOP = (2.0, 250.0)
 GOAL_LEFT = (-250.0, 2.0)
-
-
-def ego(x: float, y: float, heading: float, speed: float, goal: tuple[float, float]) -> dict:
-    return {
-        "x": x,
-        "y": y,
-        "heading": heading,
-        "speed": speed,
-        "goal": {"x": goal[0], "y": goal[1]},
-    }
 
 
 def car(
