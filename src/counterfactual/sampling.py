@@ -184,21 +184,35 @@ def place_goal(
     return lane_point(lane, s + remaining)
 
 
+def within_clearance(
+    box: tuple[float, float, float, float, float],
+    x: np.ndarray,
+    y: np.ndarray,
+    length: np.ndarray | float,
+    width: np.ndarray | float,
+    clearance: float,
+) -> np.ndarray:
+    """(M,) whether boxes centred at (x, y) (M,) [m] come within `clearance` [m] (lengthwise)
+    of the ego's box = (x, y, heading, length, width) [m, rad], all boxes taken as aligned with
+    the ego (good enough on lanes)."""
+    bx, by, heading, b_length, b_width = box
+    c, s = math.cos(heading), math.sin(heading)
+    dx, dy = x - bx, y - by
+    near = np.abs(dx * c + dy * s) < 0.5 * (b_length + length) + clearance
+    side = np.abs(-dx * s + dy * c) < 0.5 * (b_width + width)
+    return np.asarray(near & side)
+
+
 def overlaps(
     point: LanePoint, length: float, width: float, snapshot: Snapshot, clearance: float
 ) -> bool:
-    """Whether a box at `point` comes within `clearance` [m] (lengthwise) of a vehicle's box,
-    boxes taken as aligned with the ego (good enough on lanes)."""
+    """Whether a box at `point` comes within `clearance` [m] (lengthwise) of a vehicle's box
+    (within_clearance)."""
     if not len(snapshot):
         return False
-    c, s = math.cos(point.heading), math.sin(point.heading)
-    dx = snapshot.x - point.x
-    dy = snapshot.y - point.y
-    along = np.abs(dx * c + dy * s)
-    across = np.abs(-dx * s + dy * c)
-    near = along < 0.5 * (length + snapshot.length) + clearance
-    side = across < 0.5 * (width + snapshot.width)
-    return bool(np.any(near & side))
+    box = (point.x, point.y, point.heading, length, width)
+    hits = within_clearance(box, snapshot.x, snapshot.y, snapshot.length, snapshot.width, clearance)
+    return bool(np.any(hits))
 
 
 def sample_ego(

@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from counterfactual.sampling import within_clearance
 from model.config import HeatmapConfig
 from model.features import ObjectRows, select_junction
 from model.inference import RelevanceModel
@@ -342,22 +343,16 @@ class HeatmapBuilder:
         """The heatmap of one ego state (module doc)."""
         cells, objects, _, _ = self.template(map_name, ego, junction)
         predicted = self.model.predict_features(self.features(map_name, ego, junction))
-        beside = near_ego(objects.xy, ego, self.config)
+        cfg = self.config
+        ego_box = (ego.x, ego.y, ego.heading, ego.length, ego.width)
+        beside = within_clearance(
+            ego_box, objects.xy[:, 0], objects.xy[:, 1], cfg.length, cfg.width, cfg.ego_clearance
+        )
         best = np.full(len(cells.centre), -np.inf)
         np.maximum.at(best, objects.cell[~beside], predicted[~beside])
         relevance = np.full((len(cells.x_edges) - 1, len(cells.y_edges) - 1), np.nan)
         relevance[cells.i, cells.j] = np.where(np.isfinite(best), best, np.nan)
         return HeatmapGrid(cells.x_edges, cells.y_edges, relevance, len(objects))
-
-
-def near_ego(xy: np.ndarray, ego: EgoState, cfg: HeatmapConfig) -> np.ndarray:
-    """(H,) whether hypothetical objects at xy (H, 2) [m] start within cfg.ego_clearance [m],
-    lengthwise, of the ego's box (boxes aligned with the ego, as the ego sampling checks)."""
-    c, s = math.cos(ego.heading), math.sin(ego.heading)
-    dx, dy = xy[:, 0] - ego.x, xy[:, 1] - ego.y
-    along = np.abs(dx * c + dy * s) < 0.5 * (ego.length + cfg.length) + cfg.ego_clearance
-    across = np.abs(-dx * s + dy * c) < 0.5 * (ego.width + cfg.width)
-    return np.asarray(along & across)
 
 
 def plot_heatmap(
