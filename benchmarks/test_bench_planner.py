@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -67,11 +68,11 @@ def test_plan_new_dense_scenes(benchmark, record_target) -> None:
     scenes = [dense_scene(20, seed=k) for k in range(25)]
     for scenario in scenes:
         plan(scenario)
-    turn = iter(range(10**9))
+    turn = itertools.cycle(scenes)
 
     def next_scene():
         clear_ego_caches()
-        return (scenes[next(turn) % len(scenes)],), {}
+        return (next(turn),), {}
 
     result = benchmark.pedantic(plan, setup=next_scene, rounds=200, warmup_rounds=5)
     assert result.status.value == "ok"
