@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: demo reproduce test lint typecheck pytest map benchmark clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py src/planner/_kernels.c
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[dev,ray]'

@@ -5,8 +5,10 @@ step. Its frame has a continuous normal: the heading is interpolated linearly be
 and :meth:`ReferencePath.to_frenet` projects along that interpolated normal, so that
 ``to_cartesian(*to_frenet(p))`` returns ``p`` to rounding error also on curves.
 
-Pure numpy plus scipy (a distance transform and a KD-tree for the nearest-sample lookup); the
-map is only read in :func:`build_reference_path`, which imports no SUMO code.
+Numpy plus scipy (a distance transform and a KD-tree for the nearest-sample lookup); the
+per-point projection runs in the compiled ``planner._kernels`` (a loop of a few hundred points,
+which numpy ran as some 60 calls). The map is only read in :func:`build_reference_path`, which
+imports no SUMO code.
 """
 
 from __future__ import annotations
@@ -22,12 +24,11 @@ from numpy.typing import ArrayLike
 from scipy.ndimage import distance_transform_edt
 from scipy.spatial import cKDTree
 
+from planner import _kernels
+
 if TYPE_CHECKING:
     from planner.lanemap import LaneMap
 
-_NEWTON_STEPS = 3  # quadratic convergence from the chord projection: 3 steps reach 1e-13 m
-_JUMPS = 3  # chord-projection jumps from the initial guess towards a point's segment
-_SHIFTS = 3  # single-segment moves after Newton, for points near a sample's normal line
 _GRID_MARGIN = 50.0  # [m] the lookup grid covers the path's bounding box plus this margin
 _GRID_MAX_CELLS = 250_000  # the cell size grows beyond 1 m when the grid would be larger
 
@@ -195,6 +196,12 @@ class ReferencePath:
         object.__setattr__(self, "_nearest", _NearestSample(points, self.ds))
 
     @property
+    def unwrapped_heading(self) -> np.ndarray:
+        """(K,) the heading [rad] unwrapped along the path (continuous; what the frame
+        interpolates)."""
+        return self._heading_unwrapped
+
+    @property
     def length(self) -> float:
         """Path length [m]."""
         return float(self.s[-1] - self.s[0])
@@ -247,9 +254,14 @@ class ReferencePath:
         """Frenet coordinates of Cartesian points.
 
         A grid lookup (a KD-tree far from the path) gives a nearby sample; the point then
-        jumps along chord projections to its segment, and a few Newton steps project it along
-        the path's interpolated normal (moving to a neighbouring segment if the foot falls
-        outside). Points before the start or after the end are projected onto the straight
+        jumps (at most 3 times) along chord projections to its segment, and 3 Newton steps
+        project it along the path's interpolated normal (moving at most 3 times to a
+        neighbouring segment if the foot falls outside). Newton solves f(t) = 0 for the
+        parameter t of segment k (0 at sample k, 1 at the next):
+        f(t) = (p - c(t)) . tau(t), c(t) = P_k + t (P_k+1 - P_k), tau(t) the unit tangent at
+        h(t) = h_k + t (h_k+1 - h_k), f'(t) = -(P_k+1 - P_k) . tau(t) + (h_k+1 - h_k)
+        (p - c(t)) . n(t), from the chord projection; quadratic convergence reaches 1e-13 m.
+        Points before the start or after the end are projected onto the straight
         continuations of the end tangents.
 
         Args:
@@ -265,81 +277,25 @@ class ReferencePath:
         batch = points.shape[:-1]
         p = points.reshape(-1, 2)
         px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
-        last_seg = len(self.s) - 2
-        seg = np.minimum(self._nearest.query(p), last_seg)
-        # Jump by whole segments along the chord projection; a point that would jump back
-        # (it sits in the wedge outside a kink) stays for the Newton step to settle.
-        active = np.arange(len(p))
-        step = np.zeros(len(p), dtype=np.intp)
-        for _ in range(_JUMPS):
-            t = self._chord_parameter(px[active], py[active], seg[active])
-            jump = np.floor(t).astype(np.intp)
-            jump[jump * step[active] < 0] = 0
-            new = np.clip(seg[active] + jump, 0, last_seg)
-            changed = new != seg[active]
-            seg[active], step[active] = new, jump
-            active = active[changed]
-            if active.size == 0:
-                break
-        t = self._segment_parameter(px, py, seg)
-        for _ in range(_SHIFTS):
-            forward = (t > 1.0) & (seg < last_seg)
-            moved = np.flatnonzero(forward | ((t < 0.0) & (seg > 0)))
-            if moved.size == 0:
-                break
-            seg[moved] += np.where(forward[moved], 1, -1)
-            t[moved] = self._segment_parameter(px[moved], py[moved], seg[moved])
-
-        # Before the start and after the end t runs on along the end chord (heading frozen);
-        # elsewhere clamp the few points (far inside sharp turns) without a consistent foot.
-        beyond = ((seg == 0) & (t < 0.0)) | ((seg == last_seg) & (t > 1.0))
-        t = np.clip(t, 0.0, 1.0)
-        ends = np.flatnonzero(beyond)
-        if ends.size:
-            t[ends] = self._chord_parameter(px[ends], py[ends], seg[ends])
-        t_heading = np.clip(t, 0.0, 1.0)
-        heading = self._heading_unwrapped[seg] + t_heading * self._turn[seg]
-        rx = px - self.x[seg] - t * self._chord_x[seg]
-        ry = py - self.y[seg] - t * self._chord_y[seg]
-        s = self.s[seg] + t * self.ds
-        d = -rx * np.sin(heading) + ry * np.cos(heading)
-        return s.reshape(batch), d.reshape(batch)
-
-    def _chord_parameter(self, px: np.ndarray, py: np.ndarray, seg: np.ndarray) -> np.ndarray:
-        """(N,) parameter t of the points' (N,) [m] projections onto the chords ``seg``."""
-        rx, ry = px - self.x[seg], py - self.y[seg]
-        return np.asarray(
-            (rx * self._chord_x[seg] + ry * self._chord_y[seg]) * self._chord_inv_sq[seg]
+        seg = np.ascontiguousarray(self._nearest.query(p), dtype=np.int64)
+        s, d = np.empty(len(p)), np.empty(len(p))
+        _kernels.frenet_refine(
+            self.x,
+            self.y,
+            self._chord_x,
+            self._chord_y,
+            self._chord_inv_sq,
+            self._heading_unwrapped,
+            self._turn,
+            self.s,
+            self.ds,
+            px,
+            py,
+            seg,
+            s,
+            d,
         )
-
-    def _segment_parameter(self, px: np.ndarray, py: np.ndarray, seg: np.ndarray) -> np.ndarray:
-        """Parameter t (0 at sample ``seg``, 1 at the next) of the foot of each point.
-
-        Solves f(t) = (p - c(t)) . tau(t) = 0 with c(t) = P_k + t (P_k+1 - P_k) and
-        tau(t) the unit tangent at the interpolated heading h(t) = h_k + t (h_k+1 - h_k),
-        by Newton from the chord projection:
-        f'(t) = -(P_k+1 - P_k) . tau(t) + (h_k+1 - h_k) (p - c(t)) . n(t).
-
-        Args:
-            px: (N,) point x [m].
-            py: (N,) point y [m].
-            seg: (N,) segment indices.
-
-        Returns:
-            (N,) t, unclamped.
-        """
-        rx, ry = px - self.x[seg], py - self.y[seg]
-        vx, vy = self._chord_x[seg], self._chord_y[seg]
-        h0, dh = self._heading_unwrapped[seg], self._turn[seg]
-        t = (rx * vx + ry * vy) * self._chord_inv_sq[seg]
-        for _ in range(_NEWTON_STEPS):
-            h = h0 + t * dh
-            cos_h, sin_h = np.cos(h), np.sin(h)
-            qx, qy = rx - t * vx, ry - t * vy
-            f = qx * cos_h + qy * sin_h
-            df = dh * (qy * cos_h - qx * sin_h) - (vx * cos_h + vy * sin_h)
-            t = t - f / df
-        return np.asarray(t)
+        return s.reshape(batch), d.reshape(batch)
 
     def sample(self, s: ArrayLike, field: str) -> np.ndarray:
         """A path attribute at arc lengths ``s``.

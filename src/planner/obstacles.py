@@ -1,4 +1,5 @@
-"""From objects' predicted boxes to the speed QP's constraints (pure numpy).
+"""From objects' predicted boxes to the speed QP's constraints (numpy; the per-box loop of step 1
+in the compiled planner._kernels).
 
 1. Occupancy: each object's predicted centre is projected onto the reference path at its
    predicted points only (Frenet (s, d)), interpolated in time to the analysis grid, and its box
@@ -31,10 +32,11 @@ from enum import StrEnum
 
 import numpy as np
 
+from planner import _kernels
 from planner.config import ObstacleConfig
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap
-from planner.scenario import ObjectTracks, interpolate_knots, segment_headings
+from planner.scenario import ObjectTracks
 
 
 class Decision(StrEnum):
@@ -142,10 +144,6 @@ class EgoTiming:
         return float(np.interp(s, self.s, self.t))
 
 
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    return (angle + np.pi) % (2.0 * np.pi) - np.pi
-
-
 def occupancy(
     path: ReferencePath,
     objects: ObjectTracks,
@@ -174,41 +172,32 @@ def occupancy(
     near = np.min(np.abs(d_k), axis=1) <= reach
     for dt in np.unique(objects.traj_dt[near]):
         rows = np.flatnonzero(near & (objects.traj_dt == dt))
-        sc, seg = interpolate_knots(s_k[rows], float(dt), t)
-        dc, _ = interpolate_knots(d_k[rows], float(dt), t)
-        heads = segment_headings(knots[rows], objects.heading[rows])
-        psi = heads[:, seg] if heads.shape[1] else np.repeat(objects.heading[rows, None], steps, 1)
-        phi = _wrap(psi - path.sample(sc, "heading"))
-        # Clip only the boxes whose centre is within reach of the band.
-        length = np.broadcast_to(objects.length[rows, None], sc.shape)
-        width = np.broadcast_to(objects.width[rows, None], sc.shape)
-        close = np.abs(dc) <= half_width + 0.5 * np.hypot(length, width)
-        lo, hi, ok = clip_boxes_to_band(
-            sc[close], dc[close], phi[close], length[close], width[close], half_width
+        shape = (rows.size, steps)
+        block = (
+            np.empty(shape, dtype=bool),
+            np.empty(shape),
+            np.empty(shape),
+            np.empty(shape, dtype=bool),
+            np.empty(shape),
         )
-        block_inside = np.zeros(sc.shape, dtype=bool)
-        block_lo = np.full(sc.shape, np.nan)
-        block_hi = np.full(sc.shape, np.nan)
-        block_inside[close] = ok
-        block_lo[close] = np.where(ok, lo, np.nan)
-        block_hi[close] = np.where(ok, hi, np.nan)
-        inside[rows], s_lo[rows], s_hi[rows] = block_inside, block_lo, block_hi
-        aligned[rows] = np.abs(phi) < config.lead_heading_threshold
-        speed_along[rows] = np.maximum(_time_derivative(sc, t), 0.0)
+        _kernels.occupancy_rows(
+            np.ascontiguousarray(knots[rows]),
+            np.ascontiguousarray(s_k[rows]),
+            np.ascontiguousarray(d_k[rows]),
+            np.ascontiguousarray(objects.heading[rows], dtype=float),
+            np.ascontiguousarray(objects.length[rows], dtype=float),
+            np.ascontiguousarray(objects.width[rows], dtype=float),
+            float(dt),
+            np.ascontiguousarray(t, dtype=float),
+            path.s,
+            path.unwrapped_heading,
+            path.ds,
+            float(half_width),
+            float(config.lead_heading_threshold),
+            *block,
+        )
+        inside[rows], s_lo[rows], s_hi[rows], aligned[rows], speed_along[rows] = block
     return occ
-
-
-def _time_derivative(values: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """d/dt of rows (N, T) sampled at the uniform times t (T,): central differences inside,
-    one-sided at the ends (0 for a single sample)."""
-    out = np.zeros_like(values)
-    if t.size < 2:
-        return out
-    dt = float(t[1] - t[0])
-    out[:, 1:-1] = (values[:, 2:] - values[:, :-2]) / (2.0 * dt)
-    out[:, 0] = (values[:, 1] - values[:, 0]) / dt
-    out[:, -1] = (values[:, -1] - values[:, -2]) / dt
-    return out
 
 
 def clip_boxes_to_band(
@@ -230,30 +219,17 @@ def clip_boxes_to_band(
     Returns:
         s_lo (...), s_hi (...) [m] of the clipped part and a mask (...) of boxes that overlap.
     """
-    c, sn = np.cos(phi), np.sin(phi)
-    hl, hw = 0.5 * length, 0.5 * width
-    # Corners first (4, ...): reductions over a leading axis of 4 are fast in numpy, over a
-    # trailing one they are not.
-    u = np.array([1.0, 1.0, -1.0, -1.0]).reshape((4,) + (1,) * np.ndim(s)) * hl
-    w = np.array([1.0, -1.0, -1.0, 1.0]).reshape((4,) + (1,) * np.ndim(s)) * hw
-    cs = s + u * c - w * sn
-    cd = d + u * sn + w * c
-    in_band = np.abs(cd) <= half_width
-    big = np.inf
-    lo = np.min(np.where(in_band, cs, big), axis=0)
-    hi = np.max(np.where(in_band, cs, -big), axis=0)
-    # Edges (corner k to k + 1) crossing the band's borders d = +-half_width.
-    ns, nd = np.roll(cs, -1, axis=0), np.roll(cd, -1, axis=0)
-    for border in (half_width, -half_width):
-        a, b = cd - border, nd - border
-        crosses = (a * b) < 0.0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            frac = np.where(crosses, a / (a - b), 0.0)
-        xs = cs + frac * (ns - cs)
-        lo = np.minimum(lo, np.min(np.where(crosses, xs, big), axis=0))
-        hi = np.maximum(hi, np.max(np.where(crosses, xs, -big), axis=0))
-    ok = np.isfinite(lo) & np.isfinite(hi)
-    return lo, hi, ok
+    shape = np.broadcast_shapes(
+        np.shape(s), np.shape(d), np.shape(phi), np.shape(length), np.shape(width)
+    )
+    s_, d_, phi_, length_, width_ = (
+        np.ascontiguousarray(np.broadcast_to(np.asarray(v, dtype=float), shape)).reshape(-1)
+        for v in (s, d, phi, length, width)
+    )
+    lo, hi = np.empty(s_.size), np.empty(s_.size)
+    ok = np.empty(s_.size, dtype=bool)
+    _kernels.clip_boxes(s_, d_, phi_, length_, width_, float(half_width), lo, hi, ok)
+    return lo.reshape(shape), hi.reshape(shape), ok.reshape(shape)
 
 
 def conflict_margins(

@@ -1,0 +1,14 @@
+"""The compiled planner kernels (src/planner/_kernels.c); everything else is in pyproject.toml."""
+
+import sys
+
+from setuptools import Extension, setup
+
+# Keep a * b + c as two roundings (no fused multiply-add), as numpy computes it.
+_FLAGS = [] if sys.platform == "win32" else ["-O2", "-ffp-contract=off"]
+
+setup(
+    ext_modules=[
+        Extension("planner._kernels", ["src/planner/_kernels.c"], extra_compile_args=_FLAGS)
+    ]
+)

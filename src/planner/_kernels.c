@@ -1,0 +1,401 @@
+/* Compiled kernels of the planner's geometry: loops over a few hundred points or boxes whose
+ * numpy form costs more in per-call overhead than in arithmetic (a 20-object plan made some
+ * 200 numpy calls here). Each kernel is the element-wise maths of the Python function that
+ * calls it, in the same order of operations; the callers (planner.frenet, planner.obstacles)
+ * check shapes and types and own the documentation.
+ *
+ * Arrays come in through the buffer protocol: C-contiguous float64, int64 or bool buffers, each
+ * checked here for its type and its length against the counts the others imply.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double PI = 3.14159265358979323846; /* np.pi: the double nearest pi */
+
+#define NEWTON_STEPS 3 /* planner.frenet: quadratic convergence from the chord projection */
+#define JUMPS 3        /* chord-projection jumps from the initial guess */
+#define SHIFTS 3       /* single-segment moves after Newton */
+
+/* A C-contiguous buffer of `count` items of kind 'd' (float64), 'i' (int64) or '?' (bool),
+ * writable if asked; else a ValueError naming the argument. */
+static int get_buffer(PyObject *obj, Py_buffer *b, char kind, Py_ssize_t count, int writable,
+                      const char *name) {
+    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+    if (PyObject_GetBuffer(obj, b, flags) < 0) return -1;
+    const char *f = b->format ? b->format : "B";
+    if (*f == '<' || *f == '=' || *f == '@') f++;
+    int ok;
+    if (kind == 'd')
+        ok = strcmp(f, "d") == 0 && b->itemsize == 8;
+    else if (kind == 'i')
+        ok = (strcmp(f, "l") == 0 || strcmp(f, "q") == 0) && b->itemsize == 8;
+    else
+        ok = (strcmp(f, "?") == 0 || strcmp(f, "B") == 0) && b->itemsize == 1;
+    if (!ok) {
+        PyErr_Format(PyExc_ValueError, "%s: expected a %s array, got format '%s'", name,
+                     kind == 'd' ? "float64" : (kind == 'i' ? "int64" : "bool"), f);
+        PyBuffer_Release(b);
+        b->obj = NULL;
+        return -1;
+    }
+    if (b->len != count * b->itemsize) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd items, got %zd", name, count,
+                     b->len / b->itemsize);
+        PyBuffer_Release(b);
+        b->obj = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+/* The item count of a buffer (its length along all axes), or -1 with an error set. */
+static Py_ssize_t item_count(PyObject *obj) {
+    Py_buffer b;
+    if (PyObject_GetBuffer(obj, &b, PyBUF_ND) < 0) return -1;
+    Py_ssize_t n = b.itemsize ? b.len / b.itemsize : 0;
+    PyBuffer_Release(&b);
+    return n;
+}
+
+static double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/* Angles wrapped to [-pi, pi): (a + pi) mod 2 pi - pi with Python's floor modulo. */
+static double wrap_angle(double a) {
+    const double two_pi = 2.0 * PI;
+    double m = fmod(a + PI, two_pi);
+    if (m < 0.0) m += two_pi;
+    return m - PI;
+}
+
+/* ---------------------------------------------------------------- Frenet projection */
+
+typedef struct {
+    const double *x, *y, *cx, *cy, *inv_sq, *hu, *turn, *s;
+    double ds;
+    Py_ssize_t last_seg;
+} Path;
+
+static double chord_parameter(const Path *p, double px, double py, Py_ssize_t k) {
+    double rx = px - p->x[k], ry = py - p->y[k];
+    return (rx * p->cx[k] + ry * p->cy[k]) * p->inv_sq[k];
+}
+
+/* Newton on f(t) = (p - c(t)) . tau(t) from the chord projection (ReferencePath.to_frenet). */
+static double segment_parameter(const Path *p, double px, double py, Py_ssize_t k) {
+    double rx = px - p->x[k], ry = py - p->y[k];
+    double vx = p->cx[k], vy = p->cy[k];
+    double h0 = p->hu[k], dh = p->turn[k];
+    double t = (rx * vx + ry * vy) * p->inv_sq[k];
+    for (int i = 0; i < NEWTON_STEPS; i++) {
+        double h = h0 + t * dh;
+        double cos_h = cos(h), sin_h = sin(h);
+        double qx = rx - t * vx, qy = ry - t * vy;
+        double f = qx * cos_h + qy * sin_h;
+        double df = dh * (qy * cos_h - qx * sin_h) - (vx * cos_h + vy * sin_h);
+        t = t - f / df;
+    }
+    return t;
+}
+
+static void project_point(const Path *p, double px, double py, int64_t *seg_io, double *s_out,
+                          double *d_out) {
+    Py_ssize_t last = p->last_seg;
+    Py_ssize_t seg = (Py_ssize_t)(*seg_io);
+    if (seg > last) seg = last;
+    if (seg < 0) seg = 0;
+    /* Jump by whole segments along the chord projection; a point that would jump back stays. */
+    Py_ssize_t step = 0;
+    for (int j = 0; j < JUMPS; j++) {
+        double t = chord_parameter(p, px, py, seg);
+        double f = floor(clampd(t, -1.0e9, 1.0e9));
+        Py_ssize_t jump = isfinite(f) ? (Py_ssize_t)f : 0;
+        if (jump * step < 0) jump = 0;
+        Py_ssize_t next = seg + jump;
+        if (next < 0) next = 0;
+        if (next > last) next = last;
+        int changed = next != seg;
+        seg = next;
+        step = jump;
+        if (!changed) break;
+    }
+    double t = segment_parameter(p, px, py, seg);
+    for (int j = 0; j < SHIFTS; j++) {
+        int forward = (t > 1.0) && (seg < last);
+        int back = (t < 0.0) && (seg > 0);
+        if (!(forward || back)) break;
+        seg += forward ? 1 : -1;
+        t = segment_parameter(p, px, py, seg);
+    }
+    /* Beyond the ends t runs on along the end chord; elsewhere it is clamped. */
+    int beyond = (seg == 0 && t < 0.0) || (seg == last && t > 1.0);
+    t = clampd(t, 0.0, 1.0);
+    if (beyond) t = chord_parameter(p, px, py, seg);
+    double t_heading = clampd(t, 0.0, 1.0);
+    double heading = p->hu[seg] + t_heading * p->turn[seg];
+    double rx = px - p->x[seg] - t * p->cx[seg];
+    double ry = py - p->y[seg] - t * p->cy[seg];
+    *s_out = p->s[seg] + t * p->ds;
+    *d_out = -rx * sin(heading) + ry * cos(heading);
+    *seg_io = (int64_t)seg;
+}
+
+/* frenet_refine(x, y, chord_x, chord_y, chord_inv_sq, heading_unwrapped, turn, s, ds,
+ *               px, py, seg, s_out, d_out): path arrays (K,) and (K-1,), points (N,),
+ * seg (N,) int64 nearby samples in, segments out; s_out, d_out (N,) written. */
+static PyObject *frenet_refine(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[13];
+    Py_buffer b[13];
+    double ds;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOdOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &o[6], &o[7], &ds, &o[8], &o[9], &o[10], &o[11], &o[12]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t k = item_count(o[0]), n = item_count(o[8]);
+    if (k < 0 || n < 0) return NULL;
+    if (k < 2) {
+        PyErr_SetString(PyExc_ValueError, "frenet_refine: a path needs at least 2 samples");
+        return NULL;
+    }
+    static const char *names[13] = {"x", "y", "chord_x", "chord_y", "chord_inv_sq", "heading",
+                                    "turn", "s", "px", "py", "seg", "s_out", "d_out"};
+    Py_ssize_t counts[13] = {k, k, k - 1, k - 1, k - 1, k, k - 1, k, n, n, n, n, n};
+    for (int i = 0; i < 13; i++)
+        if (get_buffer(o[i], &b[i], i == 10 ? 'i' : 'd', counts[i], i >= 10, names[i]) < 0)
+            goto done;
+    Path p = {(const double *)b[0].buf, (const double *)b[1].buf, (const double *)b[2].buf,
+              (const double *)b[3].buf, (const double *)b[4].buf, (const double *)b[5].buf,
+              (const double *)b[6].buf, (const double *)b[7].buf, ds, k - 2};
+    const double *px = (const double *)b[8].buf, *py = (const double *)b[9].buf;
+    int64_t *seg = (int64_t *)b[10].buf;
+    double *s_out = (double *)b[11].buf, *d_out = (double *)b[12].buf;
+    for (Py_ssize_t i = 0; i < n; i++)
+        project_point(&p, px[i], py[i], &seg[i], &s_out[i], &d_out[i]);
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 13; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
+/* ---------------------------------------------------------------- boxes and the corridor */
+
+/* The s-extent [lo, hi] of an oriented box (centre s, d; heading phi relative to the path)
+ * clipped to the band |d| <= half_width: its corners inside the band and its edges' crossings
+ * of the band's borders. Returns whether any part lies in the band. */
+static int clip_box(double s, double d, double phi, double length, double width,
+                    double half_width, double *lo_out, double *hi_out) {
+    static const double us[4] = {1.0, 1.0, -1.0, -1.0};
+    static const double ws[4] = {1.0, -1.0, -1.0, 1.0};
+    double c = cos(phi), sn = sin(phi);
+    double hl = 0.5 * length, hw = 0.5 * width;
+    double cs[4], cd[4];
+    for (int i = 0; i < 4; i++) {
+        double u = us[i] * hl, w = ws[i] * hw;
+        cs[i] = s + u * c - w * sn;
+        cd[i] = d + u * sn + w * c;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < 4; i++) {
+        if (fabs(cd[i]) <= half_width) {
+            if (cs[i] < lo) lo = cs[i];
+            if (cs[i] > hi) hi = cs[i];
+        }
+    }
+    const double borders[2] = {half_width, -half_width};
+    for (int e = 0; e < 2; e++) {
+        for (int i = 0; i < 4; i++) {
+            int j = (i + 1) % 4;
+            double a = cd[i] - borders[e], bb = cd[j] - borders[e];
+            if (a * bb < 0.0) {
+                double frac = a / (a - bb);
+                double xs = cs[i] + frac * (cs[j] - cs[i]);
+                if (xs < lo) lo = xs;
+                if (xs > hi) hi = xs;
+            }
+        }
+    }
+    *lo_out = lo;
+    *hi_out = hi;
+    return isfinite(lo) && isfinite(hi);
+}
+
+/* clip_boxes(s, d, phi, length, width, half_width, lo, hi, ok): (N,) each. */
+static PyObject *clip_boxes(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[8];
+    Py_buffer b[8];
+    double half_width;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOdOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &half_width,
+                          &o[5], &o[6], &o[7]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[8] = {"s", "d", "phi", "length", "width", "lo", "hi", "ok"};
+    for (int i = 0; i < 8; i++)
+        if (get_buffer(o[i], &b[i], i == 7 ? '?' : 'd', n, i >= 5, names[i]) < 0) goto done;
+    const double *s = b[0].buf, *d = b[1].buf, *phi = b[2].buf, *len = b[3].buf,
+                 *wid = b[4].buf;
+    double *lo = b[5].buf, *hi = b[6].buf;
+    uint8_t *ok = b[7].buf;
+    for (Py_ssize_t i = 0; i < n; i++)
+        ok[i] = (uint8_t)clip_box(s[i], d[i], phi[i], len[i], wid[i], half_width, &lo[i], &hi[i]);
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 8; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
+/* np.interp(x, xp, fp) for increasing xp (K >= 2), x within [xp[0], xp[K-1]]. */
+static double interp(double x, const double *xp, const double *fp, Py_ssize_t k, double step) {
+    if (x >= xp[k - 1]) return fp[k - 1];
+    if (x <= xp[0]) return fp[0];
+    Py_ssize_t j = (Py_ssize_t)floor((x - xp[0]) / step);
+    if (j < 0) j = 0;
+    if (j > k - 2) j = k - 2;
+    while (j > 0 && xp[j] > x) j--;
+    while (j < k - 2 && xp[j + 1] <= x) j++;
+    double slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j]);
+    return slope * (x - xp[j]) + fp[j];
+}
+
+/* occupancy_rows(knots, s_k, d_k, heading0, length, width, knot_dt, t, path_s, path_heading,
+ *                path_ds, half_width, lead_threshold, inside, s_lo, s_hi, aligned, speed_along)
+ *
+ * R objects with K1 knots each (knots (R, K1, 2) [m], their Frenet s_k, d_k (R, K1) [m], at
+ * times k knot_dt [s]), on the grid t (T,) [s]: each box's centre interpolated in (s, d), its
+ * heading that of its predicted segment (a segment under 1 cm keeps the one before, the first
+ * keeps heading0), relative to the path's (unwrapped) heading (K,) at s, clipped to the band
+ * |d| <= half_width when its centre is within reach. Written (R, T): inside, the clipped
+ * [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold) and the speed
+ * along the path ds/dt (central differences, one-sided at the ends, >= 0). */
+static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[14];
+    Py_buffer b[14];
+    double knot_dt, path_ds, half_width, lead_threshold;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOdOOOdddOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &knot_dt, &o[6], &o[7], &o[8], &path_ds, &half_width,
+                          &lead_threshold, &o[9], &o[10], &o[11], &o[12], &o[13]))
+        return NULL;
+    PyObject *result = NULL;
+    double *sc = NULL, *head = NULL;
+    Py_ssize_t r = item_count(o[3]), rk = item_count(o[1]), nt = item_count(o[6]),
+               kp = item_count(o[7]);
+    if (r < 0 || rk < 0 || nt < 0 || kp < 0) return NULL;
+    if (r == 0) Py_RETURN_NONE;
+    Py_ssize_t k1 = rk / r;
+    if (k1 < 1 || kp < 2 || !(knot_dt > 0.0)) {
+        PyErr_SetString(PyExc_ValueError,
+                        "occupancy_rows: need >= 1 knot, >= 2 path samples, knot_dt > 0");
+        return NULL;
+    }
+    {
+        static const char *names[14] = {"knots", "s_k", "d_k", "heading0", "length", "width",
+                                        "t", "path_s", "path_heading", "inside", "s_lo",
+                                        "s_hi", "aligned", "speed_along"};
+        Py_ssize_t counts[14] = {2 * r * k1, r * k1, r * k1, r, r, r, nt, kp, kp,
+                                 r * nt, r * nt, r * nt, r * nt, r * nt};
+        for (int i = 0; i < 14; i++)
+            if (get_buffer(o[i], &b[i], (i == 9 || i == 12) ? '?' : 'd', counts[i], i >= 9,
+                           names[i]) < 0)
+                goto done;
+    }
+    const double *knots = b[0].buf, *s_k = b[1].buf, *d_k = b[2].buf, *heading0 = b[3].buf;
+    const double *len = b[4].buf, *wid = b[5].buf, *t = b[6].buf;
+    const double *path_s = b[7].buf, *path_h = b[8].buf;
+    uint8_t *inside = b[9].buf, *aligned = b[12].buf;
+    double *s_lo = b[10].buf, *s_hi = b[11].buf, *speed = b[13].buf;
+    sc = malloc(sizeof(double) * (size_t)(nt > 0 ? nt : 1));
+    head = malloc(sizeof(double) * (size_t)(k1 > 1 ? k1 - 1 : 1));
+    if (sc == NULL || head == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    Py_ssize_t segments = k1 - 1;
+    double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
+    for (Py_ssize_t i = 0; i < r; i++) {
+        const double *kn = knots + 2 * i * k1, *si = s_k + i * k1, *di = d_k + i * k1;
+        /* Segment headings, carried over segments shorter than 1 cm. */
+        double current = heading0[i];
+        for (Py_ssize_t k = 0; k < segments; k++) {
+            double dx = kn[2 * (k + 1)] - kn[2 * k], dy = kn[2 * (k + 1) + 1] - kn[2 * k + 1];
+            if (hypot(dx, dy) > 1.0e-2) current = atan2(dy, dx);
+            head[k] = current;
+        }
+        double reach = half_width + 0.5 * hypot(len[i], wid[i]);
+        for (Py_ssize_t j = 0; j < nt; j++) {
+            double s_c, d_c, psi;
+            if (segments == 0) {
+                s_c = si[0];
+                d_c = di[0];
+                psi = heading0[i];
+            } else {
+                double u = t[j] / knot_dt;
+                double fl = floor(u);
+                Py_ssize_t seg = fl < (double)(segments - 1) ? (Py_ssize_t)fl : segments - 1;
+                double w = clampd(u - (double)seg, 0.0, 1.0);
+                s_c = si[seg] * (1.0 - w) + si[seg + 1] * w;
+                d_c = di[seg] * (1.0 - w) + di[seg + 1] * w;
+                psi = head[seg];
+            }
+            sc[j] = s_c;
+            double at = clampd(s_c, path_s[0], path_s[kp - 1]);
+            double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, path_ds)));
+            Py_ssize_t o = i * nt + j;
+            aligned[o] = fabs(phi) < lead_threshold;
+            double lo = NAN, hi = NAN;
+            int in = 0;
+            if (fabs(d_c) <= reach) {
+                in = clip_box(s_c, d_c, phi, len[i], wid[i], half_width, &lo, &hi);
+                if (!in) lo = hi = NAN;
+            }
+            inside[o] = (uint8_t)in;
+            s_lo[o] = lo;
+            s_hi[o] = hi;
+        }
+        double *sp = speed + i * nt;
+        if (nt < 2) {
+            for (Py_ssize_t j = 0; j < nt; j++) sp[j] = 0.0;
+            continue;
+        }
+        for (Py_ssize_t j = 1; j + 1 < nt; j++) sp[j] = (sc[j + 1] - sc[j - 1]) / (2.0 * dt_grid);
+        sp[0] = (sc[1] - sc[0]) / dt_grid;
+        sp[nt - 1] = (sc[nt - 1] - sc[nt - 2]) / dt_grid;
+        for (Py_ssize_t j = 0; j < nt; j++)
+            if (sp[j] < 0.0) sp[j] = 0.0;
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    free(sc);
+    free(head);
+    for (int i = 0; i < 14; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
+static PyMethodDef methods[] = {
+    {"frenet_refine", frenet_refine, METH_VARARGS,
+     "Frenet coordinates of points from nearby path samples (planner.frenet)."},
+    {"clip_boxes", clip_boxes, METH_VARARGS,
+     "s-extent of oriented boxes clipped to the band |d| <= half_width (planner.obstacles)."},
+    {"occupancy_rows", occupancy_rows, METH_VARARGS,
+     "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_kernels",
+                                    "Compiled geometry kernels of the planner.", -1, methods};
+
+PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&module); }

@@ -1,0 +1,53 @@
+# Types of the compiled kernels (src/planner/_kernels.c); arrays are C-contiguous buffers.
+import numpy as np
+
+def frenet_refine(
+    x: np.ndarray,
+    y: np.ndarray,
+    chord_x: np.ndarray,
+    chord_y: np.ndarray,
+    chord_inv_sq: np.ndarray,
+    heading_unwrapped: np.ndarray,
+    turn: np.ndarray,
+    s: np.ndarray,
+    ds: float,
+    px: np.ndarray,
+    py: np.ndarray,
+    seg: np.ndarray,
+    s_out: np.ndarray,
+    d_out: np.ndarray,
+    /,
+) -> None: ...
+def clip_boxes(
+    s: np.ndarray,
+    d: np.ndarray,
+    phi: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    half_width: float,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    ok: np.ndarray,
+    /,
+) -> None: ...
+def occupancy_rows(
+    knots: np.ndarray,
+    s_k: np.ndarray,
+    d_k: np.ndarray,
+    heading0: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    knot_dt: float,
+    t: np.ndarray,
+    path_s: np.ndarray,
+    path_heading: np.ndarray,
+    path_ds: float,
+    half_width: float,
+    lead_threshold: float,
+    inside: np.ndarray,
+    s_lo: np.ndarray,
+    s_hi: np.ndarray,
+    aligned: np.ndarray,
+    speed_along: np.ndarray,
+    /,
+) -> None: ...

@@ -1,0 +1,137 @@
+"""Corridor occupancy of predicted boxes (planner.obstacles, its compiled loop in
+planner._kernels) with known answers, and the box clipping against shapely."""
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+from planner import _kernels
+from planner.config import ObstacleConfig
+from planner.frenet import build_reference_path
+from planner.lanemap import LaneMap
+from planner.obstacles import clip_boxes_to_band, occupancy
+from planner.scenario import ObjectTracks
+
+STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
+HALF_WIDTH = 1.55  # the default corridor: 2.1 m ego / 2 + 0.5 m [m]
+
+
+def test_clipping_known_boxes() -> None:
+    # Along the band, half out of it, crossing it (turned a quarter), beside it.
+    lo, hi, ok = clip_boxes_to_band(
+        np.array([10.0, 10.0, 10.0, 10.0]),
+        np.array([0.0, 1.55, 0.0, 3.0]),
+        np.array([0.0, 0.0, math.pi / 2, 0.0]),
+        4.0,
+        2.0,
+        HALF_WIDTH,
+    )
+    np.testing.assert_array_equal(ok, [True, True, True, False])
+    np.testing.assert_allclose(lo[:3], [8.0, 8.0, 9.0])
+    np.testing.assert_allclose(hi[:3], [12.0, 12.0, 11.0])
+
+
+def test_clipping_agrees_with_shapely() -> None:
+    rng = np.random.default_rng(0)
+    n = 2000
+    s, d = rng.uniform(-10.0, 10.0, n), rng.uniform(-5.0, 5.0, n)
+    phi = rng.uniform(-math.pi, math.pi, n)
+    length, width = rng.uniform(1.0, 12.0, n), rng.uniform(0.5, 3.0, n)
+    lo, hi, ok = clip_boxes_to_band(s, d, phi, length, width, HALF_WIDTH)
+    band = shapely.box(-100.0, -HALF_WIDTH, 100.0, HALF_WIDTH)
+    unit = shapely.box(-0.5, -0.5, 0.5, 0.5)
+    for i in range(n):
+        box = shapely.affinity.scale(unit, length[i], width[i], origin=(0, 0))
+        box = shapely.affinity.rotate(box, phi[i], origin=(0, 0), use_radians=True)
+        box = shapely.affinity.translate(box, s[i], d[i])
+        part = box.intersection(band)
+        assert ok[i] == (not part.is_empty), i
+        if ok[i]:
+            bounds = part.bounds
+            assert lo[i] == pytest.approx(bounds[0], abs=1e-9)
+            assert hi[i] == pytest.approx(bounds[2], abs=1e-9)
+
+
+def _tracks(rows: list[tuple[float, float, float, float]], dt: float = 0.5) -> ObjectTracks:
+    """Cars (x, y, heading, speed) [m, rad, m/s] predicted at constant velocity for 10 s."""
+    steps = np.arange(1, round(10.0 / dt) + 1) * dt
+    traj = np.array(
+        [
+            np.stack([x + v * math.cos(h) * steps, y + v * math.sin(h) * steps], axis=-1)
+            for x, y, h, v in rows
+        ]
+    )
+    n = len(rows)
+    return ObjectTracks(
+        ids=tuple(f"o{i}" for i in range(n)),
+        classes=("vehicle",) * n,
+        length=np.full(n, 5.0),
+        width=np.full(n, 2.0),
+        x=np.array([r[0] for r in rows]),
+        y=np.array([r[1] for r in rows]),
+        heading=np.array([r[2] for r in rows]),
+        speed=np.array([r[3] for r in rows]),
+        traj_dt=np.full(n, dt),
+        traj=traj,
+        valid=np.ones(traj.shape[:2], dtype=bool),
+    )
+
+
+def test_occupancy_of_a_lead_an_oncoming_and_a_crossing_car(town01: LaneMap) -> None:
+    path = build_reference_path(town01, STRAIGHT)
+    south, east = -math.pi / 2, 0.0
+    objects = _tracks(
+        [
+            (-2.0, 200.0, south, 5.0),  # ahead in the lane, s = 100, moving along at 5 m/s
+            (2.0, 200.0, math.pi / 2, 8.0),  # the other lane, coming up
+            (-30.0, 150.0, east, 7.0),  # crossing x = -2 at t = 4 s, s = 150
+        ]
+    )
+    t = np.arange(101) * 0.1
+    occ = occupancy(path, objects, t, HALF_WIDTH, ObstacleConfig())
+    # The lead: always inside, its box [s - 2.5, s + 2.5] around s = 100 + 5 t.
+    assert occ.inside[0].all() and occ.aligned[0].all()
+    np.testing.assert_allclose(occ.s_lo[0], 97.5 + 5.0 * t, atol=1e-9)
+    np.testing.assert_allclose(occ.s_hi[0], 102.5 + 5.0 * t, atol=1e-9)
+    np.testing.assert_allclose(occ.speed_along[0], 5.0, atol=1e-9)
+    # The oncoming car never overlaps the corridor (its box reaches x = 1 > -2 + 1.55).
+    assert not occ.inside[1].any() and not occ.aligned[1].any()
+    assert np.isnan(occ.s_lo[1]).all()
+    # The crossing car: inside while its front or rear is within 1.55 m of x = -2, i.e.
+    # for |x - -2| <= 1.55 + 2.5, x = -30 + 7 t; its extent along s is its width.
+    x = -30.0 + 7.0 * t
+    expected = np.abs(x + 2.0) <= HALF_WIDTH + 2.5 - 1e-9
+    np.testing.assert_array_equal(occ.inside[2], expected)
+    np.testing.assert_allclose(occ.s_lo[2, expected], 149.0, atol=1e-9)
+    np.testing.assert_allclose(occ.s_hi[2, expected], 151.0, atol=1e-9)
+    assert not occ.aligned[2].any()
+    np.testing.assert_allclose(occ.speed_along[2], 0.0, atol=1e-9)
+
+
+def test_a_stopped_car_keeps_its_heading_and_holds_its_last_point(town01: LaneMap) -> None:
+    path = build_reference_path(town01, STRAIGHT)
+    # Predicted for 2 s only (4 points), then standing: the box stays where it ends.
+    objects = _tracks([(-2.0, 200.0, -math.pi / 2, 0.0)])
+    objects = ObjectTracks(
+        **{**objects.__dict__, "valid": np.arange(objects.traj.shape[1])[None, :] < 4}
+    )
+    t = np.arange(101) * 0.1
+    occ = occupancy(path, objects, t, HALF_WIDTH, ObstacleConfig())
+    assert occ.inside[0].all() and occ.aligned[0].all()
+    np.testing.assert_allclose(occ.s_lo[0], 97.5, atol=1e-9)
+    np.testing.assert_allclose(occ.speed_along[0], 0.0, atol=1e-12)
+
+
+def test_kernels_refuse_buffers_of_the_wrong_size_type_or_layout() -> None:
+    def clip(length: np.ndarray) -> None:
+        four = [np.zeros(4) for _ in range(4)]
+        _kernels.clip_boxes(*four, length, 1.0, np.zeros(4), np.zeros(4), np.zeros(4, bool))
+
+    with pytest.raises(ValueError, match="width: expected 4 items, got 3"):
+        clip(np.zeros(3))
+    with pytest.raises(ValueError, match="width: expected a float64 array"):
+        clip(np.zeros(4, dtype=np.float32))
+    with pytest.raises(ValueError, match="contiguous"):
+        clip(np.zeros((4, 2))[:, 0])
