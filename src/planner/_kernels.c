@@ -386,11 +386,128 @@ done:
     return result;
 }
 
+/* Whether two oriented boxes (centre, heading, length, width) overlap or touch: the separating
+ * axis test of planner.scenario.boxes_overlap. */
+static int boxes_overlap(double ax, double ay, double ah, double al, double aw, double bx,
+                         double by, double bh, double bl, double bw) {
+    double dx = bx - ax, dy = by - ay;
+    double ca = cos(ah), sa = sin(ah), cb = cos(bh), sb = sin(bh);
+    double cos_ab = fabs(ca * cb + sa * sb), sin_ab = fabs(sa * cb - ca * sb);
+    double hal = 0.5 * al, haw = 0.5 * aw, hbl = 0.5 * bl, hbw = 0.5 * bw;
+    if (fabs(dx * ca + dy * sa) > hal + hbl * cos_ab + hbw * sin_ab) return 0;
+    if (fabs(-dx * sa + dy * ca) > haw + hbl * sin_ab + hbw * cos_ab) return 0;
+    if (fabs(dx * cb + dy * sb) > hbl + hal * cos_ab + haw * sin_ab) return 0;
+    if (fabs(-dx * sb + dy * cb) > hbw + hal * sin_ab + haw * cos_ab) return 0;
+    return 1;
+}
+
+/* box_collisions(knots, knot_dt, heading0, length, width, t, ego_x, ego_y, ego_heading,
+ *                ego_length, ego_width, hit)
+ *
+ * R objects with K1 knots each (knots (R, K1, 2) [m] at times k knot_dt (R,) [s], holding the
+ * last), sampled at 0 and at the plan's times t (T,) [s]; each sample's heading is that of the
+ * step to the next sample (the last one's of the step before it; a step under 1 cm keeps the
+ * previous heading, the first heading0) as ObjectTracks.headings_at gives it. hit (R,) is
+ * written: whether the object's box overlaps the ego's (at ego_x, ego_y, ego_heading (T,)) at
+ * any of the T planned steps. */
+static PyObject *box_collisions(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[10];
+    Py_buffer b[10];
+    double ego_length, ego_width;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOddO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6],
+                          &o[7], &o[8], &ego_length, &ego_width, &o[9]))
+        return NULL;
+    PyObject *result = NULL;
+    double *px = NULL, *py = NULL, *hd = NULL;
+    Py_ssize_t r = item_count(o[1]), rk = item_count(o[0]), nt = item_count(o[5]);
+    if (r < 0 || rk < 0 || nt < 0) return NULL;
+    if (r == 0) Py_RETURN_NONE;
+    Py_ssize_t k1 = rk / (2 * r);
+    if (k1 < 1) {
+        PyErr_SetString(PyExc_ValueError, "box_collisions: need >= 1 knot");
+        return NULL;
+    }
+    {
+        static const char *names[10] = {"knots", "knot_dt", "heading0", "length", "width",
+                                        "t", "ego_x", "ego_y", "ego_heading", "hit"};
+        Py_ssize_t counts[10] = {2 * r * k1, r, r, r, r, nt, nt, nt, nt, r};
+        for (int i = 0; i < 10; i++)
+            if (get_buffer(o[i], &b[i], i == 9 ? '?' : 'd', counts[i], i == 9, names[i]) < 0)
+                goto done;
+    }
+    const double *knots = b[0].buf, *knot_dt = b[1].buf, *heading0 = b[2].buf;
+    const double *len = b[3].buf, *wid = b[4].buf, *t = b[5].buf;
+    const double *ex = b[6].buf, *ey = b[7].buf, *eh = b[8].buf;
+    uint8_t *hit = b[9].buf;
+    px = malloc(sizeof(double) * (size_t)(nt + 1));
+    py = malloc(sizeof(double) * (size_t)(nt + 1));
+    hd = malloc(sizeof(double) * (size_t)(nt > 0 ? nt : 1));
+    if (px == NULL || py == NULL || hd == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    double ego_diag = hypot(ego_length, ego_width);
+    Py_ssize_t segments = k1 - 1;
+    for (Py_ssize_t i = 0; i < r; i++) {
+        const double *kn = knots + 2 * i * k1;
+        hit[i] = 0;
+        if (!(knot_dt[i] > 0.0) && segments > 0) {
+            PyErr_SetString(PyExc_ValueError, "box_collisions: knot_dt must be > 0");
+            goto done;
+        }
+        /* Positions at 0, t_1, ..., t_T (ObjectTracks.positions_at). */
+        for (Py_ssize_t j = 0; j <= nt; j++) {
+            double tj = j == 0 ? 0.0 : (t[j - 1] > 0.0 ? t[j - 1] : 0.0);
+            if (segments == 0) {
+                px[j] = kn[0];
+                py[j] = kn[1];
+                continue;
+            }
+            double u = tj / knot_dt[i];
+            double fl = floor(u);
+            Py_ssize_t seg = fl < (double)(segments - 1) ? (Py_ssize_t)fl : segments - 1;
+            double w = clampd(u - (double)seg, 0.0, 1.0);
+            px[j] = kn[2 * seg] * (1.0 - w) + kn[2 * (seg + 1)] * w;
+            py[j] = kn[2 * seg + 1] * (1.0 - w) + kn[2 * (seg + 1) + 1] * w;
+        }
+        /* Step m (sample m -> m + 1) headings, carried over steps under 1 cm. */
+        double current = heading0[i];
+        for (Py_ssize_t m = 0; m < nt; m++) {
+            double dx = px[m + 1] - px[m], dy = py[m + 1] - py[m];
+            if (hypot(dx, dy) > 1.0e-2) current = atan2(dy, dx);
+            hd[m] = current;
+        }
+        double reach = 0.5 * (ego_diag + hypot(len[i], wid[i]));
+        for (Py_ssize_t j = 1; j <= nt; j++) {
+            if (hypot(px[j] - ex[j - 1], py[j] - ey[j - 1]) > reach) continue;
+            double heading = hd[j < nt ? j : nt - 1];
+            if (boxes_overlap(ex[j - 1], ey[j - 1], eh[j - 1], ego_length, ego_width, px[j], py[j],
+                              heading, len[i], wid[i])) {
+                hit[i] = 1;
+                break;
+            }
+        }
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    free(px);
+    free(py);
+    free(hd);
+    for (int i = 0; i < 10; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"frenet_refine", frenet_refine, METH_VARARGS,
      "Frenet coordinates of points from nearby path samples (planner.frenet)."},
     {"clip_boxes", clip_boxes, METH_VARARGS,
      "s-extent of oriented boxes clipped to the band |d| <= half_width (planner.obstacles)."},
+    {"box_collisions", box_collisions, METH_VARARGS,
+     "Objects whose predicted box overlaps the ego's planned box (planner.planner)."},
     {"occupancy_rows", occupancy_rows, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {NULL, NULL, 0, NULL}};

@@ -51,3 +51,18 @@ def occupancy_rows(
     speed_along: np.ndarray,
     /,
 ) -> None: ...
+def box_collisions(
+    knots: np.ndarray,
+    knot_dt: np.ndarray,
+    heading0: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    t: np.ndarray,
+    ego_x: np.ndarray,
+    ego_y: np.ndarray,
+    ego_heading: np.ndarray,
+    ego_length: float,
+    ego_width: float,
+    hit: np.ndarray,
+    /,
+) -> None: ...

@@ -22,6 +22,7 @@ from enum import StrEnum
 
 import numpy as np
 
+from planner import _kernels
 from planner.config import LimitsConfig, PlannerConfig
 from planner.frenet import ReferencePath, build_reference_path
 from planner.lanemap import LaneMap, load_map
@@ -46,7 +47,7 @@ from planner.profiles import (
 )
 from planner.qp import clear_qp_cache, solve
 from planner.route import find_route
-from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners, boxes_overlap
+from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
@@ -630,34 +631,27 @@ def _box_collisions(
     trajectory: Trajectory, ego: EgoState, objects: ObjectTracks
 ) -> tuple[str, ...]:
     """Objects whose predicted box overlaps the ego's planned box at a planned step (exact
-    oriented boxes: in curves the ego's box leaves the corridor the analysis clips to)."""
-    t = trajectory.t
-    # Only objects with a predicted point near the box around the plan can touch it (the
-    # points are at most one step of the prediction apart).
-    knots = objects.knots
-    step = np.max(np.hypot(*np.diff(knots, axis=1).transpose(2, 0, 1)), initial=0.0)
-    margin = np.hypot(ego.length, ego.width) + float(
-        np.max(np.hypot(objects.length, objects.width))
-    )
-    lo = np.array([trajectory.x.min(), trajectory.y.min()]) - margin - step
-    hi = np.array([trajectory.x.max(), trajectory.y.max()]) + margin + step
-    close = np.any(np.all((knots >= lo) & (knots <= hi), axis=-1), axis=1)
-    if not close.any():
+    oriented boxes, the separating axis test: in curves the ego's box leaves the corridor the
+    analysis clips to). The objects are sampled as ObjectTracks.positions_at and headings_at
+    give them, in the compiled planner._kernels."""
+    if not len(objects):
         return ()
-    objects = objects.subset(close)
-    positions = objects.positions_at(np.concatenate([[0.0], t]))
-    heading = objects.headings_at(positions)[:, 1:]
-    px, py = positions[:, 1:, 0], positions[:, 1:, 1]
-    reach = 0.5 * (np.hypot(ego.length, ego.width) + np.hypot(objects.length, objects.width))
-    near = np.hypot(px - trajectory.x, py - trajectory.y) <= reach[:, None]
-    hit = np.zeros(near.shape, dtype=bool)
-    i, k = np.nonzero(near)
-    if i.size:
-        hit[i, k] = boxes_overlap(
-            (trajectory.x[k], trajectory.y[k], trajectory.heading[k], ego.length, ego.width),
-            (px[i, k], py[i, k], heading[i, k], objects.length[i], objects.width[i]),
-        )
-    return tuple(oid for oid, h in zip(objects.ids, np.any(hit, axis=1), strict=True) if h)
+    hit = np.empty(len(objects), dtype=bool)
+    _kernels.box_collisions(
+        np.ascontiguousarray(objects.knots, dtype=float),
+        np.ascontiguousarray(objects.traj_dt, dtype=float),
+        np.ascontiguousarray(objects.heading, dtype=float),
+        np.ascontiguousarray(objects.length, dtype=float),
+        np.ascontiguousarray(objects.width, dtype=float),
+        np.ascontiguousarray(trajectory.t, dtype=float),
+        np.ascontiguousarray(trajectory.x, dtype=float),
+        np.ascontiguousarray(trajectory.y, dtype=float),
+        np.ascontiguousarray(trajectory.heading, dtype=float),
+        float(ego.length),
+        float(ego.width),
+        hit,
+    )
+    return tuple(oid for oid, h in zip(objects.ids, hit.tolist(), strict=True) if h)
 
 
 def _corridor_hits(

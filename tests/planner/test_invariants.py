@@ -98,6 +98,8 @@ def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenar
     for oid, boxes in zip(sc.objects.ids, object_boxes(sc, tr.t), strict=True):
         if np.any(shapely.intersects(ego_poly, boxes)):
             assert oid in result.collisions, f"{oid} overlaps the plan unreported"
+        else:
+            assert oid not in result.collisions, f"{oid} reported, but never overlaps the plan"
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
