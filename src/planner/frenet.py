@@ -13,6 +13,7 @@ imports no SUMO code.
 
 from __future__ import annotations
 
+import bisect
 import functools
 import math
 from collections.abc import Sequence
@@ -79,7 +80,7 @@ class _NearestSample:
         if self._grid is None:
             self._grid = self._build_grid()
         cells = np.floor((p - self._origin) / self._cell).astype(np.intp)
-        inside = np.all((cells >= 0) & (cells < self._grid.shape), axis=1)
+        inside = np.asarray(((cells >= 0) & (cells < self._grid.shape)).all(axis=1))
         return self._grid, cells, inside
 
     def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
@@ -146,13 +147,15 @@ class ReferencePath:
     lane_speed_limit: np.ndarray
     ds: float
     # Derived: unwrapped heading (K,) [rad]; per segment (K-1,): chord vector [m], its inverse
-    # squared length [1/m^2] and heading change [rad]; the nearest-sample lookup.
+    # squared length [1/m^2] and heading change [rad]; the nearest-sample lookup; the lanes'
+    # start s as floats (for bisect).
     _heading_unwrapped: np.ndarray = field(init=False, repr=False)
     _chord_x: np.ndarray = field(init=False, repr=False)
     _chord_y: np.ndarray = field(init=False, repr=False)
     _chord_inv_sq: np.ndarray = field(init=False, repr=False)
     _turn: np.ndarray = field(init=False, repr=False)
     _nearest: _NearestSample = field(init=False, repr=False)
+    _lane_starts: tuple[float, ...] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         arrays = {
@@ -194,12 +197,19 @@ class ReferencePath:
         object.__setattr__(self, "_chord_inv_sq", _read_only(1.0 / np.sum(chord**2, axis=1)))
         object.__setattr__(self, "_turn", _read_only(np.diff(heading)))
         object.__setattr__(self, "_nearest", _NearestSample(points, self.ds))
+        object.__setattr__(self, "_lane_starts", tuple(lane_start_s.tolist()))
 
     @property
     def unwrapped_heading(self) -> np.ndarray:
         """(K,) the heading [rad] unwrapped along the path (continuous; what the frame
         interpolates)."""
         return self._heading_unwrapped
+
+    def lane_at(self, s: float) -> int:
+        """Index into ``lane_ids`` of the route lane containing arc length ``s`` [m] (the
+        first lane before the path, the last after it)."""
+        index = bisect.bisect_right(self._lane_starts, s) - 1
+        return min(max(index, 0), len(self.lane_ids) - 1)
 
     @property
     def length(self) -> float:

@@ -242,11 +242,7 @@ def conflict_margins(
     prioritised when the ego's link state is major ('M'), else not prioritised. Outside
     junctions: the crossing-obstacle margin of obstacle_cruise_planner, both ways.
     """
-    idx = int(
-        np.clip(
-            np.searchsorted(path.lane_start_s, s_in, side="right") - 1, 0, len(path.lane_ids) - 1
-        )
-    )
+    idx = path.lane_at(s_in)
     lane = lane_map.lanes[path.lane_ids[idx]]
     if not lane.is_internal:
         return config.crossing_time_margin, config.crossing_time_margin, None
@@ -266,9 +262,7 @@ def conflict_margins(
 def junction_span(lane_map: LaneMap, path: ReferencePath, s: float) -> tuple[float, float] | None:
     """(start, end) [m] along the path of the junction passage (consecutive internal lanes)
     containing s, or None when s is not in a junction."""
-    idx = int(
-        np.clip(np.searchsorted(path.lane_start_s, s, side="right") - 1, 0, len(path.lane_ids) - 1)
-    )
+    idx = path.lane_at(s)
     if not lane_map.lanes[path.lane_ids[idx]].is_internal:
         return None
     first = last = idx
@@ -453,7 +447,7 @@ def _ignored(
     they are alongside or behind the ego's front at t = 0 in its corridor (following
     traffic)."""
     behind = inside[..., 0] & (s_hi[..., 0] <= front0 + tolerance)
-    return np.asarray(~np.any(valid, axis=-1) | behind)
+    return np.asarray(~valid.any(axis=-1) | behind)
 
 
 def object_constraint(
@@ -496,16 +490,16 @@ def object_constraint(
     valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
     if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
         return part(ObjectDecision(oid, Decision.IGNORE))
-    k_in = int(np.argmax(valid))
+    k_in = int(valid.argmax())
     ks = np.flatnonzero(valid)
     lead = bool(valid[0] and occ.aligned[i, 0])
-    merging = not lead and bool(np.all(occ.aligned[i, ks])) and bool(valid[k_in:].all())
+    merging = not lead and bool(occ.aligned[i, ks].all()) and bool(valid[k_in:].all())
     if not (lead or merging):
         # Crossing: a conflict zone and an occupancy window.
         k_out = int(ks[-1])
         conflict = _Conflict(
-            s_in=float(np.min(occ.s_lo[i, ks])),
-            s_out=float(np.max(occ.s_hi[i, ks])),
+            s_in=float(occ.s_lo[i, ks].min()),
+            s_out=float(occ.s_hi[i, ks].max()),
             t_in=float(t_an[k_in]),
             t_out=math.inf if k_out == t_an.size - 1 else float(t_an[k_out]),
         )
@@ -541,7 +535,7 @@ def object_constraint(
             if held is not None:
                 s_max, stops = held_bound(*held)
                 decision, hold = Decision.YIELD, held[0]
-    if float(np.max(v_obj[ks])) < config.stop_speed_threshold:
+    if float(v_obj[ks].max()) < config.stop_speed_threshold:
         # Slow or stopped on the path: stop stop_margin behind it, wherever it is
         # predicted, and be able to stop behind its final position beyond the horizon.
         block = rear - config.stop_margin - half_len
@@ -550,7 +544,7 @@ def object_constraint(
         if lead:
             bound = np.minimum(bound, final_block)
         bound = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
-        first = float(np.min(bound)) if np.isfinite(bound).any() else final_block
+        first = float(bound.min()) if np.isfinite(bound).any() else final_block
         return part(
             ObjectDecision(oid, Decision.STOP, block_s=first), bound, stops=(*stops, final_block)
         )

@@ -244,12 +244,47 @@ def initial_guess(
     v0: float,
     a0: float,
     lim: MotionLimits,
+    ramp: GuessRamp | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A jerk-limited guess (s, v, a), each (N+1,), from the input alone.
 
-    Ruckig changes the speed from (v0, a0) towards the road's limit at s0; the result, as a
-    function of s, is capped by the envelope and parameterised in time again.
+    Ruckig changes the speed from (v0, a0) towards the road's limit at s0 (`ramp`, computed
+    when not given); the result, as a function of s, is capped by the envelope and
+    parameterised in time again.
     """
+    if ramp is None:
+        ramp = guess_ramp(path, t, s0, v0, a0, lim)
+    window = slice(ramp.lo, ramp.hi)
+    v_along = np.minimum(envelope[window], ramp.v_along)
+    s_guess, v_guess = time_parameterise(path.s[window], v_along, s0, t)
+    s_guess = np.minimum(s_guess, path.s[-1])
+    a_guess = np.empty_like(v_guess)
+    a_guess[1:] = np.diff(v_guess) / np.diff(t)
+    a_guess[0] = a0
+    return s_guess, v_guess, a_guess
+
+
+@dataclass(frozen=True, eq=False)
+class GuessRamp:
+    """The initial guess's Ruckig speed change as a function of s, on the stretch of path it
+    can reach (what of the guess depends on the ego alone).
+
+    Attributes:
+        lo: First path sample of the stretch.
+        hi: One past its last.
+        v_along: (hi - lo,) the ramp's speed at those samples [m/s].
+    """
+
+    lo: int
+    hi: int
+    v_along: np.ndarray
+
+
+def guess_ramp(
+    path: ReferencePath, t: np.ndarray, s0: float, v0: float, a0: float, lim: MotionLimits
+) -> GuessRamp:
+    """Ruckig's jerk-limited change from (v0, a0) towards the road's limit at s0, over the
+    horizon plus _GUESS_EXTRA_TIME, sampled along the path it reaches."""
     v_target = float(np.interp(s0, path.s, path.speed_limit))
     horizon = t[-1] + _GUESS_EXTRA_TIME
     ramp_t = np.linspace(0.0, horizon, t.size)
@@ -260,15 +295,10 @@ def initial_guess(
     reach = s0 + max(v0, v_target) * horizon + 2.0 * path.ds
     lo = max(int(np.searchsorted(path.s, s0)) - 1, 0)
     hi = int(np.searchsorted(path.s, reach)) + 1
-    s_win = path.s[lo:hi]
     s_ramp = np.maximum.accumulate(ramp.s)
-    v_along = np.minimum(envelope[lo:hi], np.interp(s_win, s_ramp, ramp.v))
-    s_guess, v_guess = time_parameterise(s_win, v_along, s0, t)
-    s_guess = np.minimum(s_guess, path.s[-1])
-    a_guess = np.empty_like(v_guess)
-    a_guess[1:] = np.diff(v_guess) / np.diff(t)
-    a_guess[0] = a0
-    return s_guess, v_guess, a_guess
+    v_along = np.interp(path.s[lo:hi], s_ramp, ramp.v)
+    v_along.setflags(write=False)
+    return GuessRamp(lo, hi, v_along)
 
 
 def _stop_times(v0: float, lim: MotionLimits, dt: float, horizon: float) -> np.ndarray:
@@ -295,7 +325,7 @@ def _brake_feasible(
     its speed bound is never below this stop's speed."""
     if road_limit is not None:
         over = brake.v - np.interp(brake.s, path.s, road_limit)
-        if np.any(over > _RAMP_TOLERANCE):
+        if (over > _RAMP_TOLERANCE).any():
             return False
     return bool(brake.s[-1] <= s_stop + 1.0e-6)
 
@@ -366,11 +396,13 @@ class TierStart:
             dt until standstill (or the horizon, if later).
         brake: Its first N+1 samples.
         guess: The initial guess (s, v, a), each (N+1,), under the road's own envelope.
+        ramp: Its Ruckig ramp along s (for guesses under other envelopes).
     """
 
     brake_full: JerkLimitedProfile
     brake: JerkLimitedProfile
     guess: tuple[np.ndarray, np.ndarray, np.ndarray]
+    ramp: GuessRamp
 
 
 @functools.lru_cache(maxsize=4096)
@@ -384,10 +416,11 @@ def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: s
     brake_full = emergency_stop(
         _stop_times(v0, lim, dt, t[-1]), road.s0, v0, a0, lim.min_accel, lim.max_jerk
     )
-    guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim)
+    ramp = guess_ramp(road.path, t, road.s0, v0, a0, lim)
+    guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim, ramp)
     for array in (brake_full.t, brake_full.s, brake_full.v, brake_full.a, *guess):
         array.setflags(write=False)
-    return TierStart(brake_full, _head(brake_full, n + 1), guess)
+    return TierStart(brake_full, _head(brake_full, n + 1), guess, ramp)
 
 
 def solve_speed(
@@ -426,7 +459,7 @@ def solve_speed(
         ):
             continue
         # Position bounds must hold even for the hardest stop, or the tier cannot work.
-        if np.any(brake.s > s_max + 1.0e-6):
+        if (brake.s > s_max + 1.0e-6).any():
             continue
         # The RSS distance is a safety distance, not a wall: when even the hard limits cannot
         # keep it (a lead already too close, as SUMO traffic often leaves it), the ego brakes
@@ -434,7 +467,7 @@ def solve_speed(
         # and the plan says so.
         relaxed = tier.relaxed
         brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
-        if np.any(brake_rss > follow_base + 1.0e-6):
+        if (brake_rss > follow_base + 1.0e-6).any():
             if tier.name == "comfortable":
                 continue
             relaxed = (*relaxed, "rss")
@@ -443,7 +476,7 @@ def solve_speed(
             s_g, v_g, a_g = start.guess
         else:
             envelope = backward_envelope(path.s, road_limit, decel, jerk)
-            s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim)
+            s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
         # The guess knows the envelope but not the time-dependent holds: where it runs past
         # one, the solution will be at the hold (or behind it).
         s_g = np.maximum(np.minimum(s_g, s_max), brake.s)
@@ -505,7 +538,7 @@ def solve_speed(
             violated = v_q > np.maximum(own, brake.v) + _BOUND_TOLERANCE
             tight = (v_q >= v_bound - _BOUND_TOLERANCE) & (own > v_bound + _BOUND_TOLERANCE)
             moved = violated | tight
-            speeds_moved = bool(np.any(np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE))
+            speeds_moved = bool((np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE).any())
             if not (moved.any() or speeds_moved):
                 break
             own = np.where(moved, own, v_bound)
@@ -610,19 +643,19 @@ def _satisfies(
     (convex) problem's optimum where it was, and the plan is exactly the free plan."""
     if free.status is not PlanStatus.OK:
         return False
-    if np.any(free.s > constraints.s_max):
+    if (free.s > constraints.s_max).any():
         return False
     rss = (
         free.s + cfg.obstacles.idle_time * free.v + free.v**2 / (2.0 * -cfg.obstacles.ego_min_accel)
     )
-    if np.any(rss > constraints.follow_base):
+    if (rss > constraints.follow_base).any():
         return False
     if constraints.stop_s:
         stop = min(constraints.stop_s)
         limit = np.where(road.path.s >= stop, 0.0, road.road_limit)
         decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
         envelope = backward_envelope(road.path.s, limit, decel, jerk)
-        if np.any(free.v > np.interp(free.s, road.path.s, envelope) + _BOUND_TOLERANCE):
+        if (free.v > np.interp(free.s, road.path.s, envelope) + _BOUND_TOLERANCE).any():
             return False
     return True
 
@@ -666,14 +699,14 @@ def _corridor_hits(
     ego meant to pass first and now meets (the reported collisions are checked box against
     box, _box_collisions)."""
     occ = constraints.occupancy
-    idx = np.clip(np.rint(t / analysis_dt).astype(int), 0, occ.t.size - 1)
+    idx = np.minimum(np.rint(t / analysis_dt).astype(int), occ.t.size - 1)
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
     hit = occ.inside[:, idx] & (occ.s_lo[:, idx] <= front) & (occ.s_hi[:, idx] >= rear)
     # Nudged objects are passed laterally: the corridor along the path says nothing of them.
     nudged = [d.decision is Decision.NUDGE for d in constraints.decisions]
     hit[np.asarray(nudged, dtype=bool)] = False
-    hits = [bool(h) for h in np.any(hit, axis=1)]
+    hits: list[bool] = np.asarray(hit.any(axis=1)).tolist()
     return tuple(oid for oid, h in zip(ids, hits, strict=True) if h)
 
 

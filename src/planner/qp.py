@@ -81,7 +81,7 @@ class QPSolution:
     @property
     def ok(self) -> bool:
         """True when the solver found a finite solution."""
-        return self.status == "solved" and bool(np.all(np.isfinite(self.x)))
+        return self.status == "solved" and bool(np.isfinite(self.x).all())
 
 
 # OSQP adaptive-rho interval [iterations]: fixed so that runs are reproducible.
@@ -117,15 +117,16 @@ class _CachedSolver:
 # its cost.
 _osqp_cache: OrderedDict[bytes, _CachedSolver] = OrderedDict()
 _OSQP_CACHE_SIZE = 64
+_key_memo: dict[tuple[object, ...], bytes] = {}
 
 
 def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
     """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x)."""
-    if not np.all(np.isfinite(x)):
+    if not np.isfinite(x).all():
         return float("inf")
     ax = problem.A @ x
     over = np.maximum(problem.l - ax, ax - problem.u)
-    return float(max(np.max(over, initial=0.0), 0.0))
+    return float(max(over.max(initial=0.0), 0.0))
 
 
 def clear_qp_cache() -> None:
@@ -134,7 +135,21 @@ def clear_qp_cache() -> None:
 
 
 def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
-    """A digest of P, the sparsity pattern of A and the settings."""
+    """A digest of P, the sparsity pattern of A and the settings (remembered per builder's
+    pattern key and settings)."""
+    if problem.pattern_key is not None:
+        memo = (problem.pattern_key, problem.P.shape, problem.A.shape, settings)
+        key = _key_memo.get(memo)
+        if key is None:
+            key = _digest(problem, settings)
+            if len(_key_memo) >= _OSQP_CACHE_SIZE:
+                _key_memo.clear()
+            _key_memo[memo] = key
+        return key
+    return _digest(problem, settings)
+
+
+def _digest(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
     h = hashlib.blake2b(digest_size=16)
     if problem.pattern_key is not None:
         h.update(problem.pattern_key)
@@ -151,12 +166,21 @@ def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
     return h.digest()
 
 
-def _update_osqp(solver: Any, problem: QuadraticProgram, rho: float) -> None:
-    """New vectors and the initial rho for a cached solver. Through the extension object
-    when the wrapper exposes it (osqp 1.x: `_solver`; the wrapper's own update methods
-    re-validate every setting, ~80 us a solve), else through the wrapper."""
+def _extension(solver: Any) -> Any | None:
+    """The wrapper's extension object when it exposes what this layer calls (osqp 1.x:
+    `_solver`); its methods skip the wrapper's re-validation of every setting and its
+    rebuilding of the result (about 80 us and 40 us a solve)."""
     ext = getattr(solver, "_solver", None)
-    if ext is None or not hasattr(ext, "update_data_vec") or not hasattr(ext, "update_rho"):
+    needed = ("update_data_vec", "update_data_mat", "update_rho", "solve", "info", "solution")
+    if ext is None or not all(hasattr(ext, name) for name in needed):
+        return None
+    return ext
+
+
+def _update_osqp(solver: Any, problem: QuadraticProgram, rho: float) -> None:
+    """New vectors and the initial rho for a cached solver."""
+    ext = _extension(solver)
+    if ext is None:
         solver.update(q=problem.q, l=problem.l, u=problem.u)
         solver.update_settings(rho=rho)
         return
@@ -167,8 +191,28 @@ def _update_osqp(solver: Any, problem: QuadraticProgram, rho: float) -> None:
     ext.update_rho(rho)
 
 
-def _osqp_status(info: Any) -> str:
-    return _OSQP_STATUS.get(str(info.status).lower(), "error")
+def _update_constraint_values(solver: Any, a_data: np.ndarray) -> None:
+    """New values of A (same pattern) for a cached solver."""
+    ext = _extension(solver)
+    if ext is None:
+        solver.update(Ax=a_data)
+        return
+    ext.update_data_mat(P_x=None, P_i=None, A_x=a_data, A_i=None)
+
+
+def _run_osqp(solver: Any) -> tuple[str, int, Any, Any]:
+    """Solves; (status, iterations, x, y) with OSQP's own status text."""
+    ext = _extension(solver)
+    if ext is None:
+        result = solver.solve(raise_error=False)
+        return str(result.info.status), int(result.info.iter), result.x, result.y
+    ext.solve()
+    info, solution = ext.info, ext.solution
+    return str(info.status), int(info.iter), solution.x, solution.y
+
+
+def _osqp_status(text: str) -> str:
+    return _OSQP_STATUS.get(text.lower(), "error")
 
 
 def solve_osqp(
@@ -209,25 +253,25 @@ def solve_osqp(
         _osqp_cache.move_to_end(key)
         solver = entry.solver
         if not np.array_equal(entry.a_data, problem.A.data):
-            solver.update(Ax=problem.A.data)
+            _update_constraint_values(solver, problem.A.data)
             entry.a_data = problem.A.data.copy()
         _update_osqp(solver, problem, settings.rho)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
     solver.warm_start(x=x0, y=y_start)
-    result = solver.solve(raise_error=False)
+    text, iterations, x_out, y_out = _run_osqp(solver)
     elapsed = time.perf_counter() - start
-    status = _osqp_status(result.info)
-    x = np.asarray(result.x, dtype=float) if result.x is not None else None
-    y = np.asarray(result.y, dtype=float) if result.y is not None else None
+    status = _osqp_status(text)
+    x = np.asarray(x_out, dtype=float) if x_out is not None else None
+    y = np.asarray(y_out, dtype=float) if y_out is not None else None
     if x is None or x.shape != (problem.num_variables,):
         x = np.full(problem.num_variables, np.nan)
-    if y is None or y.shape != (problem.num_constraints,) or not np.all(np.isfinite(y)):
+    if y is None or y.shape != (problem.num_constraints,) or not np.isfinite(y).all():
         y = np.zeros(problem.num_constraints)
     return QPSolution(
         x=x,
         y=y,
         status=status,
-        iterations=int(result.info.iter),
+        iterations=iterations,
         solve_time_s=elapsed,
         violation=constraint_violation(problem, x),
     )

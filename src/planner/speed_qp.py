@@ -95,9 +95,9 @@ class SpeedProblem:
         for name in ("v_ref", "v_max", "s_max", "s_min", "follow_coef", "follow_max"):
             if getattr(self, name).shape != (n1,):
                 raise ValueError(f"SpeedProblem.{name} must have shape ({n1},)")
-        if not np.all(np.isfinite(self.v_ref)) or np.any(np.isnan(self.v_max)):
+        if not np.isfinite(self.v_ref).all() or np.isnan(self.v_max).any():
             raise ValueError("SpeedProblem: v_ref must be finite and v_max not NaN")
-        if not np.all(self.follow_coef > 0.0):
+        if not (self.follow_coef > 0.0).all():
             raise ValueError("SpeedProblem: follow_coef must be > 0")
 
 
@@ -217,16 +217,30 @@ def jerk_hessian(layout: SpeedLayout, dt: float, weight: float) -> sparse.csr_ma
     return 2.0 * dt * weight * (jerk.T @ jerk)
 
 
-@functools.lru_cache(maxsize=32)
-def speed_qp_matrices(
-    steps: int, dt: float, cost: CostConfig
-) -> tuple[sparse.csc_matrix, sparse.csc_matrix, np.ndarray]:
-    """The cost Hessian P (upper triangle), the constraint matrix A and the positions in A.data
-    of the follow rows' speed coefficients (N+1,), cached per (N, dt, cost).
+@dataclass(frozen=True, eq=False)
+class SpeedMatrices:
+    """What of the speed QP depends on (N, dt, weights) alone (arrays read-only).
 
-    Row order of A: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
-    follow (N+1).
+    Attributes:
+        P: (n, n) CSC upper triangle of the cost Hessian.
+        A: (m, n) CSC constraint matrix with placeholder follow coefficients c_k = 1. Row
+            order: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
+            follow (N+1).
+        coef_index: (N+1,) positions of the follow rows' speed coefficients in A.data.
+        pattern_key: A digest of (N, dt, weights), which fix P and the pattern of A (the
+            QP layer caches its solvers by it).
     """
+
+    P: sparse.csc_matrix
+    A: sparse.csc_matrix
+    coef_index: np.ndarray
+    pattern_key: bytes
+
+
+@functools.lru_cache(maxsize=32)
+def speed_qp_matrices(steps: int, dt: float, cost: CostConfig) -> SpeedMatrices:
+    """The cost Hessian, the constraint matrix and where its follow coefficients sit, cached
+    per (N, dt, cost)."""
     layout = SpeedLayout(steps)
     diag = speed_tracking_hessian(layout, dt, cost.speed_weight) + accel_hessian(
         layout, dt, cost.accel_weight
@@ -253,26 +267,20 @@ def speed_qp_matrices(
     P.data.setflags(write=False)
     A.data.setflags(write=False)
     coef_index.setflags(write=False)
-    return P, A, coef_index
+    key = hashlib.blake2b(repr((steps, dt, cost)).encode(), digest_size=16).digest()
+    return SpeedMatrices(P, A, coef_index, key)
 
 
-def build_speed_qp(
-    problem: SpeedProblem, limits: MotionLimits, cost: CostConfig
-) -> tuple[QuadraticProgram, SpeedLayout]:
-    """Assembles the QP for `problem` (see the module docstring for the maths)."""
-    problem.validate()
-    layout = SpeedLayout(problem.steps)
-    n, n1, dt = layout.steps, layout.n1, problem.dt
-    P, A, coef_index = speed_qp_matrices(n, dt, cost)
-    if not np.array_equal(A.data[coef_index], problem.follow_coef):
-        data = A.data.copy()
-        data[coef_index] = problem.follow_coef
-        A = sparse.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
-    q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
+@functools.lru_cache(maxsize=64)
+def _bound_templates(steps: int, limits: MotionLimits) -> tuple[np.ndarray, np.ndarray]:
+    """(m,) lower and upper bounds with the rows that depend on (N, limits) alone filled in:
+    dynamics 0, v >= 0, the acceleration and jerk limits, follow rows unbounded below (read
+    only; build_speed_qp copies them)."""
+    n, n1 = steps, steps + 1
     lower = np.concatenate(
         [
             np.zeros(2 * n),
-            problem.s_min,
+            np.full(n1, -np.inf),
             np.zeros(n1),
             np.full(n1, limits.min_accel),
             np.full(n, limits.min_jerk),
@@ -282,19 +290,46 @@ def build_speed_qp(
     upper = np.concatenate(
         [
             np.zeros(2 * n),
-            problem.s_max,
-            problem.v_max,
+            np.full(n1, np.inf),
+            np.full(n1, np.inf),
             np.full(n1, limits.max_accel),
             np.full(n, limits.max_jerk),
-            problem.follow_max,
+            np.full(n1, np.inf),
         ]
     )
+    lower.setflags(write=False)
+    upper.setflags(write=False)
+    return lower, upper
+
+
+def build_speed_qp(
+    problem: SpeedProblem, limits: MotionLimits, cost: CostConfig
+) -> tuple[QuadraticProgram, SpeedLayout]:
+    """Assembles the QP for `problem` (see the module docstring for the maths)."""
+    problem.validate()
+    layout = SpeedLayout(problem.steps)
+    n, n1, dt = layout.steps, layout.n1, problem.dt
+    mats = speed_qp_matrices(n, dt, cost)
+    A = mats.A
+    if not np.array_equal(A.data[mats.coef_index], problem.follow_coef):
+        data = A.data.copy()
+        data[mats.coef_index] = problem.follow_coef
+        A = sparse.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
+    q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
+    template_lower, template_upper = _bound_templates(n, limits)
+    lower, upper = template_lower.copy(), template_upper.copy()
+    # Rows: dynamics (2N) | s box | v box | a box (N+1 each) | jerk (N) | follow (N+1).
+    s_rows = slice(2 * n, 2 * n + n1)
+    v_rows = slice(2 * n + n1, 2 * n + 2 * n1)
+    follow = slice(lower.size - n1, lower.size)
+    lower[s_rows], upper[s_rows] = problem.s_min, problem.s_max
+    upper[v_rows] = problem.v_max
+    upper[follow] = problem.follow_max
     # Initial state: the first sample of each box (l = u).
     s_row, v_row, a_row = 2 * n, 2 * n + n1, 2 * n + 2 * n1
     lower[s_row] = upper[s_row] = problem.s0
     lower[v_row] = upper[v_row] = problem.v0
     lower[a_row] = upper[a_row] = problem.a0
     # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
-    key = hashlib.blake2b(repr((n, dt, cost)).encode(), digest_size=16).digest()
-    qp = QuadraticProgram(P=P, q=q, A=A, l=lower, u=upper, pattern_key=key)
+    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
     return qp, layout
