@@ -101,10 +101,49 @@ static double segment_parameter(const Path *p, double px, double py, Py_ssize_t 
     return t;
 }
 
+/* The nearest sample to (px, py) (points outside the lookup grid, far from the path; the first
+ * of equally near samples). Consecutive samples lie at most ds apart (build_reference_path
+ * resamples a polyline by arc length), so no sample of a block of 16 is nearer than the
+ * distance r of its centre minus 8 ds: only blocks where that bound is below the nearest
+ * centre's distance are scanned. */
+#define BLOCK 16
+static double distance(const Path *p, double px, double py, Py_ssize_t k) {
+    double dx = px - p->x[k], dy = py - p->y[k];
+    return sqrt(dx * dx + dy * dy);
+}
+
+static Py_ssize_t nearest_sample(const Path *p, double px, double py) {
+    Py_ssize_t count = p->last_seg + 2;
+    double bound = INFINITY;
+    for (Py_ssize_t start = 0; start < count; start += BLOCK) {
+        Py_ssize_t stop = start + BLOCK < count ? start + BLOCK : count;
+        double r = distance(p, px, py, (start + stop - 1) / 2);
+        if (r < bound) bound = r;
+    }
+    Py_ssize_t best = 0;
+    double best_r = INFINITY;
+    for (Py_ssize_t start = 0; start < count; start += BLOCK) {
+        Py_ssize_t stop = start + BLOCK < count ? start + BLOCK : count;
+        Py_ssize_t centre = (start + stop - 1) / 2;
+        /* The farthest sample of the block from its centre, in steps of at most ds. */
+        Py_ssize_t span = (stop - 1 - centre) > (centre - start) ? stop - 1 - centre : centre - start;
+        double reach = (double)span * p->ds * (1.0 + 1.0e-9);
+        if (distance(p, px, py, centre) - reach > bound) continue;
+        for (Py_ssize_t k = start; k < stop; k++) {
+            double r = distance(p, px, py, k);
+            if (r < best_r) {
+                best_r = r;
+                best = k;
+            }
+        }
+    }
+    return best;
+}
+
 static void project_point(const Path *p, double px, double py, int64_t *seg_io, double *s_out,
                           double *d_out) {
     Py_ssize_t last = p->last_seg;
-    Py_ssize_t seg = (Py_ssize_t)(*seg_io);
+    Py_ssize_t seg = *seg_io < 0 ? nearest_sample(p, px, py) : (Py_ssize_t)(*seg_io);
     if (seg > last) seg = last;
     if (seg < 0) seg = 0;
     /* Jump by whole segments along the chord projection; a point that would jump back stays. */
@@ -145,7 +184,8 @@ static void project_point(const Path *p, double px, double py, int64_t *seg_io, 
 
 /* frenet_refine(x, y, chord_x, chord_y, chord_inv_sq, heading_unwrapped, turn, s, ds,
  *               px, py, seg, s_out, d_out): path arrays (K,) and (K-1,), points (N,),
- * seg (N,) int64 nearby samples in, segments out; s_out, d_out (N,) written. */
+ * seg (N,) int64 nearby samples in (-1: find the nearest by a scan), segments out; s_out,
+ * d_out (N,) written. */
 static PyObject *frenet_refine(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *o[13];
@@ -180,6 +220,52 @@ static PyObject *frenet_refine(PyObject *self, PyObject *args) {
     Py_INCREF(result);
 done:
     for (int i = 0; i < 13; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
+/* grid_samples(grid, origin_x, origin_y, cell, px, py, out): the sample index each point's
+ * cell of the lookup grid (NX, NY) int32 holds, -1 for points outside the grid
+ * (planner.frenet._NearestSample). */
+static PyObject *grid_samples(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[4];
+    Py_buffer b[4];
+    Py_ssize_t nx, ny;
+    double ox, oy, cell;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OnndddOOO", &o[0], &nx, &ny, &ox, &oy, &cell, &o[1], &o[2],
+                          &o[3]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[1]);
+    if (n < 0) return NULL;
+    if (nx < 1 || ny < 1 || !(cell > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "grid_samples: need a non-empty grid and cell > 0");
+        return NULL;
+    }
+    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
+    if (b[0].itemsize != 4 || b[0].len != nx * ny * 4) {
+        PyErr_SetString(PyExc_ValueError, "grid_samples: grid must be (nx, ny) int32");
+        goto done;
+    }
+    if (get_buffer(o[1], &b[1], 'd', n, 0, "px") < 0) goto done;
+    if (get_buffer(o[2], &b[2], 'd', n, 0, "py") < 0) goto done;
+    if (get_buffer(o[3], &b[3], 'i', n, 1, "out") < 0) goto done;
+    const int32_t *g = b[0].buf;
+    const double *px = b[1].buf, *py = b[2].buf;
+    int64_t *out = b[3].buf;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double cx = floor((px[i] - ox) / cell), cy = floor((py[i] - oy) / cell);
+        if (cx >= 0.0 && cx < (double)nx && cy >= 0.0 && cy < (double)ny)
+            out[i] = g[(Py_ssize_t)cx * ny + (Py_ssize_t)cy];
+        else
+            out[i] = -1;
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 4; i++)
         if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
     return result;
 }
@@ -502,6 +588,8 @@ done:
 }
 
 static PyMethodDef methods[] = {
+    {"grid_samples", grid_samples, METH_VARARGS,
+     "The path sample each point's cell of the lookup grid holds (planner.frenet)."},
     {"frenet_refine", frenet_refine, METH_VARARGS,
      "Frenet coordinates of points from nearby path samples (planner.frenet)."},
     {"clip_boxes", clip_boxes, METH_VARARGS,

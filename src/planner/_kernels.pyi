@@ -66,3 +66,15 @@ def box_collisions(
     hit: np.ndarray,
     /,
 ) -> None: ...
+def grid_samples(
+    grid: np.ndarray,
+    nx: int,
+    ny: int,
+    origin_x: float,
+    origin_y: float,
+    cell: float,
+    px: np.ndarray,
+    py: np.ndarray,
+    out: np.ndarray,
+    /,
+) -> None: ...

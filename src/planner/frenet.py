@@ -5,7 +5,7 @@ step. Its frame has a continuous normal: the heading is interpolated linearly be
 and :meth:`ReferencePath.to_frenet` projects along that interpolated normal, so that
 ``to_cartesian(*to_frenet(p))`` returns ``p`` to rounding error also on curves.
 
-Numpy plus scipy (a distance transform and a KD-tree for the nearest-sample lookup); the
+Numpy plus scipy (a distance transform for the nearest-sample lookup grid); the
 per-point projection runs in the compiled ``planner._kernels`` (a loop of a few hundred points,
 which numpy ran as some 60 calls). The map is only read in :func:`build_reference_path`, which
 imports no SUMO code.
@@ -23,7 +23,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.ndimage import distance_transform_edt
-from scipy.spatial import cKDTree
 
 from planner import _kernels
 
@@ -48,17 +47,17 @@ class _NearestSample:
     """Approximate nearest path sample for query points, built on first use.
 
     Near the path a grid lookup (each cell holds the sample of the nearest occupied cell, by a
-    Euclidean distance transform); farther away an exact KD-tree query. The result is only the
-    starting guess of :meth:`ReferencePath.to_frenet`, which then walks to the exact segment.
+    Euclidean distance transform); points outside the grid get -1, for which
+    :meth:`ReferencePath.to_frenet` scans all samples. The result is only the starting guess of
+    the projection, which then walks to the exact segment.
     """
 
     def __init__(self, points: np.ndarray, ds: float) -> None:
         self._points = points  # (K, 2) [m]
         self._ds = ds
-        self._grid: np.ndarray | None = None  # (NX, NY) sample index per cell
+        self._grid: np.ndarray | None = None  # (NX, NY) int32 sample index per cell
         self._origin = np.zeros(2)  # [m] lower-left corner of the grid
         self._cell = 1.0  # [m]
-        self._tree: cKDTree | None = None
 
     def _build_grid(self) -> np.ndarray:
         low = self._points.min(axis=0) - _GRID_MARGIN
@@ -72,40 +71,31 @@ class _NearestSample:
         empty[cells[:, 0], cells[:, 1]] = False
         nearest = distance_transform_edt(empty, return_distances=False, return_indices=True)
         self._origin, self._cell = low, cell
-        return np.asarray(owner[nearest[0], nearest[1]])
+        return np.ascontiguousarray(owner[nearest[0], nearest[1]], dtype=np.int32)
 
-    def _cells(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The lookup grid (built on first use), the (N, 2) cells of the points ``p`` [m] and
-        (N,) whether each lies in the grid."""
+    def samples(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """(N,) int64 sample index of each point's grid cell, -1 outside the grid, for
+        contiguous float64 coordinates px, py (N,) [m]."""
         if self._grid is None:
             self._grid = self._build_grid()
-        cells = np.floor((p - self._origin) / self._cell).astype(np.intp)
-        inside = np.asarray(((cells >= 0) & (cells < self._grid.shape)).all(axis=1))
-        return self._grid, cells, inside
+        out = np.empty(px.size, dtype=np.int64)
+        nx, ny = self._grid.shape
+        origin_x, origin_y = (float(v) for v in self._origin)
+        _kernels.grid_samples(self._grid, nx, ny, origin_x, origin_y, self._cell, px, py, out)
+        return out
 
     def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
         """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
-        [m] from the polyline through the samples (from the grid alone: no KD-tree query)."""
-        grid, cells, inside = self._cells(p)
+        [m] from the polyline through the samples (from the grid alone)."""
+        px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
+        owner = self.samples(px, py)
         # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
         # lies within ds / 2 of a sample.
         slack = 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
-        out = np.full(len(p), radius + slack >= _GRID_MARGIN)
-        owner = grid[cells[inside, 0], cells[inside, 1]]
-        gap = p[inside] - self._points[owner]
-        out[inside] = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= (radius + slack) ** 2
-        return out
-
-    def query(self, p: np.ndarray) -> np.ndarray:
-        """(N,) sample indices near the (N, 2) points ``p`` [m]."""
-        grid, cells, inside = self._cells(p)
-        index = np.empty(len(p), dtype=np.intp)
-        index[inside] = grid[cells[inside, 0], cells[inside, 1]]
-        if not inside.all():
-            if self._tree is None:
-                self._tree = cKDTree(self._points)
-            index[~inside] = self._tree.query(p[~inside])[1]
-        return index
+        inside = owner >= 0
+        gap = self._points[owner] - p  # rows outside the grid are overwritten below
+        near = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= (radius + slack) ** 2
+        return np.where(inside, near, radius + slack >= _GRID_MARGIN)
 
 
 @dataclass(frozen=True, eq=False)
@@ -263,10 +253,10 @@ class ReferencePath:
     def to_frenet(self, xy: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frenet coordinates of Cartesian points.
 
-        A grid lookup (a KD-tree far from the path) gives a nearby sample; the point then
-        jumps (at most 3 times) along chord projections to its segment, and 3 Newton steps
-        project it along the path's interpolated normal (moving at most 3 times to a
-        neighbouring segment if the foot falls outside). Newton solves f(t) = 0 for the
+        A grid lookup (a scan of all samples far from the path) gives a nearby sample; the
+        point then jumps (at most 3 times) along chord projections to its segment, and 3
+        Newton steps project it along the path's interpolated normal (moving at most 3 times
+        to a neighbouring segment if the foot falls outside). Newton solves f(t) = 0 for the
         parameter t of segment k (0 at sample k, 1 at the next):
         f(t) = (p - c(t)) . tau(t), c(t) = P_k + t (P_k+1 - P_k), tau(t) the unit tangent at
         h(t) = h_k + t (h_k+1 - h_k), f'(t) = -(P_k+1 - P_k) . tau(t) + (h_k+1 - h_k)
@@ -287,7 +277,7 @@ class ReferencePath:
         batch = points.shape[:-1]
         p = points.reshape(-1, 2)
         px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
-        seg = np.ascontiguousarray(self._nearest.query(p), dtype=np.int64)
+        seg = self._nearest.samples(px, py)
         s, d = np.empty(len(p)), np.empty(len(p))
         _kernels.frenet_refine(
             self.x,

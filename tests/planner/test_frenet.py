@@ -136,6 +136,30 @@ def test_round_trip_for_points_in_the_junction(town01: LaneMap) -> None:
     np.testing.assert_allclose(np.stack([x, y], axis=-1), points[near], atol=1e-6)
 
 
+@pytest.mark.parametrize("route", [STRAIGHT, *CURVED])
+def test_points_far_from_the_path_project_from_their_nearest_sample(
+    town01: LaneMap, route: tuple[str, ...]
+) -> None:
+    # 60-400 m away: outside the lookup grid (50 m around the path), where the nearest sample
+    # is found by a scan.
+    path = build_reference_path(town01, route)
+    rng = np.random.default_rng(3)
+    angle, radius = rng.uniform(-math.pi, math.pi, 500), rng.uniform(60.0, 400.0, 500)
+    centre = np.array([path.x.mean(), path.y.mean()])
+    points = centre + radius[:, None] * np.stack([np.cos(angle), np.sin(angle)], axis=-1)
+    s, d = path.to_frenet(points)
+    x, y, _ = path.to_cartesian(s, d)
+    back = np.hypot(x - points[:, 0], y - points[:, 1]) < 1e-6
+    # Beyond a curve's radius, on its inside, a point has no consistent foot (clamped).
+    assert back.all() if route == STRAIGHT else back.mean() > 0.6
+    # The foot lies within a segment of the nearest sample.
+    gaps = np.hypot(points[:, None, 0] - path.x, points[:, None, 1] - path.y)
+    nearest_s = path.s[np.argmin(gaps, axis=1)]
+    inside = back & (s >= 0.0) & (s <= path.length)
+    assert inside.sum() > 100
+    assert np.all(np.abs(s - nearest_s)[inside] <= path.ds + 1e-9)
+
+
 def test_lateral_offset_is_the_distance_on_a_curve(town01: LaneMap) -> None:
     path = build_reference_path(town01, STEM_LEFT)
     s = np.linspace(280.0, 320.0, 81)
