@@ -587,7 +587,66 @@ done:
     return result;
 }
 
+/* reintegrate(a, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, s, v, acc):
+ * accelerations a (N+1,) [m/s^2] made consistent (planner.planner._reintegrate): each step's
+ * change clipped to [jerk_lo, jerk_hi] (jerk limits times dt), each value to the acceleration
+ * limits, starting from a0; then integrated with constant jerk from (s0, v0), the speed held at
+ * 0 (and the position where it is) where it would turn negative. Writes s, v, acc (N+1,). */
+static PyObject *reintegrate(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[4];
+    Py_buffer b[4];
+    double s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OddddddddOOO", &o[0], &s0, &v0, &a0, &min_accel, &max_accel,
+                          &jerk_lo, &jerk_hi, &dt, &o[1], &o[2], &o[3]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[4] = {"a", "s", "v", "acc"};
+    for (int i = 0; i < 4; i++)
+        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
+    const double *a = b[0].buf;
+    double *s = b[1].buf, *v = b[2].buf, *acc = b[3].buf;
+    if (n > 0) {
+        /* min(max(x, lo), hi) with Python's semantics: x unless the bound is strictly beyond. */
+        acc[0] = a0;
+        for (Py_ssize_t k = 1; k < n; k++) {
+            double prev = acc[k - 1];
+            double step = a[k] - prev;
+            if (jerk_lo > step) step = jerk_lo;
+            if (jerk_hi < step) step = jerk_hi;
+            double next = prev + step;
+            if (min_accel > next) next = min_accel;
+            if (max_accel < next) next = max_accel;
+            acc[k] = next;
+        }
+        double dt2 = dt * dt;
+        v[0] = v0;
+        s[0] = s0;
+        for (Py_ssize_t k = 0; k + 1 < n; k++) {
+            double v_next = v[k] + 0.5 * (acc[k] + acc[k + 1]) * dt;
+            if (v_next < 0.0) {
+                v[k + 1] = 0.0;
+                s[k + 1] = s[k] + 0.5 * v[k] * dt;
+                continue;
+            }
+            v[k + 1] = v_next;
+            s[k + 1] = s[k] + v[k] * dt + acc[k] * dt2 / 3.0 + acc[k + 1] * dt2 / 6.0;
+        }
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 4; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
 static PyMethodDef methods[] = {
+    {"reintegrate", reintegrate, METH_VARARGS,
+     "A speed plan's accelerations clipped to the limits and integrated (planner.planner)."},
     {"grid_samples", grid_samples, METH_VARARGS,
      "The path sample each point's cell of the lookup grid holds (planner.frenet)."},
     {"frenet_refine", frenet_refine, METH_VARARGS,

@@ -426,6 +426,7 @@ def analyse(
             force_yield=oid in force_yield,
             nudged=oid in nudged,
             s_end=s_end,
+            valid=valid[i],
         )
         for i, oid in enumerate(objects.ids)
     )
@@ -463,8 +464,10 @@ def object_constraint(
     force_yield: bool = False,
     nudged: bool = False,
     s_end: float = math.inf,
+    valid: np.ndarray | None = None,
 ) -> ObjectConstraint:
-    """The decision and constraint for object i of the occupancy (see the module docstring)."""
+    """The decision and constraint for object i of the occupancy (see the module docstring);
+    `valid` (T,) is its occupancy that can matter (_valid_occupancy), if already computed."""
     n1 = t_plan.size
     t_an = occ.t
     dt_an = config.analysis_dt
@@ -487,7 +490,8 @@ def object_constraint(
 
     if nudged:
         return part(ObjectDecision(oid, Decision.NUDGE))
-    valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
+    if valid is None:
+        valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
     if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
         return part(ObjectDecision(oid, Decision.IGNORE))
     k_in = int(valid.argmax())

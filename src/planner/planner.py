@@ -487,6 +487,8 @@ def solve_speed(
         x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
         solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         y0: np.ndarray | None = None
+        following = np.isfinite(follow_base)
+        s_max_rel, s_min_rel = s_max - s0, np.full(n + 1, -np.inf)
         for _ in range(_MAX_BOUND_ITERATIONS):
             # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
             # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
@@ -494,7 +496,7 @@ def solve_speed(
             # v = v_hat, where it is exact; iterating v_hat -> v converges to the exact
             # distance. Never tighter than what the hardest stop achieves (that keeps the QP
             # feasible).
-            coef = np.where(np.isfinite(follow_base), follow_time + v_hat / rss_decel, 1.0)
+            coef = np.where(following, follow_time + v_hat / rss_decel, 1.0)
             follow_max = np.maximum(
                 follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
                 brake.s + coef * (brake.v + _INTERIOR_MARGIN),
@@ -511,8 +513,8 @@ def solve_speed(
                 a0=a0,
                 v_ref=v_bound,
                 v_max=v_max,
-                s_max=s_max - s0,
-                s_min=np.full(n + 1, -np.inf),
+                s_max=s_max_rel,
+                s_min=s_min_rel,
                 follow_coef=np.where(follows, coef, 1.0),
                 follow_max=np.where(follows, follow_max - s0, np.inf),
             )
@@ -601,33 +603,27 @@ def _reintegrate(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The QP solution made exactly consistent: its jerks clipped to the tier's limits, the
     accelerations to theirs, then integrated with the QP's own constant-jerk dynamics from the
-    initial state (the speed held at 0 where it would turn negative). ADMM meets the limits
-    only to its tolerance (a few hundredths); this removes that, and moves positions by
-    centimetres at most."""
-    n1 = a.size
+    initial state (the speed held at 0, and the position where it is, where it would turn
+    negative; the accelerations are left as they are there, within their limits, so that a
+    plan that waits and then goes still goes). ADMM meets the limits only to its tolerance (a
+    few hundredths); this removes that, and moves positions by centimetres at most. The loop
+    runs in the compiled planner._kernels."""
     jerk_lo, jerk_hi = lim.min_jerk * dt, lim.max_jerk * dt
-    acc_list = [float(a0)]
-    for target in a[1:].tolist():  # plain floats: this loop runs on every plan
-        prev = acc_list[-1]
-        step = min(max(target - prev, jerk_lo), jerk_hi)
-        acc_list.append(min(max(prev + step, lim.min_accel), lim.max_accel))
-    v_list, s_list = [float(v0)], [float(s0)]
-    for k in range(n1 - 1):
-        v_next = v_list[k] + 0.5 * (acc_list[k] + acc_list[k + 1]) * dt
-        if v_next < 0.0:
-            # Standing (the QP's v >= 0 held only to its tolerance): the speed stays at 0 and
-            # the position where it is; the accelerations are left as they are, within their
-            # limits, so that a plan that waits and then goes still goes.
-            v_list.append(0.0)
-            s_list.append(s_list[k] + 0.5 * v_list[k] * dt)
-            continue
-        v_list.append(v_next)
-        s_list.append(
-            s_list[k] + v_list[k] * dt + acc_list[k] * dt**2 / 3.0 + acc_list[k + 1] * dt**2 / 6.0
-        )
-    acc = np.asarray(acc_list)
-    v = np.asarray(v_list)
-    s = np.asarray(s_list)
+    s, v, acc = np.empty(a.size), np.empty(a.size), np.empty(a.size)
+    _kernels.reintegrate(
+        np.ascontiguousarray(a, dtype=float),
+        float(s0),
+        float(v0),
+        float(a0),
+        lim.min_accel,
+        lim.max_accel,
+        jerk_lo,
+        jerk_hi,
+        dt,
+        s,
+        v,
+        acc,
+    )
     return s, v, acc
 
 
@@ -831,10 +827,11 @@ def _plan_with_objects(
     analysis = prepared.analysis.subset(index)
     lane_map = load_map(prepared.scenario.map)
 
-    def redo(changes: dict[int, dict[str, bool]]) -> SceneAnalysis:
-        """The analysis with some objects decided again (forced to yield, or nudged)."""
+    def redo(changes: dict[int, str]) -> SceneAnalysis:
+        """The analysis with some objects decided again: forced to yield ('force_yield') or
+        nudged ('nudged')."""
         parts = list(analysis.parts)
-        for j, flags in changes.items():
+        for j, change in changes.items():
             parts[j] = object_constraint(
                 lane_map,
                 road.path,
@@ -846,14 +843,15 @@ def _plan_with_objects(
                 t,
                 cfg.obstacles,
                 s_end=road.s_goal + 0.5 * ego.length,
-                **flags,
+                force_yield=change == "force_yield",
+                nudged=change == "nudged",
             )
         return replace(analysis, parts=tuple(parts))
 
     constraints = combine(analysis)
     lateral, nudged = _nudge(objects, ego, road, constraints, lane_map, cfg)
     if nudged:
-        analysis = redo({j: {"nudged": True} for j in nudged})
+        analysis = redo(dict.fromkeys(nudged, "nudged"))
         constraints = combine(analysis)
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
@@ -869,7 +867,7 @@ def _plan_with_objects(
     if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
         # its way. Yield to those too and plan again.
-        analysis = redo({j: {"force_yield": True} for j in passed})
+        analysis = redo(dict.fromkeys(passed, "force_yield"))
         constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)
     return solution, constraints.decisions, lateral

@@ -28,6 +28,7 @@ fills the vectors q, l and u (and the follow coefficients c_k when it follows an
 
 from __future__ import annotations
 
+import copy
 import functools
 import hashlib
 from dataclasses import dataclass
@@ -314,7 +315,10 @@ def build_speed_qp(
     if not np.array_equal(A.data[mats.coef_index], problem.follow_coef):
         data = A.data.copy()
         data[mats.coef_index] = problem.follow_coef
-        A = sparse.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
+        # A shallow copy sharing the (read-only) pattern with new values: the constructor
+        # would check the pattern again, 20 us a build.
+        A = copy.copy(A)
+        A.data = data
     q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
     template_lower, template_upper = _bound_templates(n, limits)
     lower, upper = template_lower.copy(), template_upper.copy()
