@@ -774,17 +774,19 @@ def plan_prepared(
     decisions: tuple[ObjectDecision, ...] = ()
     collisions: tuple[str, ...] = ()
     lateral: LateralPlan | None = None
-    count = len(prepared.scenario.objects)
-    index = np.arange(count) if objects is None else np.asarray(objects, dtype=int)
-    present = prepared.scenario.objects.subset(index)
-    if prepared.analysis is not None and index.size:
+    # All the objects: the scene's own tracks and analysis (no copies).
+    index = None if objects is None else np.asarray(objects, dtype=int)
+    present = (
+        prepared.scenario.objects if index is None else prepared.scenario.objects.subset(index)
+    )
+    if prepared.analysis is not None and len(present):
         solution, decisions, lateral = _plan_with_objects(prepared, index, present)
     if lateral is None:
         d = _lateral_offsets(solution.s, road.s0, road.d0, ego.speed)
     else:
         d = lateral.at(solution.s)
     trajectory = _trajectory(road.path, t, solution.s, solution.v, solution.a, d)
-    if prepared.analysis is not None and index.size:
+    if prepared.analysis is not None and len(present):
         collisions = _box_collisions(trajectory, ego, present)
     return PlanResult(
         status=solution.status,
@@ -816,15 +818,15 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
 
 
 def _plan_with_objects(
-    prepared: PreparedScene, index: np.ndarray, objects: ObjectTracks
+    prepared: PreparedScene, index: np.ndarray | None, objects: ObjectTracks
 ) -> tuple[SpeedSolution, tuple[ObjectDecision, ...], LateralPlan | None]:
     """Decisions, the constrained speed plan and a lateral nudge if any, for the objects at
-    `index` (`objects`, the scene's objects at `index`)."""
+    `index` (None: all; `objects`, the scene's objects at `index`)."""
     assert prepared.analysis is not None and prepared.timing is not None
     cfg, road, free, t = prepared.config, prepared.road, prepared.free, prepared.t
     timing = prepared.timing
     ego = prepared.scenario.ego
-    analysis = prepared.analysis.subset(index)
+    analysis = prepared.analysis if index is None else prepared.analysis.subset(index)
     lane_map = load_map(prepared.scenario.map)
 
     def redo(changes: dict[int, str]) -> SceneAnalysis:

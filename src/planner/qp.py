@@ -104,10 +104,14 @@ _OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
 
 @dataclass
 class _CachedSolver:
-    """An OSQP object and the values of A it was last given."""
+    """An OSQP object, its extension object (None when the wrapper does not expose what this
+    layer calls), the values of A it was last given, and whether its last solve changed rho
+    (adaptive rho): only then is rho reset before the next."""
 
     solver: Any
+    ext: Any | None
     a_data: np.ndarray
+    rho_changed: bool = False
 
 
 # OSQP objects, one per (P, sparsity pattern of A, settings), least recently used first. New
@@ -177,38 +181,43 @@ def _extension(solver: Any) -> Any | None:
     return ext
 
 
-def _update_osqp(solver: Any, problem: QuadraticProgram, rho: float) -> None:
-    """New vectors and the initial rho for a cached solver."""
-    ext = _extension(solver)
+def _update_osqp(entry: _CachedSolver, problem: QuadraticProgram, rho: float) -> None:
+    """New vectors for a cached solver, and rho back to its initial value if the last solve
+    changed it (setting the same rho again would refactorise the same matrix)."""
+    solver, ext = entry.solver, entry.ext
     if ext is None:
         solver.update(q=problem.q, l=problem.l, u=problem.u)
-        solver.update_settings(rho=rho)
+        if entry.rho_changed:
+            solver.update_settings(rho=rho)
         return
     infinity = _OSQP_INFINITY
     ext.update_data_vec(
         q=problem.q, l=np.maximum(problem.l, -infinity), u=np.minimum(problem.u, infinity)
     )
-    ext.update_rho(rho)
+    if entry.rho_changed:
+        ext.update_rho(rho)
 
 
-def _update_constraint_values(solver: Any, a_data: np.ndarray) -> None:
+def _update_constraint_values(entry: _CachedSolver, a_data: np.ndarray) -> None:
     """New values of A (same pattern) for a cached solver."""
-    ext = _extension(solver)
-    if ext is None:
-        solver.update(Ax=a_data)
+    if entry.ext is None:
+        entry.solver.update(Ax=a_data)
         return
-    ext.update_data_mat(P_x=None, P_i=None, A_x=a_data, A_i=None)
+    entry.ext.update_data_mat(P_x=None, P_i=None, A_x=a_data, A_i=None)
 
 
-def _run_osqp(solver: Any) -> tuple[str, int, Any, Any]:
+def _run_osqp(entry: _CachedSolver) -> tuple[str, int, Any, Any]:
     """Solves; (status, iterations, x, y) with OSQP's own status text."""
-    ext = _extension(solver)
-    if ext is None:
-        result = solver.solve(raise_error=False)
-        return str(result.info.status), int(result.info.iter), result.x, result.y
-    ext.solve()
-    info, solution = ext.info, ext.solution
-    return str(info.status), int(info.iter), solution.x, solution.y
+    if entry.ext is None:
+        result = entry.solver.solve(raise_error=False)
+        info, x, y = result.info, result.x, result.y
+    else:
+        entry.ext.solve()
+        info, solution = entry.ext.info, entry.ext.solution
+        x, y = solution.x, solution.y
+    # Without the count, assume rho changed: resetting it is then merely redundant.
+    entry.rho_changed = int(getattr(info, "rho_updates", 1)) > 0
+    return str(info.status), int(info.iter), x, y
 
 
 def _osqp_status(text: str) -> str:
@@ -246,19 +255,19 @@ def solve_osqp(
             check_termination=settings.check_termination,
             scaling=0,
         )
-        _osqp_cache[key] = _CachedSolver(solver, problem.A.data.copy())
+        entry = _CachedSolver(solver, _extension(solver), problem.A.data.copy())
+        _osqp_cache[key] = entry
         if len(_osqp_cache) > _OSQP_CACHE_SIZE:
             _osqp_cache.popitem(last=False)
     else:
         _osqp_cache.move_to_end(key)
-        solver = entry.solver
         if not np.array_equal(entry.a_data, problem.A.data):
-            _update_constraint_values(solver, problem.A.data)
+            _update_constraint_values(entry, problem.A.data)
             entry.a_data = problem.A.data.copy()
-        _update_osqp(solver, problem, settings.rho)
+        _update_osqp(entry, problem, settings.rho)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
-    solver.warm_start(x=x0, y=y_start)
-    text, iterations, x_out, y_out = _run_osqp(solver)
+    entry.solver.warm_start(x=x0, y=y_start)
+    text, iterations, x_out, y_out = _run_osqp(entry)
     elapsed = time.perf_counter() - start
     status = _osqp_status(text)
     x = np.asarray(x_out, dtype=float) if x_out is not None else None

@@ -16,6 +16,7 @@ the object stays there. Counterfactual scenes are masked copies (`Scenario.with_
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -215,15 +216,18 @@ class ObjectTracks:
             out[rows] = interpolate_knots(knots[rows], float(dt), t)[0]
         return out
 
-    @property
+    @functools.cached_property
     def knots(self) -> np.ndarray:
         """(N, K+1, 2) the current centre, then the predicted points [m], the last valid one
-        repeated where a row has fewer (the valid points are a prefix of each row)."""
+        repeated where a row has fewer (the valid points are a prefix of each row); computed
+        once per tracks object, read-only."""
         n = len(self)
         knots = np.concatenate([np.stack([self.x, self.y], axis=-1)[:, None], self.traj], 1)
         count = self.valid.sum(axis=1) if self.valid.size else np.zeros(n, dtype=np.intp)
         held = np.minimum(np.arange(knots.shape[1])[None, :], count[:, None])
-        return np.asarray(knots[np.arange(n)[:, None], held])
+        out = np.ascontiguousarray(knots[np.arange(n)[:, None], held])
+        out.setflags(write=False)
+        return out
 
     def headings_at(self, positions: np.ndarray) -> np.ndarray:
         """Headings (N, T) [rad] from the tangent of positions (N, T, 2): sample k takes the

@@ -2,6 +2,7 @@
 planner._kernels) with known answers, and the box clipping against shapely."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -114,9 +115,7 @@ def test_a_stopped_car_keeps_its_heading_and_holds_its_last_point(town01: LaneMa
     path = build_reference_path(town01, STRAIGHT)
     # Predicted for 2 s only (4 points), then standing: the box stays where it ends.
     objects = _tracks([(-2.0, 200.0, -math.pi / 2, 0.0)])
-    objects = ObjectTracks(
-        **{**objects.__dict__, "valid": np.arange(objects.traj.shape[1])[None, :] < 4}
-    )
+    objects = replace(objects, valid=np.arange(objects.traj.shape[1])[None, :] < 4)
     t = np.arange(101) * 0.1
     occ = occupancy(path, objects, t, HALF_WIDTH, ObstacleConfig())
     assert occ.inside[0].all() and occ.aligned[0].all()
