@@ -270,6 +270,63 @@ done:
     return result;
 }
 
+/* grid_within(grid, nx, ny, origin_x, origin_y, cell, sample_x, sample_y, px, py, radius,
+ *             outside, out): whether each point lies within `radius` [m] of the sample its grid
+ * cell holds; `outside` for points outside the grid (planner.frenet._NearestSample). */
+static PyObject *grid_within(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[6];
+    Py_buffer b[6];
+    Py_ssize_t nx, ny;
+    double ox, oy, cell, radius;
+    int outside;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OnndddOOOOdpO", &o[0], &nx, &ny, &ox, &oy, &cell, &o[1], &o[2],
+                          &o[3], &o[4], &radius, &outside, &o[5]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t k = item_count(o[1]), n = item_count(o[3]);
+    if (k < 0 || n < 0) return NULL;
+    if (nx < 1 || ny < 1 || !(cell > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "grid_within: need a non-empty grid and cell > 0");
+        return NULL;
+    }
+    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
+    if (b[0].itemsize != 4 || b[0].len != nx * ny * 4) {
+        PyErr_SetString(PyExc_ValueError, "grid_within: grid must be (nx, ny) int32");
+        goto done;
+    }
+    if (get_buffer(o[1], &b[1], 'd', k, 0, "sample_x") < 0) goto done;
+    if (get_buffer(o[2], &b[2], 'd', k, 0, "sample_y") < 0) goto done;
+    if (get_buffer(o[3], &b[3], 'd', n, 0, "px") < 0) goto done;
+    if (get_buffer(o[4], &b[4], 'd', n, 0, "py") < 0) goto done;
+    if (get_buffer(o[5], &b[5], '?', n, 1, "out") < 0) goto done;
+    const int32_t *g = b[0].buf;
+    const double *sx = b[1].buf, *sy = b[2].buf, *px = b[3].buf, *py = b[4].buf;
+    uint8_t *out = b[5].buf;
+    double r2 = radius * radius;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double cx = floor((px[i] - ox) / cell), cy = floor((py[i] - oy) / cell);
+        if (!(cx >= 0.0 && cx < (double)nx && cy >= 0.0 && cy < (double)ny)) {
+            out[i] = (uint8_t)(outside != 0);
+            continue;
+        }
+        int32_t owner = g[(Py_ssize_t)cx * ny + (Py_ssize_t)cy];
+        if (owner < 0 || owner >= k) {
+            PyErr_SetString(PyExc_ValueError, "grid_within: grid holds a sample out of range");
+            goto done;
+        }
+        double dx = sx[owner] - px[i], dy = sy[owner] - py[i];
+        out[i] = dx * dx + dy * dy <= r2;
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 6; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
 /* ---------------------------------------------------------------- boxes and the corridor */
 
 /* The s-extent [lo, hi] of an oriented box (centre s, d; heading phi relative to the path)
@@ -645,6 +702,8 @@ done:
 }
 
 static PyMethodDef methods[] = {
+    {"grid_within", grid_within, METH_VARARGS,
+     "Whether points lie within a radius of their grid cell's path sample (planner.frenet)."},
     {"reintegrate", reintegrate, METH_VARARGS,
      "A speed plan's accelerations clipped to the limits and integrated (planner.planner)."},
     {"grid_samples", grid_samples, METH_VARARGS,

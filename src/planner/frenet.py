@@ -54,6 +54,8 @@ class _NearestSample:
 
     def __init__(self, points: np.ndarray, ds: float) -> None:
         self._points = points  # (K, 2) [m]
+        self._x = np.ascontiguousarray(points[:, 0])
+        self._y = np.ascontiguousarray(points[:, 1])
         self._ds = ds
         self._grid: np.ndarray | None = None  # (NX, NY) int32 sample index per cell
         self._origin = np.zeros(2)  # [m] lower-left corner of the grid
@@ -87,15 +89,30 @@ class _NearestSample:
     def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
         """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
         [m] from the polyline through the samples (from the grid alone)."""
-        px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
-        owner = self.samples(px, py)
+        if self._grid is None:
+            self._grid = self._build_grid()
         # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
         # lies within ds / 2 of a sample.
-        slack = 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
-        inside = owner >= 0
-        gap = self._points[owner] - p  # rows outside the grid are overwritten below
-        near = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= (radius + slack) ** 2
-        return np.where(inside, near, radius + slack >= _GRID_MARGIN)
+        reach = radius + 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
+        out = np.empty(len(p), dtype=bool)
+        nx, ny = self._grid.shape
+        origin_x, origin_y = (float(v) for v in self._origin)
+        _kernels.grid_within(
+            self._grid,
+            nx,
+            ny,
+            origin_x,
+            origin_y,
+            self._cell,
+            self._x,
+            self._y,
+            np.ascontiguousarray(p[:, 0]),
+            np.ascontiguousarray(p[:, 1]),
+            reach,
+            reach >= _GRID_MARGIN,
+            out,
+        )
+        return out
 
 
 @dataclass(frozen=True, eq=False)

@@ -170,7 +170,9 @@ def occupancy(
     if candidates.size:
         s_k[candidates], d_k[candidates] = path.to_frenet(knots[candidates])
     near = np.min(np.abs(d_k), axis=1) <= reach
-    for dt in np.unique(objects.traj_dt[near]):
+    dts = objects.traj_dt[near]
+    # Usually one step for all: np.unique sorts.
+    for dt in dts[:1] if dts.size and (dts == dts[0]).all() else np.unique(dts):
         rows = np.flatnonzero(near & (objects.traj_dt == dt))
         shape = (rows.size, steps)
         block = (

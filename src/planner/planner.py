@@ -184,8 +184,10 @@ class Tier:
     raise_speed_bound: bool
 
 
+@functools.lru_cache(maxsize=16)
 def limit_tiers(limits: LimitsConfig) -> tuple[Tier, ...]:
-    """Comfortable limits first, then the hard ones, then the hard ones over the speed limit."""
+    """Comfortable limits first, then the hard ones, then the hard ones over the speed limit
+    (cached: frozen, and asked for on every plan)."""
     comfortable = MotionLimits(limits.min_accel, limits.max_accel, limits.min_jerk, limits.max_jerk)
     hard = MotionLimits(
         limits.hard_min_accel, limits.hard_max_accel, limits.hard_min_jerk, limits.hard_max_jerk
