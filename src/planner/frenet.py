@@ -242,7 +242,8 @@ class ReferencePath:
         shape = s_in.shape
         s_arr, d_arr = s_in.reshape(-1), d_in.reshape(-1)
         last = len(self.s) - 1
-        seg = np.clip(np.floor((s_arr - self.s[0]) / self.ds), 0, last - 1).astype(np.intp)
+        seg = np.minimum(np.maximum(np.floor((s_arr - self.s[0]) / self.ds), 0), last - 1)
+        seg = seg.astype(np.intp)
         t = (s_arr - self.s[seg]) / self.ds
         # Straight extrapolation along the end tangents: freeze the heading at the ends.
         t_heading = np.where(s_arr < self.s[0], 0.0, np.where(s_arr > self.s[last], 1.0, t))

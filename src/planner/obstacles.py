@@ -26,6 +26,7 @@ in the compiled planner._kernels).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from enum import StrEnum
@@ -410,8 +411,7 @@ def analyse(
     valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, s0 - half_len, s_end)
     ignored = _ignored(valid, occ.inside, occ.s_hi, s0 + half_len, config.behind_tolerance)
     # Most objects are ignored: they share one read-only unconstrained bound.
-    none = np.full(t_plan.size, np.inf)
-    none.setflags(write=False)
+    none = _unbounded(t_plan.size)
     parts = tuple(
         ObjectConstraint(ObjectDecision(oid, Decision.IGNORE), none, none)
         if ignored[i] and oid not in nudged
@@ -433,6 +433,19 @@ def analyse(
         for i, oid in enumerate(objects.ids)
     )
     return SceneAnalysis(occupancy=occ, parts=parts, t_analysis=t_an, t_plan=t_plan)
+
+
+@functools.lru_cache(maxsize=8)
+def _unbounded(size: int) -> np.ndarray:
+    """(size,) inf, read-only: the bound of objects that set none (shared by all of them)."""
+    none = np.full(size, np.inf)
+    none.setflags(write=False)
+    return none
+
+
+def _plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:
+    """(N+1,) the analysis step [-] nearest each planner time t_plan (N+1,) [s]."""
+    return np.minimum(np.rint(t_plan / dt_an).astype(np.intp), steps_an - 1)
 
 
 def _valid_occupancy(
@@ -475,8 +488,7 @@ def object_constraint(
     dt_an = config.analysis_dt
     half_len = 0.5 * ego.length
     front0, rear0 = s0 + half_len, s0 - half_len
-    none = np.full(n1, np.inf)
-    plan_idx = np.minimum(np.rint(t_plan / dt_an).astype(np.intp), t_an.size - 1)
+    none = _unbounded(n1)
 
     def part(
         decision: ObjectDecision,
@@ -546,6 +558,7 @@ def object_constraint(
         # predicted, and be able to stop behind its final position beyond the horizon.
         block = rear - config.stop_margin - half_len
         final_block = float(block[ks[-1]])
+        plan_idx = _plan_index(t_plan, dt_an, t_an.size)
         bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
         if lead:
             bound = np.minimum(bound, final_block)
@@ -560,6 +573,7 @@ def object_constraint(
         - config.safe_distance_margin
         + v_obj**2 / (2.0 * abs(config.object_min_accel))
     )
+    plan_idx = _plan_index(t_plan, dt_an, t_an.size)
     base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
     base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
     # Beyond the prediction it holds its last position: be able to stop behind it.

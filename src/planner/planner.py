@@ -350,8 +350,9 @@ def _trajectory(
 ) -> Trajectory:
     """Maps (s, d)(t) to the Cartesian trajectory, dropping the t = 0 sample."""
     x, y, heading = path.to_cartesian(s, d)
-    ds = np.diff(s, append=s[-1])
-    dd = np.diff(d, append=d[-1])
+    # Forward differences, 0 after the last sample.
+    ds, dd = np.zeros_like(s), np.zeros_like(d)
+    ds[:-1], dd[:-1] = s[1:] - s[:-1], d[1:] - d[:-1]
     heading = heading + np.where(ds > 1.0e-6, np.arctan2(dd, np.maximum(ds, 1.0e-6)), 0.0)
     sl = slice(1, None)
     return Trajectory(
