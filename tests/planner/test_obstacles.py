@@ -16,7 +16,7 @@ from planner.obstacles import clip_boxes_to_band, occupancy
 from planner.scenario import ObjectTracks
 
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
-HALF_WIDTH = 1.55  # the default corridor: 2.1 m ego / 2 + 0.5 m [m]
+HALF_WIDTH = 1.55  # a corridor half width: 2.1 m ego / 2 + a 0.5 m margin [m]
 
 
 def test_clipping_known_boxes() -> None:
