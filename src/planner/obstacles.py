@@ -428,7 +428,7 @@ def analyse(
             force_yield=oid in force_yield,
             nudged=oid in nudged,
             s_end=s_end,
-            valid=valid[i],
+            valid=None if ignored[i] else valid[i],
         )
         for i, oid in enumerate(objects.ids)
     )
@@ -481,8 +481,9 @@ def object_constraint(
     s_end: float = math.inf,
     valid: np.ndarray | None = None,
 ) -> ObjectConstraint:
-    """The decision and constraint for object i of the occupancy (see the module docstring);
-    `valid` (T,) is its occupancy that can matter (_valid_occupancy), if already computed."""
+    """The decision and constraint for object i of the occupancy (see the module docstring).
+    `valid` (T,) is its occupancy that can matter (_valid_occupancy) when the caller has
+    computed it and found the object not ignored (as analyse does); else None."""
     n1 = t_plan.size
     t_an = occ.t
     dt_an = config.analysis_dt
@@ -506,8 +507,8 @@ def object_constraint(
         return part(ObjectDecision(oid, Decision.NUDGE))
     if valid is None:
         valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
-    if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
-        return part(ObjectDecision(oid, Decision.IGNORE))
+        if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
+            return part(ObjectDecision(oid, Decision.IGNORE))
     k_in = int(valid.argmax())
     ks = np.flatnonzero(valid)
     lead = bool(valid[0] and occ.aligned[i, 0])
