@@ -701,7 +701,127 @@ done:
     return result;
 }
 
+/* path_points(s_path, x, y, heading_unwrapped, chord_x, chord_y, turn, ds, s, d, x_out, y_out,
+ *             heading_out): Cartesian points at Frenet (s, d) (N,) (ReferencePath.to_cartesian):
+ * position and heading linear between samples, the end tangents continued straight beyond the
+ * ends; heading_out wrapped to [-pi, pi). NaN in, NaN out. */
+static PyObject *path_points(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[12];
+    Py_buffer b[12];
+    double ds;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &o[6], &ds, &o[7], &o[8], &o[9], &o[10], &o[11]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t k = item_count(o[0]), n = item_count(o[7]);
+    if (k < 0 || n < 0) return NULL;
+    if (k < 2 || !(ds > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "path_points: need >= 2 samples and ds > 0");
+        return NULL;
+    }
+    static const char *names[12] = {"s_path", "x", "y", "heading", "chord_x", "chord_y", "turn",
+                                    "s", "d", "x_out", "y_out", "heading_out"};
+    Py_ssize_t counts[12] = {k, k, k, k, k - 1, k - 1, k - 1, n, n, n, n, n};
+    for (int i = 0; i < 12; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 9, names[i]) < 0) goto done;
+    const double *sp = b[0].buf, *px = b[1].buf, *py = b[2].buf, *hu = b[3].buf;
+    const double *cx = b[4].buf, *cy = b[5].buf, *turn = b[6].buf, *s = b[7].buf, *d = b[8].buf;
+    double *xo = b[9].buf, *yo = b[10].buf, *ho = b[11].buf;
+    Py_ssize_t last = k - 1;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double si = s[i];
+        if (isnan(si) || isnan(d[i])) {
+            xo[i] = yo[i] = ho[i] = NAN;
+            continue;
+        }
+        double f = floor((si - sp[0]) / ds);
+        if (f < 0.0) f = 0.0;
+        if (f > (double)(last - 1)) f = (double)(last - 1);
+        Py_ssize_t seg = (Py_ssize_t)f;
+        double t = (si - sp[seg]) / ds;
+        double th = si < sp[0] ? 0.0 : (si > sp[last] ? 1.0 : t);
+        double heading = hu[seg] + th * turn[seg];
+        double x0 = px[seg] + t * cx[seg], y0 = py[seg] + t * cy[seg];
+        xo[i] = x0 - d[i] * sin(heading);
+        yo[i] = y0 + d[i] * cos(heading);
+        ho[i] = wrap_angle(heading);
+    }
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 12; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
+/* csc_violation(indptr, indices, data, x, l, u, m) -> max(l - A x, A x - u, 0) over the m rows
+ * of the CSC matrix A with int32 indices (planner.qp.constraint_violation; A x summed column by
+ * column, as scipy does). */
+static PyObject *csc_violation(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[6];
+    Py_buffer b[6];
+    Py_ssize_t m;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOn", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &m))
+        return NULL;
+    PyObject *result = NULL;
+    double *ax = NULL;
+    Py_ssize_t ncol1 = item_count(o[0]), nnz = item_count(o[1]), n = item_count(o[3]);
+    if (ncol1 < 0 || nnz < 0 || n < 0) return NULL;
+    if (ncol1 != n + 1 || m < 0) {
+        PyErr_SetString(PyExc_ValueError, "csc_violation: indptr must have n + 1 entries");
+        return NULL;
+    }
+    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
+    if (PyObject_GetBuffer(o[1], &b[1], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
+    if (b[0].itemsize != 4 || b[0].len != (n + 1) * 4 || b[1].itemsize != 4 ||
+        b[1].len != nnz * 4) {
+        PyErr_SetString(PyExc_ValueError, "csc_violation: indptr and indices must be int32");
+        goto done;
+    }
+    if (get_buffer(o[2], &b[2], 'd', nnz, 0, "data") < 0) goto done;
+    if (get_buffer(o[3], &b[3], 'd', n, 0, "x") < 0) goto done;
+    if (get_buffer(o[4], &b[4], 'd', m, 0, "l") < 0) goto done;
+    if (get_buffer(o[5], &b[5], 'd', m, 0, "u") < 0) goto done;
+    const int32_t *indptr = b[0].buf;
+    const int32_t *indices = b[1].buf;
+    const double *data = b[2].buf, *x = b[3].buf, *l = b[4].buf, *u = b[5].buf;
+    ax = calloc((size_t)(m > 0 ? m : 1), sizeof(double));
+    if (ax == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    for (Py_ssize_t j = 0; j < n; j++) {
+        for (int32_t q = indptr[j]; q < indptr[j + 1]; q++) {
+            if (q < 0 || q >= nnz || indices[q] < 0 || indices[q] >= m) {
+                PyErr_SetString(PyExc_ValueError, "csc_violation: index out of range");
+                goto done;
+            }
+            ax[indices[q]] += data[q] * x[j];
+        }
+    }
+    double worst = 0.0;
+    for (Py_ssize_t i = 0; i < m; i++) {
+        double below = l[i] - ax[i], above = ax[i] - u[i];
+        double over = below > above ? below : above;
+        if (over > worst) worst = over;
+    }
+    result = PyFloat_FromDouble(worst);
+done:
+    free(ax);
+    for (int i = 0; i < 6; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
+}
+
 static PyMethodDef methods[] = {
+    {"path_points", path_points, METH_VARARGS,
+     "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
+    {"csc_violation", csc_violation, METH_VARARGS,
+     "Largest bound violation of A x for a CSC matrix (planner.qp)."},
     {"grid_within", grid_within, METH_VARARGS,
      "Whether points lie within a radius of their grid cell's path sample (planner.frenet)."},
     {"reintegrate", reintegrate, METH_VARARGS,

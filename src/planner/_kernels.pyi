@@ -109,3 +109,29 @@ def grid_within(
     out: np.ndarray,
     /,
 ) -> None: ...
+def path_points(
+    s_path: np.ndarray,
+    x: np.ndarray,
+    y: np.ndarray,
+    heading_unwrapped: np.ndarray,
+    chord_x: np.ndarray,
+    chord_y: np.ndarray,
+    turn: np.ndarray,
+    ds: float,
+    s: np.ndarray,
+    d: np.ndarray,
+    x_out: np.ndarray,
+    y_out: np.ndarray,
+    heading_out: np.ndarray,
+    /,
+) -> None: ...
+def csc_violation(
+    indptr: np.ndarray,
+    indices: np.ndarray,
+    data: np.ndarray,
+    x: np.ndarray,
+    l: np.ndarray,
+    u: np.ndarray,
+    m: int,
+    /,
+) -> float: ...

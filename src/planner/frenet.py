@@ -229,7 +229,8 @@ class ReferencePath:
         """Cartesian position and path heading at Frenet coordinates.
 
         Position and heading are interpolated linearly between samples (heading unwrapped);
-        beyond the ends the path continues straight along its end tangents.
+        beyond the ends the path continues straight along its end tangents; NaN gives NaN.
+        (The loop runs in the compiled ``planner._kernels``.)
 
         Args:
             s: (...) arc length [m].
@@ -240,19 +241,25 @@ class ReferencePath:
         """
         s_in, d_in = np.broadcast_arrays(np.asarray(s, dtype=float), np.asarray(d, dtype=float))
         shape = s_in.shape
-        s_arr, d_arr = s_in.reshape(-1), d_in.reshape(-1)
-        last = len(self.s) - 1
-        seg = np.minimum(np.maximum(np.floor((s_arr - self.s[0]) / self.ds), 0), last - 1)
-        seg = seg.astype(np.intp)
-        t = (s_arr - self.s[seg]) / self.ds
-        # Straight extrapolation along the end tangents: freeze the heading at the ends.
-        t_heading = np.where(s_arr < self.s[0], 0.0, np.where(s_arr > self.s[last], 1.0, t))
-        heading = self._heading_unwrapped[seg] + t_heading * self._turn[seg]
-        cx = self.x[seg] + t * self._chord_x[seg]
-        cy = self.y[seg] + t * self._chord_y[seg]
-        x = cx - d_arr * np.sin(heading)
-        y = cy + d_arr * np.cos(heading)
-        return x.reshape(shape), y.reshape(shape), _wrap(heading).reshape(shape)
+        s_arr = np.ascontiguousarray(s_in).reshape(-1)
+        d_arr = np.ascontiguousarray(d_in).reshape(-1)
+        x, y, heading = np.empty(s_arr.size), np.empty(s_arr.size), np.empty(s_arr.size)
+        _kernels.path_points(
+            self.s,
+            self.x,
+            self.y,
+            self._heading_unwrapped,
+            self._chord_x,
+            self._chord_y,
+            self._turn,
+            self.ds,
+            s_arr,
+            d_arr,
+            x,
+            y,
+            heading,
+        )
+        return x.reshape(shape), y.reshape(shape), heading.reshape(shape)
 
     def may_be_within(self, xy: ArrayLike, radius: float) -> np.ndarray:
         """A cheap prefilter: False where points are certainly farther than ``radius`` [m]

@@ -22,6 +22,7 @@ import numpy as np
 import osqp
 from scipy import sparse
 
+from planner import _kernels
 from planner.config import SolverConfig
 
 
@@ -125,10 +126,22 @@ _key_memo: dict[tuple[object, ...], bytes] = {}
 
 
 def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
-    """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x)."""
+    """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x); compiled
+    (planner._kernels) for the int32-indexed matrices scipy builds for problems this size."""
     if not np.isfinite(x).all():
         return float("inf")
-    ax = problem.A @ x
+    A = problem.A
+    if A.format == "csc" and A.indptr.dtype == np.int32 and A.indices.dtype == np.int32:
+        return _kernels.csc_violation(
+            A.indptr,
+            A.indices,
+            np.ascontiguousarray(A.data, dtype=float),
+            np.ascontiguousarray(x, dtype=float),
+            np.ascontiguousarray(problem.l, dtype=float),
+            np.ascontiguousarray(problem.u, dtype=float),
+            A.shape[0],
+        )
+    ax = A @ x
     over = np.maximum(problem.l - ax, ax - problem.u)
     return float(max(over.max(initial=0.0), 0.0))
 
