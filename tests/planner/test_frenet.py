@@ -267,3 +267,12 @@ def test_frenet_does_not_import_sumo_or_the_map_at_run_time() -> None:
         elif isinstance(node, ast.ImportFrom) and node.module:
             imported.add(node.module)
     assert not {name for name in imported if "sumo" in name or name == "planner.lanemap"}
+
+
+def test_cartesian_points_of_nan_are_nan(town01: LaneMap) -> None:
+    path = build_reference_path(town01, STRAIGHT)
+    x, y, heading = path.to_cartesian([np.nan, 200.0], [0.0, np.nan])
+    assert np.isnan([x, y, heading]).all()
+    x, y, heading = path.to_cartesian([np.nan, 200.0])
+    assert np.isnan([x[0], y[0], heading[0]]).all()
+    assert (x[1], y[1]) == (-2.0, 100.0)
