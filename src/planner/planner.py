@@ -861,14 +861,13 @@ def _plan_with_objects(
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
-    in_the_way = _corridor_hits(
-        constraints, solution, t, ego.length, objects.ids, cfg.obstacles.analysis_dt
-    )
-    passed = [
-        j
-        for j, d in enumerate(constraints.decisions)
-        if d.decision is Decision.PASS and d.object_id in in_the_way
-    ]
+    passing = [j for j, d in enumerate(constraints.decisions) if d.decision is Decision.PASS]
+    in_the_way: tuple[str, ...] = ()
+    if passing:
+        in_the_way = _corridor_hits(
+            constraints, solution, t, ego.length, objects.ids, cfg.obstacles.analysis_dt
+        )
+    passed = [j for j in passing if objects.ids[j] in in_the_way]
     if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
         # its way. Yield to those too and plan again.
