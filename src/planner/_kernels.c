@@ -412,32 +412,34 @@ static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
     return slope * (x - xp[j]) + fp[j];
 }
 
-/* occupancy_rows(knots, s_k, d_k, heading0, length, width, knot_dt, t, path_s, path_heading,
- *                path_ds, half_width, lead_threshold, inside, s_lo, s_hi, aligned, speed_along)
+/* occupancy_rows(rows, knots, s_k, d_k, heading0, length, width, knot_dt, t, path_s,
+ *                path_heading, path_ds, half_width, lead_threshold, inside, s_lo, s_hi, aligned,
+ *                speed_along)
  *
- * R objects with K1 knots each (knots (R, K1, 2) [m], their Frenet s_k, d_k (R, K1) [m], at
- * times k knot_dt [s]), on the grid t (T,) [s]: each box's centre interpolated in (s, d), its
- * heading that of its predicted segment (a segment under 1 cm keeps the one before, the first
- * keeps heading0), relative to the path's (unwrapped) heading (K,) at s, clipped to the band
- * |d| <= half_width when its centre is within reach. Written (R, T): inside, the clipped
- * [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold) and the speed
- * along the path ds/dt (central differences, one-sided at the ends, >= 0). */
+ * For the objects at `rows` (R,) int64 of N, with K1 knots each (knots (N, K1, 2) [m], their
+ * Frenet s_k, d_k (N, K1) [m], at times k knot_dt [s]), on the grid t (T,) [s]: each box's
+ * centre interpolated in (s, d), its heading that of its predicted segment (a segment under
+ * 1 cm keeps the one before, the first keeps heading0), relative to the path's (unwrapped)
+ * heading (K,) at s, clipped to the band |d| <= half_width when its centre is within reach.
+ * Written at those rows of the (N, T) outputs (the others are left as they are): inside, the
+ * clipped [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold) and the
+ * speed along the path ds/dt (central differences, one-sided at the ends, >= 0). */
 static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
     (void)self;
-    PyObject *o[14];
-    Py_buffer b[14];
+    PyObject *o[15];
+    Py_buffer b[15];
     double knot_dt, path_ds, half_width, lead_threshold;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOdOOOdddOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
-                          &knot_dt, &o[6], &o[7], &o[8], &path_ds, &half_width,
+    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOdddOOOOO", &o[14], &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &knot_dt, &o[6], &o[7], &o[8], &path_ds, &half_width,
                           &lead_threshold, &o[9], &o[10], &o[11], &o[12], &o[13]))
         return NULL;
     PyObject *result = NULL;
     double *sc = NULL, *head = NULL;
     Py_ssize_t r = item_count(o[3]), rk = item_count(o[1]), nt = item_count(o[6]),
-               kp = item_count(o[7]);
-    if (r < 0 || rk < 0 || nt < 0 || kp < 0) return NULL;
-    if (r == 0) Py_RETURN_NONE;
+               kp = item_count(o[7]), nrows = item_count(o[14]);
+    if (r < 0 || rk < 0 || nt < 0 || kp < 0 || nrows < 0) return NULL;
+    if (r == 0 || nrows == 0) Py_RETURN_NONE;
     Py_ssize_t k1 = rk / r;
     if (k1 < 1 || kp < 2 || !(knot_dt > 0.0)) {
         PyErr_SetString(PyExc_ValueError,
@@ -445,15 +447,23 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
         return NULL;
     }
     {
-        static const char *names[14] = {"knots", "s_k", "d_k", "heading0", "length", "width",
+        static const char *names[15] = {"knots", "s_k", "d_k", "heading0", "length", "width",
                                         "t", "path_s", "path_heading", "inside", "s_lo",
-                                        "s_hi", "aligned", "speed_along"};
-        Py_ssize_t counts[14] = {2 * r * k1, r * k1, r * k1, r, r, r, nt, kp, kp,
-                                 r * nt, r * nt, r * nt, r * nt, r * nt};
-        for (int i = 0; i < 14; i++)
-            if (get_buffer(o[i], &b[i], (i == 9 || i == 12) ? '?' : 'd', counts[i], i >= 9,
-                           names[i]) < 0)
+                                        "s_hi", "aligned", "speed_along", "rows"};
+        Py_ssize_t counts[15] = {2 * r * k1, r * k1, r * k1, r, r, r, nt, kp, kp,
+                                 r * nt, r * nt, r * nt, r * nt, r * nt, nrows};
+        for (int i = 0; i < 15; i++) {
+            char kind = i == 14 ? 'i' : ((i == 9 || i == 12) ? '?' : 'd');
+            if (get_buffer(o[i], &b[i], kind, counts[i], i >= 9 && i < 14, names[i]) < 0)
                 goto done;
+        }
+    }
+    const int64_t *rows = b[14].buf;
+    for (Py_ssize_t q = 0; q < nrows; q++) {
+        if (rows[q] < 0 || rows[q] >= r) {
+            PyErr_SetString(PyExc_ValueError, "occupancy_rows: row index out of range");
+            goto done;
+        }
     }
     const double *knots = b[0].buf, *s_k = b[1].buf, *d_k = b[2].buf, *heading0 = b[3].buf;
     const double *len = b[4].buf, *wid = b[5].buf, *t = b[6].buf;
@@ -468,7 +478,8 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
     }
     Py_ssize_t segments = k1 - 1;
     double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
-    for (Py_ssize_t i = 0; i < r; i++) {
+    for (Py_ssize_t q = 0; q < nrows; q++) {
+        Py_ssize_t i = (Py_ssize_t)rows[q];
         const double *kn = knots + 2 * i * k1, *si = s_k + i * k1, *di = d_k + i * k1;
         /* Segment headings, carried over segments shorter than 1 cm. */
         double current = heading0[i];
@@ -496,17 +507,17 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
             sc[j] = s_c;
             double at = clampd(s_c, path_s[0], path_s[kp - 1]);
             double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, path_ds)));
-            Py_ssize_t o = i * nt + j;
-            aligned[o] = fabs(phi) < lead_threshold;
+            Py_ssize_t cell = i * nt + j;
+            aligned[cell] = fabs(phi) < lead_threshold;
             double lo = NAN, hi = NAN;
             int in = 0;
             if (fabs(d_c) <= reach) {
                 in = clip_box(s_c, d_c, phi, len[i], wid[i], half_width, &lo, &hi);
                 if (!in) lo = hi = NAN;
             }
-            inside[o] = (uint8_t)in;
-            s_lo[o] = lo;
-            s_hi[o] = hi;
+            inside[cell] = (uint8_t)in;
+            s_lo[cell] = lo;
+            s_hi[cell] = hi;
         }
         double *sp = speed + i * nt;
         if (nt < 2) {
@@ -524,7 +535,7 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
 done:
     free(sc);
     free(head);
-    for (int i = 0; i < 14; i++)
+    for (int i = 0; i < 15; i++)
         if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
     return result;
 }

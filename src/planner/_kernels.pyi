@@ -31,6 +31,7 @@ def clip_boxes(
     /,
 ) -> None: ...
 def occupancy_rows(
+    rows: np.ndarray,
     knots: np.ndarray,
     s_k: np.ndarray,
     d_k: np.ndarray,

@@ -165,31 +165,24 @@ def occupancy(
     knots = objects.knots
     reach = 0.5 * np.hypot(objects.length, objects.width) + half_width + config.prefilter_margin
     # Objects whose every knot is far from the path are never projected.
-    candidates = np.flatnonzero(np.any(path.may_be_within(knots, float(np.max(reach))), axis=1))
+    candidates = np.flatnonzero(path.may_be_within(knots, float(reach.max())).any(axis=1))
     s_k = np.full(knots.shape[:2], np.nan)
     d_k = np.full(knots.shape[:2], np.inf)
     if candidates.size:
         s_k[candidates], d_k[candidates] = path.to_frenet(knots[candidates])
-    near = np.min(np.abs(d_k), axis=1) <= reach
+    near = np.abs(d_k).min(axis=1) <= reach
     dts = objects.traj_dt[near]
     # Usually one step for all: np.unique sorts.
     for dt in dts[:1] if dts.size and (dts == dts[0]).all() else np.unique(dts):
-        rows = np.flatnonzero(near & (objects.traj_dt == dt))
-        shape = (rows.size, steps)
-        block = (
-            np.empty(shape, dtype=bool),
-            np.empty(shape),
-            np.empty(shape),
-            np.empty(shape, dtype=bool),
-            np.empty(shape),
-        )
+        rows = np.flatnonzero(near & (objects.traj_dt == dt)).astype(np.int64)
         _kernels.occupancy_rows(
-            np.ascontiguousarray(knots[rows]),
-            np.ascontiguousarray(s_k[rows]),
-            np.ascontiguousarray(d_k[rows]),
-            np.ascontiguousarray(objects.heading[rows], dtype=float),
-            np.ascontiguousarray(objects.length[rows], dtype=float),
-            np.ascontiguousarray(objects.width[rows], dtype=float),
+            rows,
+            knots,
+            s_k,
+            d_k,
+            np.ascontiguousarray(objects.heading, dtype=float),
+            np.ascontiguousarray(objects.length, dtype=float),
+            np.ascontiguousarray(objects.width, dtype=float),
             float(dt),
             np.ascontiguousarray(t, dtype=float),
             path.s,
@@ -197,9 +190,12 @@ def occupancy(
             path.ds,
             float(half_width),
             float(config.lead_heading_threshold),
-            *block,
+            inside,
+            s_lo,
+            s_hi,
+            aligned,
+            speed_along,
         )
-        inside[rows], s_lo[rows], s_hi[rows], aligned[rows], speed_along[rows] = block
     return occ
 
 
