@@ -26,6 +26,7 @@ in the compiled planner._kernels).
 
 from __future__ import annotations
 
+import bisect
 import functools
 import math
 from dataclasses import dataclass
@@ -136,13 +137,28 @@ class EgoTiming:
     length: float
     width: float
 
+    @functools.cached_property
+    def _lists(self) -> tuple[list[float], list[float]]:
+        return self.s.tolist(), self.t.tolist()
+
     def time_at(self, s: float) -> float:
-        """First time the ego centre reaches s [s] (inf if never)."""
-        if s <= self.s[0]:
+        """First time the ego centre reaches s [s] (inf if never): linear between the samples,
+        as np.interp computes it, on plain floats (a conflict asks a few times per object)."""
+        xs, ts = self._lists
+        if s <= xs[0]:
             return 0.0
-        if s > self.s[-1]:
+        if s > xs[-1]:
             return math.inf
-        return float(np.interp(s, self.s, self.t))
+        j = bisect.bisect_right(xs, s) - 1
+        if j >= len(xs) - 1 or xs[j] == s:
+            return float(ts[j])
+        slope = (ts[j + 1] - ts[j]) / (xs[j + 1] - xs[j])
+        value = slope * (s - xs[j]) + ts[j]
+        if math.isnan(value):  # np.interp's fallbacks for infinite times
+            value = slope * (s - xs[j + 1]) + ts[j + 1]
+            if math.isnan(value) and ts[j] == ts[j + 1]:
+                value = ts[j]
+        return float(value)
 
 
 def occupancy(
