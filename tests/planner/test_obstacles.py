@@ -12,7 +12,7 @@ from planner import _kernels
 from planner.config import ObstacleConfig
 from planner.frenet import build_reference_path
 from planner.lanemap import LaneMap
-from planner.obstacles import clip_boxes_to_band, occupancy
+from planner.obstacles import EgoTiming, clip_boxes_to_band, occupancy
 from planner.scenario import ObjectTracks
 
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
@@ -134,3 +134,16 @@ def test_kernels_refuse_buffers_of_the_wrong_size_type_or_layout() -> None:
         clip(np.zeros(4, dtype=np.float32))
     with pytest.raises(ValueError, match="contiguous"):
         clip(np.zeros((4, 2))[:, 0])
+
+
+def test_ego_timing_interpolates_between_its_samples() -> None:
+    timing = EgoTiming(s=np.array([0.0, 10.0, 20.0]), t=np.array([0.0, 1.0, 3.0]), length=5.0,
+                       width=2.0)  # fmt: skip
+    assert [timing.time_at(s) for s in (-1.0, 0.0, 5.0, 10.0, 15.0, 20.0)] == [
+        0.0, 0.0, 0.5, 1.0, 2.0, 3.0,
+    ]  # fmt: skip
+    assert timing.time_at(20.5) == math.inf
+    positions = np.random.default_rng(1).uniform(0.0, 20.0, 1000)
+    np.testing.assert_array_equal(
+        [timing.time_at(float(s)) for s in positions], np.interp(positions, timing.s, timing.t)
+    )
