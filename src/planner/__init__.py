@@ -4,6 +4,14 @@ from planner import Scenario, plan
 result = plan(Scenario.load("examples/free_road.json"))
 """
 
+try:
+    from planner import _kernels  # noqa: F401  (the compiled loops, built on install)
+except ImportError as error:  # a source tree that was never installed
+    raise ImportError(
+        "planner._kernels is not built: install the project (`make test`, or "
+        "`pip install -e .`), which compiles src/planner/_kernels.c with the C compiler"
+    ) from error
+
 from planner.config import PlannerConfig
 from planner.planner import (
     PlanResult,
