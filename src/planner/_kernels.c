@@ -1,11 +1,13 @@
 /* Compiled kernels of the planner's geometry: loops over a few hundred points or boxes whose
- * numpy form costs more in per-call overhead than in arithmetic (a 20-object plan made some
- * 200 numpy calls here). Each kernel is the element-wise maths of the Python function that
- * calls it, in the same order of operations; the callers (planner.frenet, planner.obstacles)
- * check shapes and types and own the documentation.
+ * numpy form cost more in per-call overhead than in arithmetic (a 20-object plan made some
+ * 200 numpy calls in them). Each kernel is the element-wise maths of the Python code it
+ * replaced, in the same order of operations, so that plans and labels stay bit for bit what
+ * the numpy code gave; the callers (planner.frenet, planner.obstacles, planner.planner,
+ * planner.qp) own the documentation and the shapes.
  *
- * Arrays come in through the buffer protocol: C-contiguous float64, int64 or bool buffers, each
- * checked here for its type and its length against the counts the others imply.
+ * Arrays come in through the buffer protocol: C-contiguous float64, int64, int32 or bool
+ * buffers, each checked here for its type and its length against the counts the others imply
+ * (a ValueError names the argument). Build flags (setup.py) keep a * b + c as two roundings.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -849,7 +851,8 @@ static PyMethodDef methods[] = {
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {NULL, NULL, 0, NULL}};
 
-static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_kernels",
-                                    "Compiled geometry kernels of the planner.", -1, methods};
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT, "_kernels", "Compiled geometry kernels of the planner.", -1, methods,
+    NULL, NULL, NULL, NULL};
 
 PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&module); }
