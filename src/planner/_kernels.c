@@ -75,11 +75,19 @@ static double wrap_angle(double a) {
 
 /* ---------------------------------------------------------------- Frenet projection */
 
+/* The bounding box of a block of consecutive samples. */
+typedef struct {
+    double x0, x1, y0, y1;
+} Box;
+
 typedef struct {
     const double *x, *y, *cx, *cy, *inv_sq, *hu, *turn, *s;
     double ds;
     Py_ssize_t last_seg;
+    const Box *boxes; /* of the blocks of BLOCK samples (NULL until a point needs them) */
 } Path;
+
+#define BLOCK 16
 
 static double chord_parameter(const Path *p, double px, double py, Py_ssize_t k) {
     double rx = px - p->x[k], ry = py - p->y[k];
@@ -103,43 +111,64 @@ static double segment_parameter(const Path *p, double px, double py, Py_ssize_t 
     return t;
 }
 
-/* The nearest sample to (px, py) (points outside the lookup grid, far from the path; the first
- * of equally near samples). Consecutive samples lie at most ds apart (build_reference_path
- * resamples a polyline by arc length), so no sample of a block of 16 is nearer than the
- * distance r of its centre minus 8 ds: only blocks where that bound is below the nearest
- * centre's distance are scanned. */
-#define BLOCK 16
-static double distance(const Path *p, double px, double py, Py_ssize_t k) {
-    double dx = px - p->x[k], dy = py - p->y[k];
-    return sqrt(dx * dx + dy * dy);
+/* The blocks' bounding boxes, (K + BLOCK - 1) / BLOCK of them (malloc'd; NULL if out of
+ * memory). */
+static Box *block_boxes(const Path *p) {
+    Py_ssize_t count = p->last_seg + 2, blocks = (count + BLOCK - 1) / BLOCK;
+    Box *boxes = malloc(sizeof(Box) * (size_t)blocks);
+    if (boxes == NULL) return NULL;
+    for (Py_ssize_t q = 0; q < blocks; q++) {
+        Box box = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+        Py_ssize_t stop = (q + 1) * BLOCK < count ? (q + 1) * BLOCK : count;
+        for (Py_ssize_t k = q * BLOCK; k < stop; k++) {
+            if (p->x[k] < box.x0) box.x0 = p->x[k];
+            if (p->x[k] > box.x1) box.x1 = p->x[k];
+            if (p->y[k] < box.y0) box.y0 = p->y[k];
+            if (p->y[k] > box.y1) box.y1 = p->y[k];
+        }
+        boxes[q] = box;
+    }
+    return boxes;
 }
 
+/* Squared distance from (px, py) to a box: no sample of its block is nearer. */
+static double box_gap2(const Box *box, double px, double py) {
+    double dx = px < box->x0 ? box->x0 - px : (px > box->x1 ? px - box->x1 : 0.0);
+    double dy = py < box->y0 ? box->y0 - py : (py > box->y1 ? py - box->y1 : 0.0);
+    return dx * dx + dy * dy;
+}
+
+/* The nearest sample to (px, py), the first of equally near ones (points outside the lookup
+ * grid, far from the path): the block whose box is nearest is scanned first, then, in order,
+ * every block whose box is no farther than the nearest sample so far. */
 static Py_ssize_t nearest_sample(const Path *p, double px, double py) {
-    Py_ssize_t count = p->last_seg + 2;
-    double bound = INFINITY;
-    for (Py_ssize_t start = 0; start < count; start += BLOCK) {
-        Py_ssize_t stop = start + BLOCK < count ? start + BLOCK : count;
-        double r = distance(p, px, py, (start + stop - 1) / 2);
-        if (r < bound) bound = r;
+    Py_ssize_t count = p->last_seg + 2, blocks = (count + BLOCK - 1) / BLOCK;
+    Py_ssize_t first = 0;
+    double first_gap = INFINITY;
+    for (Py_ssize_t q = 0; q < blocks; q++) {
+        double gap = box_gap2(&p->boxes[q], px, py);
+        if (gap < first_gap) {
+            first_gap = gap;
+            first = q;
+        }
     }
-    Py_ssize_t best = 0;
-    double best_r = INFINITY;
-    for (Py_ssize_t start = 0; start < count; start += BLOCK) {
-        Py_ssize_t stop = start + BLOCK < count ? start + BLOCK : count;
-        Py_ssize_t centre = (start + stop - 1) / 2;
-        /* The farthest sample of the block from its centre, in steps of at most ds. */
-        Py_ssize_t span = (stop - 1 - centre) > (centre - start) ? stop - 1 - centre : centre - start;
-        double reach = (double)span * p->ds * (1.0 + 1.0e-9);
-        if (distance(p, px, py, centre) - reach > bound) continue;
-        for (Py_ssize_t k = start; k < stop; k++) {
-            double r = distance(p, px, py, k);
-            if (r < best_r) {
-                best_r = r;
-                best = k;
+    Py_ssize_t best = -1;
+    double best_r2 = INFINITY;
+    for (Py_ssize_t pass = 0; pass < 2; pass++) {
+        for (Py_ssize_t q = pass ? 0 : first; q < (pass ? blocks : first + 1); q++) {
+            if (pass && (q == first || box_gap2(&p->boxes[q], px, py) > best_r2)) continue;
+            Py_ssize_t stop = (q + 1) * BLOCK < count ? (q + 1) * BLOCK : count;
+            for (Py_ssize_t k = q * BLOCK; k < stop; k++) {
+                double dx = px - p->x[k], dy = py - p->y[k];
+                double r2 = dx * dx + dy * dy;
+                if (r2 < best_r2 || (r2 == best_r2 && k < best)) {
+                    best_r2 = r2;
+                    best = k;
+                }
             }
         }
     }
-    return best;
+    return best < 0 ? 0 : best;
 }
 
 static void project_point(const Path *p, double px, double py, int64_t *seg_io, double *s_out,
@@ -198,6 +227,7 @@ static PyObject *frenet_refine(PyObject *self, PyObject *args) {
                           &o[6], &o[7], &ds, &o[8], &o[9], &o[10], &o[11], &o[12]))
         return NULL;
     PyObject *result = NULL;
+    Box *boxes = NULL;
     Py_ssize_t k = item_count(o[0]), n = item_count(o[8]);
     if (k < 0 || n < 0) return NULL;
     if (k < 2) {
@@ -212,15 +242,25 @@ static PyObject *frenet_refine(PyObject *self, PyObject *args) {
             goto done;
     Path p = {(const double *)b[0].buf, (const double *)b[1].buf, (const double *)b[2].buf,
               (const double *)b[3].buf, (const double *)b[4].buf, (const double *)b[5].buf,
-              (const double *)b[6].buf, (const double *)b[7].buf, ds, k - 2};
+              (const double *)b[6].buf, (const double *)b[7].buf, ds, k - 2, NULL};
     const double *px = (const double *)b[8].buf, *py = (const double *)b[9].buf;
     int64_t *seg = (int64_t *)b[10].buf;
     double *s_out = (double *)b[11].buf, *d_out = (double *)b[12].buf;
-    for (Py_ssize_t i = 0; i < n; i++)
+    for (Py_ssize_t i = 0; i < n; i++) {
+        if (seg[i] < 0 && p.boxes == NULL) {
+            boxes = block_boxes(&p);
+            if (boxes == NULL) {
+                PyErr_NoMemory();
+                goto done;
+            }
+            p.boxes = boxes;
+        }
         project_point(&p, px[i], py[i], &seg[i], &s_out[i], &d_out[i]);
+    }
     result = Py_None;
     Py_INCREF(result);
 done:
+    free(boxes);
     for (int i = 0; i < 13; i++)
         if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
     return result;

@@ -48,7 +48,8 @@ class _NearestSample:
 
     Near the path a grid lookup (each cell holds the sample of the nearest occupied cell, by a
     Euclidean distance transform); points outside the grid get -1, for which
-    :meth:`ReferencePath.to_frenet` scans all samples. The result is only the starting guess of
+    :meth:`ReferencePath.to_frenet` finds the nearest sample exactly (a scan of the blocks of
+    samples whose bounding box is near enough). The result is only the starting guess of
     the projection, which then walks to the exact segment.
     """
 
@@ -278,7 +279,7 @@ class ReferencePath:
     def to_frenet(self, xy: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frenet coordinates of Cartesian points.
 
-        A grid lookup (a scan of all samples far from the path) gives a nearby sample; the
+        A grid lookup (far from the path, the exactly nearest sample) gives a nearby sample; the
         point then jumps (at most 3 times) along chord projections to its segment, and 3
         Newton steps project it along the path's interpolated normal (moving at most 3 times
         to a neighbouring segment if the foot falls outside). Newton solves f(t) = 0 for the
