@@ -22,24 +22,33 @@ static const double PI = 3.14159265358979323846; /* np.pi: the double nearest pi
 #define JUMPS 3        /* chord-projection jumps from the initial guess */
 #define SHIFTS 3       /* single-segment moves after Newton */
 
-/* A C-contiguous buffer of `count` items of kind 'd' (float64), 'i' (int64) or '?' (bool),
- * writable if asked; else a ValueError naming the argument. */
+/* A C-contiguous buffer of `count` items of kind 'd' (float64), 'i' (int64), 'I' (int32) or '?'
+ * (bool), writable if asked; else a ValueError naming the argument. */
 static int get_buffer(PyObject *obj, Py_buffer *b, char kind, Py_ssize_t count, int writable,
                       const char *name) {
     int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
     if (PyObject_GetBuffer(obj, b, flags) < 0) return -1;
     const char *f = b->format ? b->format : "B";
     if (*f == '<' || *f == '=' || *f == '@') f++;
+    int integer = strcmp(f, "i") == 0 || strcmp(f, "l") == 0 || strcmp(f, "q") == 0;
     int ok;
-    if (kind == 'd')
+    const char *expected;
+    if (kind == 'd') {
         ok = strcmp(f, "d") == 0 && b->itemsize == 8;
-    else if (kind == 'i')
-        ok = (strcmp(f, "l") == 0 || strcmp(f, "q") == 0) && b->itemsize == 8;
-    else
+        expected = "a float64";
+    } else if (kind == 'i') {
+        ok = integer && b->itemsize == 8;
+        expected = "an int64";
+    } else if (kind == 'I') {
+        ok = integer && b->itemsize == 4;
+        expected = "an int32";
+    } else {
         ok = (strcmp(f, "?") == 0 || strcmp(f, "B") == 0) && b->itemsize == 1;
+        expected = "a bool";
+    }
     if (!ok) {
-        PyErr_Format(PyExc_ValueError, "%s: expected a %s array, got format '%s'", name,
-                     kind == 'd' ? "float64" : (kind == 'i' ? "int64" : "bool"), f);
+        PyErr_Format(PyExc_ValueError, "%s: expected %s array, got format '%s'", name, expected,
+                     f);
         PyBuffer_Release(b);
         b->obj = NULL;
         return -1;
@@ -64,6 +73,15 @@ static Py_ssize_t item_count(PyObject *obj) {
 }
 
 static double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/* Where time t [s] falls among knots k dt, k = 0..segments (the last one held): the segment
+ * and the weight w of its end, as planner.scenario.interpolate_knots places them. */
+static void knot_segment(double t, double dt, Py_ssize_t segments, Py_ssize_t *seg, double *w) {
+    double u = t / dt;
+    double fl = floor(u);
+    *seg = fl < (double)(segments - 1) ? (Py_ssize_t)fl : segments - 1;
+    *w = clampd(u - (double)*seg, 0.0, 1.0);
+}
 
 /* Angles wrapped to [-pi, pi): (a + pi) mod 2 pi - pi with Python's floor modulo. */
 static double wrap_angle(double a) {
@@ -266,6 +284,31 @@ done:
     return result;
 }
 
+/* The lookup grid of planner.frenet._NearestSample: (nx, ny) int32 sample indices, cells of
+ * `cell` [m] from (ox, oy). */
+typedef struct {
+    const int32_t *owner;
+    Py_ssize_t nx, ny;
+    double ox, oy, cell;
+} Grid;
+
+static int get_grid(PyObject *obj, Py_buffer *b, Grid *grid, const char *kernel) {
+    if (grid->nx < 1 || grid->ny < 1 || !(grid->cell > 0.0)) {
+        PyErr_Format(PyExc_ValueError, "%s: need a non-empty grid and cell > 0", kernel);
+        return -1;
+    }
+    if (get_buffer(obj, b, 'I', grid->nx * grid->ny, 0, "grid") < 0) return -1;
+    grid->owner = b->buf;
+    return 0;
+}
+
+/* The sample index the cell of (px, py) holds, -1 outside the grid. */
+static int64_t grid_sample(const Grid *grid, double px, double py) {
+    double cx = floor((px - grid->ox) / grid->cell), cy = floor((py - grid->oy) / grid->cell);
+    if (!(cx >= 0.0 && cx < (double)grid->nx && cy >= 0.0 && cy < (double)grid->ny)) return -1;
+    return grid->owner[(Py_ssize_t)cx * grid->ny + (Py_ssize_t)cy];
+}
+
 /* grid_samples(grid, origin_x, origin_y, cell, px, py, out): the sample index each point's
  * cell of the lookup grid (NX, NY) int32 holds, -1 for points outside the grid
  * (planner.frenet._NearestSample). */
@@ -273,37 +316,21 @@ static PyObject *grid_samples(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *o[4];
     Py_buffer b[4];
-    Py_ssize_t nx, ny;
-    double ox, oy, cell;
+    Grid grid;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OnndddOOO", &o[0], &nx, &ny, &ox, &oy, &cell, &o[1], &o[2],
-                          &o[3]))
+    if (!PyArg_ParseTuple(args, "OnndddOOO", &o[0], &grid.nx, &grid.ny, &grid.ox, &grid.oy,
+                          &grid.cell, &o[1], &o[2], &o[3]))
         return NULL;
     PyObject *result = NULL;
     Py_ssize_t n = item_count(o[1]);
     if (n < 0) return NULL;
-    if (nx < 1 || ny < 1 || !(cell > 0.0)) {
-        PyErr_SetString(PyExc_ValueError, "grid_samples: need a non-empty grid and cell > 0");
-        return NULL;
-    }
-    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
-    if (b[0].itemsize != 4 || b[0].len != nx * ny * 4) {
-        PyErr_SetString(PyExc_ValueError, "grid_samples: grid must be (nx, ny) int32");
-        goto done;
-    }
+    if (get_grid(o[0], &b[0], &grid, "grid_samples") < 0) goto done;
     if (get_buffer(o[1], &b[1], 'd', n, 0, "px") < 0) goto done;
     if (get_buffer(o[2], &b[2], 'd', n, 0, "py") < 0) goto done;
     if (get_buffer(o[3], &b[3], 'i', n, 1, "out") < 0) goto done;
-    const int32_t *g = b[0].buf;
     const double *px = b[1].buf, *py = b[2].buf;
     int64_t *out = b[3].buf;
-    for (Py_ssize_t i = 0; i < n; i++) {
-        double cx = floor((px[i] - ox) / cell), cy = floor((py[i] - oy) / cell);
-        if (cx >= 0.0 && cx < (double)nx && cy >= 0.0 && cy < (double)ny)
-            out[i] = g[(Py_ssize_t)cx * ny + (Py_ssize_t)cy];
-        else
-            out[i] = -1;
-    }
+    for (Py_ssize_t i = 0; i < n; i++) out[i] = grid_sample(&grid, px[i], py[i]);
     result = Py_None;
     Py_INCREF(result);
 done:
@@ -319,41 +346,31 @@ static PyObject *grid_within(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *o[6];
     Py_buffer b[6];
-    Py_ssize_t nx, ny;
-    double ox, oy, cell, radius;
+    Grid grid;
+    double radius;
     int outside;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OnndddOOOOdpO", &o[0], &nx, &ny, &ox, &oy, &cell, &o[1], &o[2],
-                          &o[3], &o[4], &radius, &outside, &o[5]))
+    if (!PyArg_ParseTuple(args, "OnndddOOOOdpO", &o[0], &grid.nx, &grid.ny, &grid.ox, &grid.oy,
+                          &grid.cell, &o[1], &o[2], &o[3], &o[4], &radius, &outside, &o[5]))
         return NULL;
     PyObject *result = NULL;
     Py_ssize_t k = item_count(o[1]), n = item_count(o[3]);
     if (k < 0 || n < 0) return NULL;
-    if (nx < 1 || ny < 1 || !(cell > 0.0)) {
-        PyErr_SetString(PyExc_ValueError, "grid_within: need a non-empty grid and cell > 0");
-        return NULL;
-    }
-    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
-    if (b[0].itemsize != 4 || b[0].len != nx * ny * 4) {
-        PyErr_SetString(PyExc_ValueError, "grid_within: grid must be (nx, ny) int32");
-        goto done;
-    }
+    if (get_grid(o[0], &b[0], &grid, "grid_within") < 0) goto done;
     if (get_buffer(o[1], &b[1], 'd', k, 0, "sample_x") < 0) goto done;
     if (get_buffer(o[2], &b[2], 'd', k, 0, "sample_y") < 0) goto done;
     if (get_buffer(o[3], &b[3], 'd', n, 0, "px") < 0) goto done;
     if (get_buffer(o[4], &b[4], 'd', n, 0, "py") < 0) goto done;
     if (get_buffer(o[5], &b[5], '?', n, 1, "out") < 0) goto done;
-    const int32_t *g = b[0].buf;
     const double *sx = b[1].buf, *sy = b[2].buf, *px = b[3].buf, *py = b[4].buf;
     uint8_t *out = b[5].buf;
     double r2 = radius * radius;
     for (Py_ssize_t i = 0; i < n; i++) {
-        double cx = floor((px[i] - ox) / cell), cy = floor((py[i] - oy) / cell);
-        if (!(cx >= 0.0 && cx < (double)nx && cy >= 0.0 && cy < (double)ny)) {
+        int64_t owner = grid_sample(&grid, px[i], py[i]);
+        if (owner == -1) {
             out[i] = (uint8_t)(outside != 0);
             continue;
         }
-        int32_t owner = g[(Py_ssize_t)cx * ny + (Py_ssize_t)cy];
         if (owner < 0 || owner >= k) {
             PyErr_SetString(PyExc_ValueError, "grid_within: grid holds a sample out of range");
             goto done;
@@ -538,10 +555,9 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
                 d_c = di[0];
                 psi = heading0[i];
             } else {
-                double u = t[j] / knot_dt;
-                double fl = floor(u);
-                Py_ssize_t seg = fl < (double)(segments - 1) ? (Py_ssize_t)fl : segments - 1;
-                double w = clampd(u - (double)seg, 0.0, 1.0);
+                Py_ssize_t seg;
+                double w;
+                knot_segment(t[j], knot_dt, segments, &seg, &w);
                 s_c = si[seg] * (1.0 - w) + si[seg + 1] * w;
                 d_c = di[seg] * (1.0 - w) + di[seg + 1] * w;
                 psi = head[seg];
@@ -595,6 +611,37 @@ static int boxes_overlap(double ax, double ay, double ah, double al, double aw, 
     if (fabs(dx * cb + dy * sb) > hbl + hal * cos_ab + haw * sin_ab) return 0;
     if (fabs(-dx * sb + dy * cb) > hbw + hal * sin_ab + haw * cos_ab) return 0;
     return 1;
+}
+
+/* overlapping_boxes(ax, ay, ah, al, aw, bx, by, bh, bl, bw, out): (N,) each; whether box a
+ * (centre, heading, length, width) and box b overlap or touch (planner.scenario.boxes_overlap). */
+static PyObject *overlapping_boxes(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[11];
+    Py_buffer b[11];
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6],
+                          &o[7], &o[8], &o[9], &o[10]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[11] = {"ax", "ay", "ah", "al", "aw", "bx",
+                                    "by", "bh", "bl", "bw", "out"};
+    for (int i = 0; i < 11; i++)
+        if (get_buffer(o[i], &b[i], i == 10 ? '?' : 'd', n, i == 10, names[i]) < 0) goto done;
+    const double *v[10];
+    for (int i = 0; i < 10; i++) v[i] = b[i].buf;
+    uint8_t *out = b[10].buf;
+    for (Py_ssize_t i = 0; i < n; i++)
+        out[i] = (uint8_t)boxes_overlap(v[0][i], v[1][i], v[2][i], v[3][i], v[4][i], v[5][i],
+                                        v[6][i], v[7][i], v[8][i], v[9][i]);
+    result = Py_None;
+    Py_INCREF(result);
+done:
+    for (int i = 0; i < 11; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    return result;
 }
 
 /* box_collisions(knots, knot_dt, heading0, length, width, t, ego_x, ego_y, ego_heading,
@@ -661,10 +708,9 @@ static PyObject *box_collisions(PyObject *self, PyObject *args) {
                 py[j] = kn[1];
                 continue;
             }
-            double u = tj / knot_dt[i];
-            double fl = floor(u);
-            Py_ssize_t seg = fl < (double)(segments - 1) ? (Py_ssize_t)fl : segments - 1;
-            double w = clampd(u - (double)seg, 0.0, 1.0);
+            Py_ssize_t seg;
+            double w;
+            knot_segment(tj, knot_dt[i], segments, &seg, &w);
             px[j] = kn[2 * seg] * (1.0 - w) + kn[2 * (seg + 1)] * w;
             py[j] = kn[2 * seg + 1] * (1.0 - w) + kn[2 * (seg + 1) + 1] * w;
         }
@@ -828,13 +874,8 @@ static PyObject *csc_violation(PyObject *self, PyObject *args) {
         PyErr_SetString(PyExc_ValueError, "csc_violation: indptr must have n + 1 entries");
         return NULL;
     }
-    if (PyObject_GetBuffer(o[0], &b[0], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
-    if (PyObject_GetBuffer(o[1], &b[1], PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) goto done;
-    if (b[0].itemsize != 4 || b[0].len != (n + 1) * 4 || b[1].itemsize != 4 ||
-        b[1].len != nnz * 4) {
-        PyErr_SetString(PyExc_ValueError, "csc_violation: indptr and indices must be int32");
-        goto done;
-    }
+    if (get_buffer(o[0], &b[0], 'I', n + 1, 0, "indptr") < 0) goto done;
+    if (get_buffer(o[1], &b[1], 'I', nnz, 0, "indices") < 0) goto done;
     if (get_buffer(o[2], &b[2], 'd', nnz, 0, "data") < 0) goto done;
     if (get_buffer(o[3], &b[3], 'd', n, 0, "x") < 0) goto done;
     if (get_buffer(o[4], &b[4], 'd', m, 0, "l") < 0) goto done;
@@ -871,6 +912,8 @@ done:
 }
 
 static PyMethodDef methods[] = {
+    {"overlapping_boxes", overlapping_boxes, METH_VARARGS,
+     "Whether pairs of oriented boxes overlap (planner.scenario)."},
     {"path_points", path_points, METH_VARARGS,
      "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
     {"csc_violation", csc_violation, METH_VARARGS,

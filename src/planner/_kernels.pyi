@@ -136,3 +136,17 @@ def csc_violation(
     m: int,
     /,
 ) -> float: ...
+def overlapping_boxes(
+    ax: np.ndarray,
+    ay: np.ndarray,
+    ah: np.ndarray,
+    al: np.ndarray,
+    aw: np.ndarray,
+    bx: np.ndarray,
+    by: np.ndarray,
+    bh: np.ndarray,
+    bl: np.ndarray,
+    bw: np.ndarray,
+    out: np.ndarray,
+    /,
+) -> None: ...

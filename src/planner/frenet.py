@@ -76,35 +76,31 @@ class _NearestSample:
         self._origin, self._cell = low, cell
         return np.ascontiguousarray(owner[nearest[0], nearest[1]], dtype=np.int32)
 
+    def _grid_args(self) -> tuple[np.ndarray, int, int, float, float, float]:
+        """The lookup grid (built on first use) as the kernels take it: the (NX, NY) int32
+        array, NX, NY, the origin x, y [m] and the cell size [m]."""
+        if self._grid is None:
+            self._grid = self._build_grid()
+        nx, ny = self._grid.shape
+        return self._grid, nx, ny, float(self._origin[0]), float(self._origin[1]), self._cell
+
     def samples(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
         """(N,) int64 sample index of each point's grid cell, -1 outside the grid, for
         contiguous float64 coordinates px, py (N,) [m]."""
-        if self._grid is None:
-            self._grid = self._build_grid()
         out = np.empty(px.size, dtype=np.int64)
-        nx, ny = self._grid.shape
-        origin_x, origin_y = (float(v) for v in self._origin)
-        _kernels.grid_samples(self._grid, nx, ny, origin_x, origin_y, self._cell, px, py, out)
+        _kernels.grid_samples(*self._grid_args(), px, py, out)
         return out
 
     def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
         """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
         [m] from the polyline through the samples (from the grid alone)."""
-        if self._grid is None:
-            self._grid = self._build_grid()
+        grid_args = self._grid_args()
         # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
         # lies within ds / 2 of a sample.
         reach = radius + 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
         out = np.empty(len(p), dtype=bool)
-        nx, ny = self._grid.shape
-        origin_x, origin_y = (float(v) for v in self._origin)
         _kernels.grid_within(
-            self._grid,
-            nx,
-            ny,
-            origin_x,
-            origin_y,
-            self._cell,
+            *grid_args,
             self._x,
             self._y,
             np.ascontiguousarray(p[:, 0]),

@@ -26,6 +26,8 @@ from typing import Any
 
 import numpy as np
 
+from planner import _kernels
+
 DEFAULT_EGO_LENGTH = 5.0  # [m] the paper's passenger car
 DEFAULT_EGO_WIDTH = 2.1  # [m]
 
@@ -42,7 +44,8 @@ def boxes_overlap(
     a: tuple[np.ndarray, np.ndarray, np.ndarray, float, float],
     b: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
 ) -> np.ndarray:
-    """Whether oriented boxes overlap or touch, element-wise (separating axis theorem).
+    """Whether oriented boxes overlap or touch, element-wise (separating axis theorem, in the
+    compiled planner._kernels, the same test as the planner's collision check).
 
     Args:
         a, b: (x, y, heading, length, width) of the boxes [m, rad], broadcast against each
@@ -51,21 +54,11 @@ def boxes_overlap(
     Returns:
         Bool array of the broadcast shape.
     """
-    ax, ay, ah, al, aw = a
-    bx, by, bh, bl, bw = b
-    dx, dy = bx - ax, by - ay
-    ca, sa, cb, sb = np.cos(ah), np.sin(ah), np.cos(bh), np.sin(bh)
-    # |cos| and |sin| of the angle between the boxes give each box's extent on the other's axes.
-    cos_ab = np.abs(ca * cb + sa * sb)
-    sin_ab = np.abs(sa * cb - ca * sb)
-    hal, haw, hbl, hbw = 0.5 * al, 0.5 * aw, 0.5 * bl, 0.5 * bw
-    apart = (
-        (np.abs(dx * ca + dy * sa) > hal + hbl * cos_ab + hbw * sin_ab)
-        | (np.abs(-dx * sa + dy * ca) > haw + hbl * sin_ab + hbw * cos_ab)
-        | (np.abs(dx * cb + dy * sb) > hbl + hal * cos_ab + haw * sin_ab)
-        | (np.abs(-dx * sb + dy * cb) > hbw + hal * sin_ab + haw * cos_ab)
-    )
-    return np.asarray(~apart)
+    values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*a, *b)))
+    ax, ay, ah, al, aw, bx, by, bh, bl, bw = (np.ascontiguousarray(v).reshape(-1) for v in values)
+    out = np.empty(ax.size, dtype=bool)
+    _kernels.overlapping_boxes(ax, ay, ah, al, aw, bx, by, bh, bl, bw, out)
+    return out.reshape(values[0].shape)
 
 
 def interpolate_knots(
