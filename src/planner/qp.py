@@ -120,9 +120,8 @@ class _CachedSolver:
 # with OSQP's scaling off that is a numeric refactorisation of the same KKT pattern, which
 # gives bit for bit the solver a fresh set-up would (tests/planner/test_qp.py), at a third of
 # its cost.
-_osqp_cache: OrderedDict[bytes, _CachedSolver] = OrderedDict()
+_osqp_cache: OrderedDict[tuple[object, ...], _CachedSolver] = OrderedDict()
 _OSQP_CACHE_SIZE = 64
-_key_memo: dict[tuple[object, ...], bytes] = {}
 
 
 def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
@@ -151,26 +150,12 @@ def clear_qp_cache() -> None:
     _osqp_cache.clear()
 
 
-def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
-    """A digest of P, the sparsity pattern of A and the settings (remembered per builder's
-    pattern key and settings)."""
-    if problem.pattern_key is not None:
-        memo = (problem.pattern_key, problem.P.shape, problem.A.shape, settings)
-        key = _key_memo.get(memo)
-        if key is None:
-            key = _digest(problem, settings)
-            if len(_key_memo) >= _OSQP_CACHE_SIZE:
-                _key_memo.clear()
-            _key_memo[memo] = key
-        return key
-    return _digest(problem, settings)
-
-
-def _digest(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
-    h = hashlib.blake2b(digest_size=16)
-    if problem.pattern_key is not None:
-        h.update(problem.pattern_key)
-    else:
+def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[object, ...]:
+    """What identifies a solver: the builder's key of P and of A's pattern (or, without one, a
+    digest of those matrices), the shapes and the settings."""
+    pattern = problem.pattern_key
+    if pattern is None:
+        h = hashlib.blake2b(digest_size=16)
         for array in (
             problem.P.indptr,
             problem.P.indices,
@@ -179,8 +164,8 @@ def _digest(problem: QuadraticProgram, settings: SolverConfig) -> bytes:
             problem.A.indices,
         ):
             h.update(np.ascontiguousarray(array).tobytes())
-    h.update(repr((problem.P.shape, problem.A.shape, settings)).encode())
-    return h.digest()
+        pattern = h.digest()
+    return (pattern, problem.P.shape, problem.A.shape, settings)
 
 
 def _extension(solver: Any) -> Any | None:
