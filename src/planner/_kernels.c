@@ -83,11 +83,15 @@ static void knot_segment(double t, double dt, Py_ssize_t segments, Py_ssize_t *s
     *w = clampd(u - (double)*seg, 0.0, 1.0);
 }
 
-/* Angles wrapped to [-pi, pi): (a + pi) mod 2 pi - pi with Python's floor modulo. */
+/* Angles wrapped to [-pi, pi): (a + pi) mod 2 pi - pi with Python's floor modulo. fmod
+ * returns its argument unchanged when that is already in [0, 2 pi): skipped then. */
 static double wrap_angle(double a) {
     const double two_pi = 2.0 * PI;
-    double m = fmod(a + PI, two_pi);
-    if (m < 0.0) m += two_pi;
+    double m = a + PI;
+    if (!(m >= 0.0 && m < two_pi)) {
+        m = fmod(m, two_pi);
+        if (m < 0.0) m += two_pi;
+    }
     return m - PI;
 }
 

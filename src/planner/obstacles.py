@@ -375,9 +375,13 @@ def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
     s_max = np.full(n1, np.inf)
     follow_base = np.full(n1, np.inf)
     stops: list[float] = []
+    # Most parts share the unbounded array: the minimum with it changes nothing.
+    none = _unbounded(n1)
     for part in analysis.parts:
-        s_max = np.minimum(s_max, part.s_max)
-        follow_base = np.minimum(follow_base, part.follow_base)
+        if part.s_max is not none:
+            np.minimum(s_max, part.s_max, out=s_max)
+        if part.follow_base is not none:
+            np.minimum(follow_base, part.follow_base, out=follow_base)
         stops.extend(part.stop_s)
     return ObstacleConstraints(
         s_max=s_max,

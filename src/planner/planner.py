@@ -45,7 +45,7 @@ from planner.profiles import (
     time_parameterise,
     velocity_profile,
 )
-from planner.qp import clear_qp_cache, solve
+from planner.qp import clear_qp_cache, constraint_violation, solve
 from planner.route import find_route
 from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
 from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
@@ -528,7 +528,10 @@ def solve_speed(
             # ADMM can stall on nearly degenerate problems (the only feasible plans hug the
             # hardest stop); an iterate that keeps every bound to _USABLE_VIOLATION is used,
             # and reintegrated below so that the motion limits hold exactly.
-            usable = result.status == "max_iter" and result.violation <= _USABLE_VIOLATION
+            usable = (
+                result.status == "max_iter"
+                and constraint_violation(qp, result.x) <= _USABLE_VIOLATION
+            )
             if not (result.ok or usable):
                 solution = None
                 break

@@ -68,8 +68,9 @@ class QPSolution:
         status: "solved", "infeasible", "max_iter" or "error".
         iterations: Solver iterations (0 when the backend does not say).
         solve_time_s: Wall time of the solver call [s].
-        violation: Largest constraint violation of x, max(l - A x, A x - u, 0) (inf when x
-            is not finite).
+
+    How far x breaks the constraints is constraint_violation(problem, x), computed where a
+    caller needs it (an iterate that hit the iteration limit).
     """
 
     x: np.ndarray
@@ -77,7 +78,6 @@ class QPSolution:
     status: str
     iterations: int
     solve_time_s: float
-    violation: float = 0.0
 
     @property
     def ok(self) -> bool:
@@ -274,14 +274,7 @@ def solve_osqp(
         x = np.full(problem.num_variables, np.nan)
     if y is None or y.shape != (problem.num_constraints,) or not np.isfinite(y).all():
         y = np.zeros(problem.num_constraints)
-    return QPSolution(
-        x=x,
-        y=y,
-        status=status,
-        iterations=iterations,
-        solve_time_s=elapsed,
-        violation=constraint_violation(problem, x),
-    )
+    return QPSolution(x=x, y=y, status=status, iterations=iterations, solve_time_s=elapsed)
 
 
 def solve_qpsolvers(
