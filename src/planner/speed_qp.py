@@ -22,8 +22,13 @@ position bound is skipped for the next (see planner.planner). Without slack vari
 converges in far fewer iterations on this problem than with exact-penalty slacks (measured:
 25-300 against 1,000-6,000).
 
+Each follow row is scaled to the Euclidean norm FOLLOW_ROW_NORM: with c_k up to about 15 s
+(t_idle + v / |a_e|) the unscaled rows dominate ADMM's step, and OSQP's own scaling is off (see
+planner.config.SolverConfig). Measured on the 16 examples and 26 dense 20-object scenes:
+4,565 iterations unscaled, 3,785 at norm 1, 3,175 at 2, 3,015 at 3, 3,070 at 4, 3,285 at 6.
+
 The matrices depend only on (N, dt, weights); they are built once and cached, and each plan
-fills the vectors q, l and u (and the follow coefficients c_k when it follows an object).
+fills the vectors q, l and u and the follow rows' coefficients.
 """
 
 from __future__ import annotations
@@ -38,6 +43,9 @@ from scipy import sparse
 
 from planner.config import CostConfig
 from planner.qp import QuadraticProgram
+
+# Euclidean norm of every follow row in the QP (module docstring) [-].
+FOLLOW_ROW_NORM = 3.0
 
 
 @dataclass(frozen=True)
@@ -228,6 +236,7 @@ class SpeedMatrices:
             order: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
             follow (N+1).
         coef_index: (N+1,) positions of the follow rows' speed coefficients in A.data.
+        position_index: (N+1,) positions of the follow rows' position coefficients in A.data.
         pattern_key: A digest of (N, dt, weights), which fix P and the pattern of A (the
             QP layer caches its solvers by it).
     """
@@ -235,6 +244,7 @@ class SpeedMatrices:
     P: sparse.csc_matrix
     A: sparse.csc_matrix
     coef_index: np.ndarray
+    position_index: np.ndarray
     pattern_key: bytes
 
 
@@ -259,17 +269,28 @@ def speed_qp_matrices(steps: int, dt: float, cost: CostConfig) -> SpeedMatrices:
     )
     assert A.shape == (layout.num_constraints, layout.size)
     first_follow_row = layout.num_constraints - layout.n1
-    coef_index = np.empty(layout.n1, dtype=np.intp)
-    for k in range(layout.n1):
-        col = layout.v.start + k
-        start, stop = A.indptr[col], A.indptr[col + 1]
-        hit = np.flatnonzero(A.indices[start:stop] == first_follow_row + k)
-        coef_index[k] = start + hit[0]
+
+    def follow_entries(first_column: int) -> np.ndarray:
+        """Positions in A.data of the follow rows' entries in columns first_column + k."""
+        index = np.empty(layout.n1, dtype=np.intp)
+        for k in range(layout.n1):
+            start, stop = A.indptr[first_column + k], A.indptr[first_column + k + 1]
+            hit = np.flatnonzero(A.indices[start:stop] == first_follow_row + k)
+            index[k] = start + hit[0]
+        index.setflags(write=False)
+        return index
+
+    coef_index, position_index = follow_entries(layout.v.start), follow_entries(layout.s.start)
     P.data.setflags(write=False)
     A.data.setflags(write=False)
-    coef_index.setflags(write=False)
     key = hashlib.blake2b(repr((steps, dt, cost)).encode(), digest_size=16).digest()
-    return SpeedMatrices(P, A, coef_index, key)
+    return SpeedMatrices(P, A, coef_index, position_index, key)
+
+
+def follow_row_scale(follow_coef: np.ndarray) -> np.ndarray:
+    """(N+1,) factors r_k that give the follow rows r_k (s_k + c_k v_k) <= r_k f_k the norm
+    FOLLOW_ROW_NORM (c_k: follow_coef (N+1,) [s])."""
+    return FOLLOW_ROW_NORM / np.sqrt(1.0 + follow_coef**2)
 
 
 @functools.lru_cache(maxsize=64)
@@ -311,14 +332,13 @@ def build_speed_qp(
     layout = SpeedLayout(problem.steps)
     n, n1, dt = layout.steps, layout.n1, problem.dt
     mats = speed_qp_matrices(n, dt, cost)
-    A = mats.A
-    if not np.array_equal(A.data[mats.coef_index], problem.follow_coef):
-        data = A.data.copy()
-        data[mats.coef_index] = problem.follow_coef
-        # A shallow copy sharing the (read-only) pattern with new values: the constructor
-        # would check the pattern again, 20 us a build.
-        A = copy.copy(A)
-        A.data = data
+    scale = follow_row_scale(problem.follow_coef)
+    A = copy.copy(mats.A)
+    # A shallow copy sharing the (read-only) pattern with new values: the constructor would
+    # check the pattern again, 20 us a build.
+    A.data = mats.A.data.copy()
+    A.data[mats.position_index] = scale
+    A.data[mats.coef_index] = scale * problem.follow_coef
     q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
     template_lower, template_upper = _bound_templates(n, limits)
     lower, upper = template_lower.copy(), template_upper.copy()
@@ -328,7 +348,7 @@ def build_speed_qp(
     follow = slice(lower.size - n1, lower.size)
     lower[s_rows], upper[s_rows] = problem.s_min, problem.s_max
     upper[v_rows] = problem.v_max
-    upper[follow] = problem.follow_max
+    upper[follow] = scale * problem.follow_max
     # Initial state: the first sample of each box (l = u).
     s_row, v_row, a_row = 2 * n, 2 * n + n1, 2 * n + 2 * n1
     lower[s_row] = upper[s_row] = problem.s0
