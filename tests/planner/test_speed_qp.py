@@ -1,0 +1,102 @@
+"""The speed QP: known answers, and the follow rows' scaling leaves the solution unchanged."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import planner.speed_qp as speed_qp
+from planner.config import CostConfig, SolverConfig
+from planner.qp import solve
+from planner.speed_qp import FOLLOW_ROW_NORM, MotionLimits, SpeedProblem, build_speed_qp
+
+DT, STEPS = 0.1, 50
+T = np.arange(STEPS + 1) * DT
+HARD = MotionLimits(min_accel=-2.5, max_accel=1.0, min_jerk=-1.5, max_jerk=1.5)
+TIGHT = SolverConfig(eps_abs=1.0e-9, eps_rel=1.0e-9, max_iter=200_000)
+
+
+def problem(v0: float, follow_coef: np.ndarray, follow_max: np.ndarray) -> SpeedProblem:
+    """The ego from s = 0 at v0 [m/s], tracking v0 with a 15 m/s bound and the given follow
+    rows s_k + c_k v_k <= f_k."""
+    n1 = STEPS + 1
+    return SpeedProblem(
+        dt=DT,
+        s0=0.0,
+        v0=v0,
+        a0=0.0,
+        v_ref=np.full(n1, v0),
+        v_max=np.full(n1, 15.0),
+        s_max=np.full(n1, np.inf),
+        s_min=np.full(n1, -np.inf),
+        follow_coef=follow_coef,
+        follow_max=follow_max,
+    )
+
+
+def solved(p: SpeedProblem, settings: SolverConfig = TIGHT) -> tuple[np.ndarray, ...]:
+    qp, layout = build_speed_qp(p, HARD, CostConfig())
+    guess = np.concatenate([p.v0 * T, np.full(STEPS + 1, p.v0), np.zeros(STEPS + 1)])
+    result = solve(qp, guess, settings)
+    assert result.status == "solved"
+    return result.x[layout.s], result.x[layout.v], result.x[layout.a]
+
+
+def lead_problem() -> SpeedProblem:
+    """A follow row that binds: s + 14 v <= 200 m holds at the start (168 m) but not at
+    12 m/s for long, so the ego slows down."""
+    return problem(12.0, np.full(STEPS + 1, 14.0), np.full(STEPS + 1, 200.0))
+
+
+def test_no_binding_constraint_keeps_the_initial_speed() -> None:
+    s, v, a = solved(problem(10.0, np.ones(STEPS + 1), np.full(STEPS + 1, np.inf)))
+    np.testing.assert_allclose(v, 10.0, atol=1.0e-6)
+    np.testing.assert_allclose(s, 10.0 * T, atol=1.0e-6)
+    np.testing.assert_allclose(a, 0.0, atol=1.0e-6)
+
+
+def test_every_follow_row_has_the_set_norm() -> None:
+    coef = np.linspace(2.0, 15.0, STEPS + 1)
+    p = problem(12.0, coef, np.full(STEPS + 1, 300.0))
+    qp, _ = build_speed_qp(p, HARD, CostConfig())
+    rows = qp.A.tocsr()[-(STEPS + 1) :]
+    np.testing.assert_allclose(np.sqrt(rows.multiply(rows).sum(axis=1)).A1, FOLLOW_ROW_NORM)
+    # The coefficients' ratio is c_k and the bound is scaled with the row.
+    speed = rows[:, STEPS + 1 : 2 * (STEPS + 1)].diagonal()
+    position = rows[:, : STEPS + 1].diagonal()
+    np.testing.assert_allclose(speed / position, coef, rtol=1.0e-12)
+    np.testing.assert_allclose(qp.u[-(STEPS + 1) :] / position, 300.0, rtol=1.0e-12)
+
+
+def test_a_binding_follow_row_slows_the_ego_and_holds() -> None:
+    s, v, _ = solved(lead_problem())
+    assert v[-1] < 11.0
+    assert (s + 14.0 * v <= 200.0 + 1.0e-6).all()
+    assert np.isclose((s + 14.0 * v).max(), 200.0, atol=1.0e-4)  # it binds
+
+
+@pytest.mark.parametrize("norm", [None, 1.0])
+def test_the_scaling_leaves_the_solution_unchanged(monkeypatch, norm) -> None:
+    reference = solved(lead_problem())
+    if norm is None:  # unscaled rows s_k + c_k v_k <= f_k
+        monkeypatch.setattr(speed_qp, "follow_row_scale", lambda c: np.ones_like(c))
+    else:
+        monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", norm)
+    s, v, a = solved(lead_problem())
+    np.testing.assert_allclose(s, reference[0], atol=1.0e-5)
+    np.testing.assert_allclose(v, reference[1], atol=1.0e-5)
+    np.testing.assert_allclose(a, reference[2], atol=1.0e-4)  # the least determined
+
+
+def test_the_scaling_saves_iterations_at_the_default_tolerance(monkeypatch) -> None:
+    """The reason for the scaling (module docstring), on a problem with a binding row."""
+
+    def iterations() -> int:
+        p = lead_problem()
+        qp, _ = build_speed_qp(p, HARD, CostConfig())
+        guess = np.concatenate([p.v0 * T, np.full(STEPS + 1, p.v0), np.zeros(STEPS + 1)])
+        return solve(qp, guess, SolverConfig()).iterations
+
+    scaled = iterations()
+    monkeypatch.setattr(speed_qp, "follow_row_scale", lambda c: np.ones_like(c))
+    assert scaled < iterations()
