@@ -71,7 +71,9 @@ class Labels:
             planned).
         plans: Number of planner calls made.
         plan_time_s: Their summed wall time [s].
-        solve_time_s: The part of it spent in the QP solver [s].
+        solve_time_s: Time in the QP solver [s], each solve once: the empty-scene plan's
+            (solved when the scene is prepared, then reused) and those of the plans that
+            differ from it.
     """
 
     object_ids: tuple[str, ...]
@@ -185,7 +187,7 @@ class _Planner:
         self.known: dict[tuple[int, ...], PlanResult] = {}
         self.calls = 0
         self.plan_time_s = 0.0
-        self.solve_time_s = 0.0
+        self.solve_time_s = self.prepared.free.solve_time_s
 
     def plan(self, objects: tuple[int, ...]) -> PlanResult:
         """The plan with the objects at these indices (ascending) only."""
@@ -193,6 +195,9 @@ class _Planner:
             result = plan_prepared(self.prepared, list(objects))
             self.calls += 1
             self.plan_time_s += result.plan_time_s
-            self.solve_time_s += result.solve_time_s
+            # A plan the objects leave unchanged reuses the empty-scene plan, whose solve
+            # was counted when the scene was prepared.
+            if not result.speed_reused:
+                self.solve_time_s += result.solve_time_s
             self.known[objects] = result
         return self.known[objects]

@@ -117,8 +117,8 @@ class PlanResult:
     Attributes:
         status: ok, or fallback when no QP solution existed.
         trajectory: The planned trajectory.
-        solve_time_s: Time spent in the QP solver [s].
-        iterations: QP solver iterations, summed over the solves of this plan.
+        solve_time_s: Time the QP solves of this plan's speed profile took [s].
+        iterations: QP solver iterations, summed over those solves.
         relaxed: Which comfortable limits were given up: 'accel_jerk' (hard limits used),
             'speed_limit' (the speed bound was raised to what a stop from the initial speed can
             reach), 'rss' (a lead is closer than the RSS distance and cannot be let go far
@@ -129,6 +129,9 @@ class PlanResult:
         decisions: What the planner decided about each object (planner.obstacles).
         collisions: Objects whose predicted boxes the plan still overlaps (unavoidable:
             e.g. an object driving into the ego from behind or cutting in too close).
+        speed_reused: Whether the speed profile is the empty-scene plan's, reused as it is
+            (the objects leave it unchanged): it is solved once per ego state and cached, so
+            solve_time_s and iterations are that earlier solve's.
     """
 
     status: PlanStatus
@@ -140,6 +143,7 @@ class PlanResult:
     path: ReferencePath
     decisions: tuple[ObjectDecision, ...] = ()
     collisions: tuple[str, ...] = ()
+    speed_reused: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -804,6 +808,7 @@ def plan_prepared(
         path=road.path,
         decisions=decisions,
         collisions=collisions,
+        speed_reused=solution is prepared.free,
     )
 
 

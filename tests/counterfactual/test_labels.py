@@ -10,6 +10,7 @@ from cf_support import HALF_PI, by_definition, car, fig1, fig4
 
 from counterfactual import LabelConfig, Mode, ade, label, relevance
 from planner import Scenario, Trajectory
+from planner.planner import plan_prepared, prepare
 
 
 def _trajectory(x: np.ndarray, y: np.ndarray) -> Trajectory:
@@ -68,6 +69,10 @@ def test_car_behind_the_ego_is_exactly_irrelevant() -> None:
     )  # fmt: skip
     assert relevance(scene, "add") == {"behind": 0.0}
     assert relevance(scene, "remove") == {"behind": 0.0}
+    # Every plan reuses the empty-scene plan: its solve is the only one counted, once.
+    labels = label(scene)
+    assert labels.plans == 2
+    assert labels.solve_time_s == prepare(scene).free.solve_time_s > 0.0
 
 
 def test_lead_car_standing_in_the_lane_is_relevant() -> None:
@@ -84,6 +89,10 @@ def test_lead_car_standing_in_the_lane_is_relevant() -> None:
     # Alone it is the whole scene: both counterfactuals compare the same two plans.
     assert labels.add[0] > 1.0
     assert labels.remove[0] == labels.add[0]
+    # The empty-scene plan's solve and the one with the car, each once.
+    with_car = plan_prepared(prepare(scene))
+    assert not with_car.speed_reused
+    assert labels.solve_time_s > prepare(scene).free.solve_time_s
 
 
 def test_empty_scene_has_no_labels() -> None:

@@ -82,7 +82,9 @@ def test_fig1_confounding_each_priority_car_alone_makes_the_ego_wait() -> None:
 )
 def test_objects_that_never_enter_the_corridor_ahead_leave_the_plan_bit_for_bit(other) -> None:
     ego_state = ego(-2.0, 40.0, SOUTH, V_LIMIT, GOAL_BOTTOM)
-    assert identical(plan(scene(ego_state, other)), plan(scene(ego_state)))
+    result = plan(scene(ego_state, other))
+    assert identical(result, plan(scene(ego_state)))
+    assert result.speed_reused
 
 
 def test_a_stopped_car_ahead_makes_the_ego_stop_5_m_behind_it() -> None:
@@ -90,6 +92,7 @@ def test_a_stopped_car_ahead_makes_the_ego_stop_5_m_behind_it() -> None:
     stopped = car("stopped", -2.0, 20.0, SOUTH, 0.0)  # 80 m ahead
     result = plan(scene(ego_state, stopped))
     assert decision(result, "stopped") is Decision.STOP
+    assert not result.speed_reused
     # 70 m to the stop point at 13.89 m/s: too short for -1 m/s^2 (103 m), not for -2.5.
     assert result.relaxed == ("accel_jerk",)
     tr = result.trajectory
