@@ -235,7 +235,8 @@ class SolverConfig:
     and keeps it through later updates of q, so a reused solver object would give results
     (at the last bits) that depend on the first problem it saw. Our variables are already of
     similar magnitude (s relative to the ego, v, a) and unscaled ADMM took fewer iterations
-    on the examples (585 against 795 over 14 solves at rho 0.3).
+    on the examples (585 against 795 over 14 solves at rho 0.3); the speed QP scales its
+    follow rows itself, by fixed factors (planner.speed_qp.FOLLOW_ROW_NORM).
 
     The tolerances were chosen on the examples (see README, "Planner speed"): 1e-3 took 5-150
     iterations against 25-350 at 1e-4, with positions within 0.1 m of a 1e-7 reference
