@@ -698,22 +698,22 @@ def _corridor_hits(
     solution: SpeedSolution,
     t: np.ndarray,
     length: float,
-    ids: tuple[str, ...],
+    rows: list[int],
     analysis_dt: float,
-) -> tuple[str, ...]:
-    """Objects whose corridor occupancy overlaps the ego box at a planned step: those the
-    ego meant to pass first and now meets (the reported collisions are checked box against
-    box, _box_collisions)."""
+) -> list[int]:
+    """Those of the objects at `rows` (the ones the ego meant to pass first) whose corridor
+    occupancy overlaps the ego box at a planned step: the ego now meets them (the reported
+    collisions are checked box against box, _box_collisions)."""
+    if not rows:
+        return []
     occ = constraints.occupancy
     idx = np.minimum(np.rint(t / analysis_dt).astype(int), occ.t.size - 1)
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
-    hit = occ.inside[:, idx] & (occ.s_lo[:, idx] <= front) & (occ.s_hi[:, idx] >= rear)
-    # Nudged objects are passed laterally: the corridor along the path says nothing of them.
-    nudged = [d.decision is Decision.NUDGE for d in constraints.decisions]
-    hit[np.asarray(nudged, dtype=bool)] = False
+    at = np.ix_(rows, idx)
+    hit = occ.inside[at] & (occ.s_lo[at] <= front) & (occ.s_hi[at] >= rear)
     hits: list[bool] = np.asarray(hit.any(axis=1)).tolist()
-    return tuple(oid for oid, h in zip(ids, hits, strict=True) if h)
+    return [j for j, h in zip(rows, hits, strict=True) if h]
 
 
 @dataclass(frozen=True, eq=False)
@@ -870,12 +870,9 @@ def _plan_with_objects(
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
     passing = [j for j, d in enumerate(constraints.decisions) if d.decision is Decision.PASS]
-    in_the_way: tuple[str, ...] = ()
-    if passing:
-        in_the_way = _corridor_hits(
-            constraints, solution, t, ego.length, objects.ids, cfg.obstacles.analysis_dt
-        )
-    passed = [j for j in passing if objects.ids[j] in in_the_way]
+    passed = _corridor_hits(
+        constraints, solution, t, ego.length, passing, cfg.obstacles.analysis_dt
+    )
     if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
         # its way. Yield to those too and plan again.
