@@ -232,9 +232,9 @@ class SpeedMatrices:
 
     Attributes:
         P: (n, n) CSC upper triangle of the cost Hessian.
-        A: (m, n) CSC constraint matrix with placeholder follow coefficients c_k = 1. Row
-            order: dynamics (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) |
-            follow (N+1).
+        A: (m, n) CSC constraint matrix with placeholder follow rows s_k + v_k (each
+            problem sets their scaled coefficients r_k and r_k c_k). Row order: dynamics
+            (2N) | s box (N+1) | v box (N+1) | a box (N+1) | jerk (N) | follow (N+1).
         coef_index: (N+1,) positions of the follow rows' speed coefficients in A.data.
         position_index: (N+1,) positions of the follow rows' position coefficients in A.data.
         pattern_key: A digest of (N, dt, weights), which fix P and the pattern of A (the
