@@ -63,6 +63,13 @@ static int get_buffer(PyObject *obj, Py_buffer *b, char kind, Py_ssize_t count, 
     return 0;
 }
 
+/* Releases the first n buffers of b that were acquired (get_buffer leaves the others with
+ * obj NULL, as memset leaves them before). */
+static void release_buffers(Py_buffer *b, int n) {
+    for (int i = 0; i < n; i++)
+        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+}
+
 /* The item count of a buffer (its length along all axes), or -1 with an error set. */
 static Py_ssize_t item_count(PyObject *obj) {
     Py_buffer b;
@@ -279,12 +286,10 @@ static PyObject *frenet_refine(PyObject *self, PyObject *args) {
         }
         project_point(&p, px[i], py[i], &seg[i], &s_out[i], &d_out[i]);
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
     free(boxes);
-    for (int i = 0; i < 13; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 13);
     return result;
 }
 
@@ -335,11 +340,9 @@ static PyObject *grid_samples(PyObject *self, PyObject *args) {
     const double *px = b[1].buf, *py = b[2].buf;
     int64_t *out = b[3].buf;
     for (Py_ssize_t i = 0; i < n; i++) out[i] = grid_sample(&grid, px[i], py[i]);
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 4; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 4);
     return result;
 }
 
@@ -382,11 +385,9 @@ static PyObject *grid_within(PyObject *self, PyObject *args) {
         double dx = sx[owner] - px[i], dy = sy[owner] - py[i];
         out[i] = dx * dx + dy * dy <= r2;
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 6; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 6);
     return result;
 }
 
@@ -454,11 +455,9 @@ static PyObject *clip_boxes(PyObject *self, PyObject *args) {
     uint8_t *ok = b[7].buf;
     for (Py_ssize_t i = 0; i < n; i++)
         ok[i] = (uint8_t)clip_box(s[i], d[i], phi[i], len[i], wid[i], half_width, &lo[i], &hi[i]);
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 8; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 8);
     return result;
 }
 
@@ -592,13 +591,11 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
         for (Py_ssize_t j = 0; j < nt; j++)
             if (sp[j] < 0.0) sp[j] = 0.0;
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
     free(sc);
     free(head);
-    for (int i = 0; i < 15; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 15);
     return result;
 }
 
@@ -640,11 +637,9 @@ static PyObject *overlapping_boxes(PyObject *self, PyObject *args) {
     for (Py_ssize_t i = 0; i < n; i++)
         out[i] = (uint8_t)boxes_overlap(v[0][i], v[1][i], v[2][i], v[3][i], v[4][i], v[5][i],
                                         v[6][i], v[7][i], v[8][i], v[9][i]);
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 11; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 11);
     return result;
 }
 
@@ -736,14 +731,12 @@ static PyObject *box_collisions(PyObject *self, PyObject *args) {
             }
         }
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
     free(px);
     free(py);
     free(hd);
-    for (int i = 0; i < 10; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 10);
     return result;
 }
 
@@ -796,11 +789,9 @@ static PyObject *reintegrate(PyObject *self, PyObject *args) {
             s[k + 1] = s[k] + v[k] * dt + acc[k] * dt2 / 3.0 + acc[k + 1] * dt2 / 6.0;
         }
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 4; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 4);
     return result;
 }
 
@@ -851,11 +842,9 @@ static PyObject *path_points(PyObject *self, PyObject *args) {
         yo[i] = y0 + d[i] * cos(heading);
         ho[i] = wrap_angle(heading);
     }
-    result = Py_None;
-    Py_INCREF(result);
+    result = Py_NewRef(Py_None);
 done:
-    for (int i = 0; i < 12; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 12);
     return result;
 }
 
@@ -910,8 +899,7 @@ static PyObject *csc_violation(PyObject *self, PyObject *args) {
     result = PyFloat_FromDouble(worst);
 done:
     free(ax);
-    for (int i = 0; i < 6; i++)
-        if (b[i].obj != NULL) PyBuffer_Release(&b[i]);
+    release_buffers(b, 6);
     return result;
 }
 
