@@ -3,7 +3,7 @@
  * 200 numpy calls in them). Each kernel is the element-wise maths of the Python code it
  * replaced, in the same order of operations, so that plans and labels stay bit for bit what
  * the numpy code gave; the callers (planner.frenet, planner.obstacles, planner.planner,
- * planner.qp) own the documentation and the shapes.
+ * planner.scenario) own the documentation and the shapes.
  *
  * Arrays come in through the buffer protocol: C-contiguous float64, int64, int32 or bool
  * buffers, each checked here for its type and its length against the counts the others imply
@@ -848,68 +848,11 @@ done:
     return result;
 }
 
-/* csc_violation(indptr, indices, data, x, l, u, m) -> max(l - A x, A x - u, 0) over the m rows
- * of the CSC matrix A with int32 indices (planner.qp.constraint_violation; A x summed column by
- * column, as scipy does). */
-static PyObject *csc_violation(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[6];
-    Py_buffer b[6];
-    Py_ssize_t m;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOn", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &m))
-        return NULL;
-    PyObject *result = NULL;
-    double *ax = NULL;
-    Py_ssize_t ncol1 = item_count(o[0]), nnz = item_count(o[1]), n = item_count(o[3]);
-    if (ncol1 < 0 || nnz < 0 || n < 0) return NULL;
-    if (ncol1 != n + 1 || m < 0) {
-        PyErr_SetString(PyExc_ValueError, "csc_violation: indptr must have n + 1 entries");
-        return NULL;
-    }
-    if (get_buffer(o[0], &b[0], 'I', n + 1, 0, "indptr") < 0) goto done;
-    if (get_buffer(o[1], &b[1], 'I', nnz, 0, "indices") < 0) goto done;
-    if (get_buffer(o[2], &b[2], 'd', nnz, 0, "data") < 0) goto done;
-    if (get_buffer(o[3], &b[3], 'd', n, 0, "x") < 0) goto done;
-    if (get_buffer(o[4], &b[4], 'd', m, 0, "l") < 0) goto done;
-    if (get_buffer(o[5], &b[5], 'd', m, 0, "u") < 0) goto done;
-    const int32_t *indptr = b[0].buf;
-    const int32_t *indices = b[1].buf;
-    const double *data = b[2].buf, *x = b[3].buf, *l = b[4].buf, *u = b[5].buf;
-    ax = calloc((size_t)(m > 0 ? m : 1), sizeof(double));
-    if (ax == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
-    for (Py_ssize_t j = 0; j < n; j++) {
-        for (int32_t q = indptr[j]; q < indptr[j + 1]; q++) {
-            if (q < 0 || q >= nnz || indices[q] < 0 || indices[q] >= m) {
-                PyErr_SetString(PyExc_ValueError, "csc_violation: index out of range");
-                goto done;
-            }
-            ax[indices[q]] += data[q] * x[j];
-        }
-    }
-    double worst = 0.0;
-    for (Py_ssize_t i = 0; i < m; i++) {
-        double below = l[i] - ax[i], above = ax[i] - u[i];
-        double over = below > above ? below : above;
-        if (over > worst) worst = over;
-    }
-    result = PyFloat_FromDouble(worst);
-done:
-    free(ax);
-    release_buffers(b, 6);
-    return result;
-}
-
 static PyMethodDef methods[] = {
     {"overlapping_boxes", overlapping_boxes, METH_VARARGS,
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
     {"path_points", path_points, METH_VARARGS,
      "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
-    {"csc_violation", csc_violation, METH_VARARGS,
-     "Largest bound violation of A x for a CSC matrix (planner.qp)."},
     {"grid_within", grid_within, METH_VARARGS,
      "Whether points lie within a radius of their grid cell's path sample (planner.frenet)."},
     {"reintegrate", reintegrate, METH_VARARGS,

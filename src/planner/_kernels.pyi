@@ -126,16 +126,6 @@ def path_points(
     heading_out: np.ndarray,
     /,
 ) -> None: ...
-def csc_violation(
-    indptr: np.ndarray,
-    indices: np.ndarray,
-    data: np.ndarray,
-    x: np.ndarray,
-    l: np.ndarray,
-    u: np.ndarray,
-    m: int,
-    /,
-) -> float: ...
 def overlapping_boxes(
     ax: np.ndarray,
     ay: np.ndarray,

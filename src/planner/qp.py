@@ -22,7 +22,6 @@ import numpy as np
 import osqp
 from scipy import sparse
 
-from planner import _kernels
 from planner.config import SolverConfig
 
 
@@ -125,22 +124,10 @@ _OSQP_CACHE_SIZE = 64
 
 
 def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
-    """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x); compiled
-    (planner._kernels) for the int32-indexed matrices scipy builds for problems this size."""
+    """max(l - A x, A x - u, 0) over the rows (inf for a non-finite x)."""
     if not np.isfinite(x).all():
         return float("inf")
-    A = problem.A
-    if A.format == "csc" and A.indptr.dtype == np.int32 and A.indices.dtype == np.int32:
-        return _kernels.csc_violation(
-            A.indptr,
-            A.indices,
-            np.ascontiguousarray(A.data, dtype=float),
-            np.ascontiguousarray(x, dtype=float),
-            np.ascontiguousarray(problem.l, dtype=float),
-            np.ascontiguousarray(problem.u, dtype=float),
-            A.shape[0],
-        )
-    ax = A @ x
+    ax = problem.A @ x
     over = np.maximum(problem.l - ax, ax - problem.u)
     return float(max(over.max(initial=0.0), 0.0))
 
