@@ -90,6 +90,19 @@ static void knot_segment(double t, double dt, Py_ssize_t segments, Py_ssize_t *s
     *w = clampd(u - (double)*seg, 0.0, 1.0);
 }
 
+/* The heading [rad] of each of `steps` steps between consecutive points (x[k stride],
+ * y[k stride]), k = 0..steps: a step under 1 cm keeps the heading before it, the first keeps
+ * `initial` (planner.scenario.segment_headings). Written to out (steps,). */
+static void step_headings(const double *x, const double *y, Py_ssize_t stride, Py_ssize_t steps,
+                          double initial, double *out) {
+    double current = initial;
+    for (Py_ssize_t k = 0; k < steps; k++) {
+        double dx = x[(k + 1) * stride] - x[k * stride], dy = y[(k + 1) * stride] - y[k * stride];
+        if (hypot(dx, dy) > 1.0e-2) current = atan2(dy, dx);
+        out[k] = current;
+    }
+}
+
 /* Angles wrapped to [-pi, pi): (a + pi) mod 2 pi - pi with Python's floor modulo. fmod
  * returns its argument unchanged when that is already in [0, 2 pi): skipped then. */
 static double wrap_angle(double a) {
@@ -543,13 +556,7 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
     for (Py_ssize_t q = 0; q < nrows; q++) {
         Py_ssize_t i = (Py_ssize_t)rows[q];
         const double *kn = knots + 2 * i * k1, *si = s_k + i * k1, *di = d_k + i * k1;
-        /* Segment headings, carried over segments shorter than 1 cm. */
-        double current = heading0[i];
-        for (Py_ssize_t k = 0; k < segments; k++) {
-            double dx = kn[2 * (k + 1)] - kn[2 * k], dy = kn[2 * (k + 1) + 1] - kn[2 * k + 1];
-            if (hypot(dx, dy) > 1.0e-2) current = atan2(dy, dx);
-            head[k] = current;
-        }
+        step_headings(kn, kn + 1, 2, segments, heading0[i], head);
         double reach = half_width + 0.5 * hypot(len[i], wid[i]);
         for (Py_ssize_t j = 0; j < nt; j++) {
             double s_c, d_c, psi;
@@ -713,13 +720,7 @@ static PyObject *box_collisions(PyObject *self, PyObject *args) {
             px[j] = kn[2 * seg] * (1.0 - w) + kn[2 * (seg + 1)] * w;
             py[j] = kn[2 * seg + 1] * (1.0 - w) + kn[2 * (seg + 1) + 1] * w;
         }
-        /* Step m (sample m -> m + 1) headings, carried over steps under 1 cm. */
-        double current = heading0[i];
-        for (Py_ssize_t m = 0; m < nt; m++) {
-            double dx = px[m + 1] - px[m], dy = py[m + 1] - py[m];
-            if (hypot(dx, dy) > 1.0e-2) current = atan2(dy, dx);
-            hd[m] = current;
-        }
+        step_headings(px, py, 1, nt, heading0[i], hd);
         double reach = 0.5 * (ego_diag + hypot(len[i], wid[i]));
         for (Py_ssize_t j = 1; j <= nt; j++) {
             if (hypot(px[j] - ex[j - 1], py[j] - ey[j - 1]) > reach) continue;
