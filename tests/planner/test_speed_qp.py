@@ -7,8 +7,14 @@ import pytest
 
 import planner.speed_qp as speed_qp
 from planner.config import CostConfig, SolverConfig
-from planner.qp import solve
-from planner.speed_qp import FOLLOW_ROW_NORM, MotionLimits, SpeedProblem, build_speed_qp
+from planner.qp import QPSolution, solve
+from planner.speed_qp import (
+    FOLLOW_ROW_NORM,
+    MotionLimits,
+    SpeedLayout,
+    SpeedProblem,
+    build_speed_qp,
+)
 
 DT, STEPS = 0.1, 50
 T = np.arange(STEPS + 1) * DT
@@ -34,11 +40,18 @@ def problem(v0: float, follow_coef: np.ndarray, follow_max: np.ndarray) -> Speed
     )
 
 
-def solved(p: SpeedProblem, settings: SolverConfig = TIGHT) -> tuple[np.ndarray, ...]:
-    qp, layout = build_speed_qp(p, HARD, CostConfig())
+def solve_from_constant_speed(p: SpeedProblem, settings: SolverConfig) -> QPSolution:
+    """The QP of `p` solved from the guess s = v0 t, v = v0, a = 0."""
+    qp, _ = build_speed_qp(p, HARD, CostConfig())
     guess = np.concatenate([p.v0 * T, np.full(STEPS + 1, p.v0), np.zeros(STEPS + 1)])
-    result = solve(qp, guess, settings)
+    return solve(qp, guess, settings)
+
+
+def solved(p: SpeedProblem) -> tuple[np.ndarray, ...]:
+    """(s, v, a) of `p` solved to 1e-9."""
+    result = solve_from_constant_speed(p, TIGHT)
     assert result.status == "solved"
+    layout = SpeedLayout(STEPS)
     return result.x[layout.s], result.x[layout.v], result.x[layout.a]
 
 
@@ -92,10 +105,7 @@ def test_the_scaling_saves_iterations_at_the_default_tolerance(monkeypatch) -> N
     """The reason for the scaling (module docstring), on a problem with a binding row."""
 
     def iterations() -> int:
-        p = lead_problem()
-        qp, _ = build_speed_qp(p, HARD, CostConfig())
-        guess = np.concatenate([p.v0 * T, np.full(STEPS + 1, p.v0), np.zeros(STEPS + 1)])
-        return solve(qp, guess, SolverConfig()).iterations
+        return solve_from_constant_speed(lead_problem(), SolverConfig()).iterations
 
     scaled = iterations()
     monkeypatch.setattr(speed_qp, "follow_row_scale", lambda c: np.ones_like(c))
