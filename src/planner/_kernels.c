@@ -497,7 +497,8 @@ static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
  * 1 cm keeps the one before, the first keeps heading0), relative to the path's (unwrapped)
  * heading (K,) at s, clipped to the band |d| <= half_width when its centre is within reach.
  * Written at those rows of the (N, T) outputs (the others are left as they are): inside, the
- * clipped [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold) and the
+ * clipped [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold, where
+ * inside; false elsewhere) and the
  * speed along the path ds/dt (central differences, one-sided at the ends, >= 0). */
 static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
     (void)self;
@@ -573,17 +574,18 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
                 psi = head[seg];
             }
             sc[j] = s_c;
-            double at = clampd(s_c, path_s[0], path_s[kp - 1]);
-            double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, path_ds)));
             Py_ssize_t cell = i * nt + j;
-            aligned[cell] = fabs(phi) < lead_threshold;
             double lo = NAN, hi = NAN;
-            int in = 0;
+            int in = 0, along = 0;
             if (fabs(d_c) <= reach) {
+                double at = clampd(s_c, path_s[0], path_s[kp - 1]);
+                double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, path_ds)));
                 in = clip_box(s_c, d_c, phi, len[i], wid[i], half_width, &lo, &hi);
-                if (!in) lo = hi = NAN;
+                if (in) along = fabs(phi) < lead_threshold;
+                else lo = hi = NAN;
             }
             inside[cell] = (uint8_t)in;
+            aligned[cell] = (uint8_t)along;
             s_lo[cell] = lo;
             s_hi[cell] = hi;
         }

@@ -62,7 +62,7 @@ class Occupancy:
         s_lo: (N, T) rear end of the overlap along the path [m] (NaN where not inside).
         s_hi: (N, T) front end [m] (NaN where not inside).
         aligned: (N, T) whether the object moves along the path direction (within the
-            lead_heading_threshold).
+            lead_heading_threshold), where inside (False elsewhere).
         speed_along: (N, T) the object's speed along the path [m/s] (>= 0).
     """
 
@@ -426,10 +426,8 @@ def analyse(
     half_len = 0.5 * ego.length
     valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, s0 - half_len, s_end)
     ignored = _ignored(valid, occ.inside, occ.s_hi, s0 + half_len, config.behind_tolerance)
-    # Most objects are ignored: they share one read-only unconstrained bound.
-    none = _unbounded(t_plan.size)
     parts = tuple(
-        ObjectConstraint(ObjectDecision(oid, Decision.IGNORE), none, none)
+        _ignored_part(oid, t_plan.size)
         if ignored[i] and oid not in nudged
         else object_constraint(
             lane_map,
@@ -457,6 +455,15 @@ def _unbounded(size: int) -> np.ndarray:
     none = np.full(size, np.inf)
     none.setflags(write=False)
     return none
+
+
+@functools.lru_cache(maxsize=4096)
+def _ignored_part(object_id: str, size: int) -> ObjectConstraint:
+    """An ignored object's part (frozen, its bounds the shared read-only unbounded array of
+    `size`): most objects are ignored, and an object is analysed again in every scene it is
+    in."""
+    none = _unbounded(size)
+    return ObjectConstraint(ObjectDecision(object_id, Decision.IGNORE), none, none)
 
 
 def _plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:

@@ -15,6 +15,7 @@ Steps, each a pure function of the input:
 from __future__ import annotations
 
 import functools
+import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
@@ -42,6 +43,7 @@ from planner.profiles import (
     backward_envelope,
     curve_speed_limit,
     emergency_stop,
+    envelope_with_stop,
     time_parameterise,
     velocity_profile,
 )
@@ -447,13 +449,14 @@ def solve_speed(
     follow_base = np.full(n + 1, np.inf)
     road_limit = road.road_limit
     s_stop = max(road.s_goal, s0)
+    stop_at = math.inf
     if constraints is not None:
         s_max = np.minimum(s_max, constraints.s_max)
         follow_base = constraints.follow_base
         if constraints.stop_s:
-            stop = min(constraints.stop_s)
-            road_limit = np.where(path.s >= stop, 0.0, road_limit)
-            s_stop = min(s_stop, max(stop, s0))
+            stop_at = min(constraints.stop_s)
+            road_limit = np.where(path.s >= stop_at, 0.0, road_limit)
+            s_stop = min(s_stop, max(stop_at, s0))
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
@@ -482,7 +485,7 @@ def solve_speed(
             envelope = road.envelopes[decel]
             s_g, v_g, a_g = start.guess
         else:
-            envelope = backward_envelope(path.s, road_limit, decel, jerk)
+            envelope = envelope_with_stop(road.envelopes[decel], path.s, stop_at, decel, jerk)
             s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
         # The guess knows the envelope but not the time-dependent holds: where it runs past
         # one, the solution will be at the hold (or behind it).
@@ -657,10 +660,10 @@ def _satisfies(
     if (rss > constraints.follow_base).any():
         return False
     if constraints.stop_s:
-        stop = min(constraints.stop_s)
-        limit = np.where(road.path.s >= stop, 0.0, road.road_limit)
         decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
-        envelope = backward_envelope(road.path.s, limit, decel, jerk)
+        envelope = envelope_with_stop(
+            road.envelopes[decel], road.path.s, min(constraints.stop_s), decel, jerk
+        )
         if (free.v > np.interp(free.s, road.path.s, envelope) + _BOUND_TOLERANCE).any():
             return False
     return True

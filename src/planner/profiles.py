@@ -63,6 +63,37 @@ def backward_envelope(
     return decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel))
 
 
+def envelope_with_stop(
+    envelope: np.ndarray, s: np.ndarray, stop: float, decel: float, jerk: float | None = None
+) -> np.ndarray:
+    """backward_envelope of the same limits with a stop (limit 0) at every s >= stop, from the
+    envelope without it: bit for bit the same, without the pass over the whole path.
+
+    With j the first sample at or past the stop, F(0) + s_k = s_k for every k >= j, so the
+    reversed minimum at i < j is min(M_i, s_j) (M_i: the minimum over i..j-1 of the original
+    keys; those beyond j are >= s_j). F^-1(max(x - s_i, 0)) is monotone, and so is every
+    floating-point step of it: the envelope there is min(envelope_i, F^-1(s_j - s_i)) exactly.
+
+    Args:
+        envelope: (K,) backward_envelope(s, v_limit, decel, jerk) of the limits without the stop.
+        s: (K,) its increasing arc length [m].
+        stop: Where the limit becomes 0 [m].
+        decel: Deceleration magnitude b > 0 [m/s^2], as for envelope.
+        jerk: Jerk magnitude j > 0 [m/s^3], as for envelope (None for none).
+
+    Returns:
+        (K,) the envelope with the stop [m/s].
+    """
+    j = int(np.searchsorted(s, stop, side="left"))
+    if j == s.size:
+        return envelope.copy()
+    ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
+    out = np.zeros_like(envelope)
+    budget = np.maximum(s[j] - s[:j], 0.0)
+    out[:j] = np.minimum(envelope[:j], decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel)))
+    return out
+
+
 def time_parameterise(
     s: np.ndarray, v: np.ndarray, s0: float, t: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:

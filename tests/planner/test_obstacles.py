@@ -88,6 +88,7 @@ def test_occupancy_of_a_lead_an_oncoming_and_a_crossing_car(town01: LaneMap) -> 
             (-2.0, 200.0, south, 5.0),  # ahead in the lane, s = 100, moving along at 5 m/s
             (2.0, 200.0, math.pi / 2, 8.0),  # the other lane, coming up
             (-30.0, 150.0, east, 7.0),  # crossing x = -2 at t = 4 s, s = 150
+            (-2.0, 120.0, math.pi / 2, 3.0),  # wrong way in the ego's lane, s = 180 - 3 t
         ]
     )
     t = np.arange(101) * 0.1
@@ -109,6 +110,10 @@ def test_occupancy_of_a_lead_an_oncoming_and_a_crossing_car(town01: LaneMap) -> 
     np.testing.assert_allclose(occ.s_hi[2, expected], 151.0, atol=1e-9)
     assert not occ.aligned[2].any()
     np.testing.assert_allclose(occ.speed_along[2], 0.0, atol=1e-9)
+    # In the corridor the wrong way: inside, not aligned, and moving back along s (speed 0).
+    assert occ.inside[3].all() and not occ.aligned[3].any()
+    np.testing.assert_allclose(occ.s_lo[3], 177.5 - 3.0 * t, atol=1e-9)
+    np.testing.assert_allclose(occ.speed_along[3], 0.0, atol=1e-9)
 
 
 def test_a_stopped_car_keeps_its_heading_and_holds_its_last_point(town01: LaneMap) -> None:
