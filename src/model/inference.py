@@ -8,9 +8,11 @@ A model directory holds:
     probe.npz       a few feature rows and LightGBM's own predictions for them
     metrics.json    test metrics (written by model.train)
     compiled-*.so   optional: the trees compiled to machine code by lleaves, for this CPU
+                    (inlined, or plain: a quicker compile, slower predictions)
 
 Predictions use the compiled trees when their file matches the model and the CPU (checked
-against the probe rows at load), else LightGBM's own predictor. Predictions below the relevant
+against the probe rows at load; the inlined file when both exist), else LightGBM's own
+predictor. Predictions below the relevant
 threshold are reported as exactly 0 (irrelevant), and none is negative.
 """
 
@@ -79,15 +81,17 @@ def sha256_of(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def compiled_name(model_sha256: str) -> str:
-    """File name of the compiled trees of a model on this machine's CPU."""
+def compiled_name(model_sha256: str, inline: bool = True) -> str:
+    """File name of the compiled trees of a model on this machine's CPU, inlined or not (each
+    has its own: a plain compile never replaces the ~5x faster inlined one)."""
     try:
         import llvmlite.binding as llvm
 
         cpu = llvm.get_host_cpu_name()
     except ImportError:
         cpu = "unknown"
-    return f"compiled-{model_sha256[:16]}-{platform.machine()}-{cpu}.so"
+    kind = "inlined" if inline else "plain"
+    return f"compiled-{model_sha256[:16]}-{platform.machine()}-{cpu}-{kind}.so"
 
 
 def compile_model(model_dir: str | Path, inline: bool = True) -> Path:
@@ -111,7 +115,7 @@ def compile_model(model_dir: str | Path, inline: bool = True) -> Path:
         import lleaves
     except ImportError:
         raise ModelError("compiling the trees needs lleaves: pip install lleaves") from None
-    target = folder / compiled_name(meta["model_sha256"])
+    target = folder / compiled_name(meta["model_sha256"], inline)
     tmp = target.with_name(f".{target.name}.tmp")
     compiled = lleaves.Model(model_file=str(folder / MODEL_FILE))
     compiled.compile(cache=str(tmp), finline=inline)
@@ -246,8 +250,11 @@ class RelevanceModel:
         predictor: Predictor = LightGBMPredictor(booster)
         _check_probe(folder, predictor, MODEL_FILE)
         compiled = False
-        compiled_path = folder / compiled_name(meta["model_sha256"])
-        if use_compiled and compiled_path.is_file():
+        # The inlined file first (faster), else the plain one.
+        files = [folder / compiled_name(meta["model_sha256"], inline) for inline in (True, False)]
+        present = [path for path in files if path.is_file()]
+        if use_compiled and present:
+            compiled_path = present[0]
             try:
                 fast = CompiledPredictor(_load_compiled(folder, compiled_path))
             except ImportError:

@@ -45,7 +45,9 @@ def test_compiled_trees_reproduce_lightgbm(extended_model: Path, tmp_path: Path)
     folder = copy(extended_model, tmp_path)
     reference = RelevanceModel.load(folder)
     assert not reference.compiled
-    compile_model(folder, inline=False)
+    written = compile_model(folder, inline=False)
+    # The plain compile has its own file: it never replaces an inlined one.
+    assert written.name.endswith("-plain.so") and written.parent == folder
     fast = RelevanceModel.load(folder)
     assert fast.compiled
     x = np.load(folder / "probe.npz")["features"]
