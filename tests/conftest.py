@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pyarrow as pa
 import pytest
 from hypothesis import settings
 
@@ -74,6 +75,12 @@ def carla_town01(carla_town01_xodr: Path, tmp_path_factory: pytest.TempPathFacto
 
 
 @pytest.fixture(scope="session")
+def carla_map(carla_town01: Path) -> LaneMap:
+    """The imported Town01 as a LaneMap."""
+    return load_map(carla_town01)
+
+
+@pytest.fixture(scope="session")
 def carla_town01_dataset(carla_town01: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     """40 scenarios generated on Town01 at the paper's junction (two runs, one worker, through
     the command line with the map folder as --map)."""
@@ -85,3 +92,11 @@ def carla_town01_dataset(carla_town01: Path, tmp_path_factory: pytest.TempPathFa
     args += ["--seed", "1", "--scenarios-per-run", "20", "--workers", "1", "--out", str(out)]
     assert main([*args, "--no-progress"]) == 0
     return out
+
+
+@pytest.fixture(scope="session")
+def carla_rows(carla_town01_dataset: Path) -> pa.Table:
+    """The rows of carla_town01_dataset."""
+    from counterfactual.shards import read_dataset
+
+    return read_dataset(carla_town01_dataset)

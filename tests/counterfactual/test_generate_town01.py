@@ -18,26 +18,15 @@ from carla_support import PAPER_JUNCTION_ID, PAPER_JUNCTION_XY
 from counterfactual.config import ConfigError, EgoConfig
 from counterfactual.generate import main
 from counterfactual.sampling import approach_lanes, ego_junctions, sample_ego
-from counterfactual.shards import read_dataset
 from counterfactual.snapshot import Snapshot
-from planner.lanemap import LaneMap, load_map, nearest_junction
+from planner.lanemap import LaneMap, nearest_junction
 
 
 @pytest.fixture(scope="module")
-def town01(carla_town01: Path) -> LaneMap:
-    return load_map(carla_town01)
-
-
-@pytest.fixture(scope="module")
-def rows(carla_town01_dataset: Path) -> pa.Table:
-    return read_dataset(carla_town01_dataset)
-
-
-@pytest.fixture(scope="module")
-def columns(rows: pa.Table) -> dict[str, np.ndarray]:
+def columns(carla_rows: pa.Table) -> dict[str, np.ndarray]:
     """The scalar columns as arrays."""
-    scalar = [f.name for f in rows.schema if not pa.types.is_list(f.type)]
-    return {name: rows[name].to_numpy(zero_copy_only=False) for name in scalar}
+    scalar = [f.name for f in carla_rows.schema if not pa.types.is_list(f.type)]
+    return {name: carla_rows[name].to_numpy(zero_copy_only=False) for name in scalar}
 
 
 def empty_snapshot() -> Snapshot:
@@ -59,44 +48,47 @@ def empty_snapshot() -> Snapshot:
     )
 
 
-def test_the_papers_junction_is_278(town01: LaneMap) -> None:
-    junction = nearest_junction(town01, PAPER_JUNCTION_XY)
+def test_the_papers_junction_is_278(carla_map: LaneMap) -> None:
+    junction = nearest_junction(carla_map, PAPER_JUNCTION_XY)
     assert junction.id == PAPER_JUNCTION_ID
     np.testing.assert_allclose(junction.center, [331.3, 196.5], atol=0.1)
-    assert set(approach_lanes(town01, "278")) == {"-17_0", "18_0", "-4_0"}  # top, bottom, stem
+    assert set(approach_lanes(carla_map, "278")) == {"-17_0", "18_0", "-4_0"}  # top, bottom, stem
 
 
-def test_egos_approach_the_chosen_junction_only(town01: LaneMap) -> None:
+def test_egos_approach_the_chosen_junction_only(carla_map: LaneMap) -> None:
     snap = empty_snapshot()
     chosen = EgoConfig(junction="278")
     for seed in range(12):
-        ego = sample_ego(town01, "town01", snap, chosen, np.random.default_rng(seed))
+        ego = sample_ego(carla_map, "town01", snap, chosen, np.random.default_rng(seed))
         assert ego.junction_id == "278"
-        assert ego.start.lane_id in approach_lanes(town01, "278")
+        assert ego.start.lane_id in approach_lanes(carla_map, "278")
     # Without one, the junctions are drawn: Town01 has twenty an ego can approach.
     drawn = {
-        sample_ego(town01, "town01", snap, EgoConfig(), np.random.default_rng(seed)).junction_id
+        sample_ego(carla_map, "town01", snap, EgoConfig(), np.random.default_rng(seed)).junction_id
         for seed in range(12)
     }
-    assert len(ego_junctions(town01, "town01", EgoConfig())) == 20
+    assert len(ego_junctions(carla_map, "town01", EgoConfig())) == 20
     assert len(drawn) > 3
 
 
-def test_an_unknown_junction_is_a_config_error(town01: LaneMap) -> None:
+def test_an_unknown_junction_is_a_config_error(carla_map: LaneMap) -> None:
     with pytest.raises(ConfigError, match=r"'999' is not a junction of map town01 \(junctions"):
-        ego_junctions(town01, "town01", EgoConfig(junction="999"))
+        ego_junctions(carla_map, "town01", EgoConfig(junction="999"))
 
 
 def test_rows_are_at_the_papers_junction(
-    carla_town01_dataset: Path, rows: pa.Table, columns: dict[str, np.ndarray], town01: LaneMap
+    carla_town01_dataset: Path,
+    carla_rows: pa.Table,
+    columns: dict[str, np.ndarray],
+    carla_map: LaneMap,
 ) -> None:
     manifest = json.loads((carla_town01_dataset / "manifest.json").read_text())
     assert manifest["config"]["ego"]["junction"] == "278"
     assert manifest["counts"]["labelled"] >= 38
     # The map folder as given on the command line, recorded as an absolute path.
-    assert set(columns["map"]) == {str(Path(town01.path).parent)}
+    assert set(columns["map"]) == {str(Path(carla_map.path).parent)}
     assert set(columns["junction_id"]) == {"278"}
-    centre = town01.junctions["278"].center
+    centre = carla_map.junctions["278"].center
     np.testing.assert_array_equal(columns["junction_x"], centre[0])
     np.testing.assert_array_equal(columns["junction_y"], centre[1])
     # Egos 15-50 m of driving before the centre, on its three approaches.
@@ -107,8 +99,8 @@ def test_rows_are_at_the_papers_junction(
     assert np.all(straight <= driving + 1e-6) and straight.min() > 10.0
     assert set(columns["ego_lane_id"]) == {"-17_0", "18_0", "-4_0"}
     # Every ego's route crosses the junction.
-    internal = set(town01.junctions["278"].internal_lanes)
-    assert all(internal.intersection(route) for route in rows["ego_route"].to_pylist())
+    internal = set(carla_map.junctions["278"].internal_lanes)
+    assert all(internal.intersection(route) for route in carla_rows["ego_route"].to_pylist())
 
 
 def test_labels_on_town01(columns: dict[str, np.ndarray]) -> None:

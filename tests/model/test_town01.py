@@ -15,7 +15,6 @@ import pytest
 
 from counterfactual.dataset import scenarios_from_table
 from counterfactual.network import lane_point, next_normal_lanes
-from counterfactual.shards import read_dataset
 from model import FeatureSet, HeatmapConfig, LightGBMConfig, RelevanceModel, TrainConfig
 from model.data import LabelledData, load_data
 from model.features import junction_arms
@@ -23,20 +22,10 @@ from model.heatmap import HeatmapBuilder
 from model.heatmap import main as heatmap_main
 from model.train import save_model, train_model
 from planner import EgoState
-from planner.lanemap import LaneMap, load_map
+from planner.lanemap import LaneMap
 
 # The three approaches of junction 278 and their sides (arms counter-clockwise from +y).
 SIDES = {"-17_0": 0, "-4_0": 1, "18_0": 2}  # top (southbound), the stem (eastbound), bottom
-
-
-@pytest.fixture(scope="module")
-def town01(carla_town01: Path) -> LaneMap:
-    return load_map(carla_town01)
-
-
-@pytest.fixture(scope="module")
-def rows(carla_town01_dataset: Path) -> pa.Table:
-    return read_dataset(carla_town01_dataset)
 
 
 @pytest.fixture(scope="module")
@@ -63,52 +52,56 @@ def model(model_dir: Path) -> RelevanceModel:
     return RelevanceModel.load(model_dir)
 
 
-def top_ego(town01: LaneMap, speed: float = 50 / 3.6) -> EgoState:
+def top_ego(carla_map: LaneMap, speed: float = 50 / 3.6) -> EgoState:
     """The paper's Fig. 5 ego on Town01: on the top arm, 30 m of driving before the centre of
     junction 278, going straight on to the bottom arm."""
-    lane = town01.lanes["-17_0"]
+    lane = carla_map.lanes["-17_0"]
     start = lane_point(lane, lane.length - (30.0 - 12.09))  # the stop line is 12.09 m out
-    south = min(next_normal_lanes(town01, lane.id), key=lambda n: town01.lanes[n[0]].shape[-1][1])
-    goal = lane_point(town01.lanes[south[0]], 30.0)
+    south = min(
+        next_normal_lanes(carla_map, lane.id), key=lambda n: carla_map.lanes[n[0]].shape[-1][1]
+    )
+    goal = lane_point(carla_map.lanes[south[0]], 30.0)
     return EgoState(start.x, start.y, start.heading, speed, goal.x, goal.y)
 
 
-def test_arms_of_town01s_junctions(town01: LaneMap) -> None:
-    for junction in town01.junctions.values():
-        arms = junction_arms(town01, junction.id)
+def test_arms_of_town01s_junctions(carla_map: LaneMap) -> None:
+    for junction in carla_map.junctions.values():
+        arms = junction_arms(carla_map, junction.id)
         assert len(arms) == len(junction.incoming_lanes)  # one lane each way per road
         start = np.abs((arms - math.pi / 2 + math.pi) % (2 * math.pi) - math.pi)
         assert np.argmin(start) == 0  # the first is the one nearest +y
         assert np.all(np.diff((arms - arms[0]) % (2 * math.pi)) > 0)  # counter-clockwise
     # The paper's T: top, left (the stem), bottom, as on the built-in map.
-    top, left, bottom = np.degrees(junction_arms(town01, "278"))
+    top, left, bottom = np.degrees(junction_arms(carla_map, "278"))
     assert top == pytest.approx(90.0, abs=15.0)
     assert left == pytest.approx(180.0, abs=5.0)
     assert bottom == pytest.approx(-90.0, abs=15.0)
 
 
-def test_features_are_centred_on_the_papers_junction(rows: pa.Table, data: LabelledData) -> None:
+def test_features_are_centred_on_the_papers_junction(
+    carla_rows: pa.Table, data: LabelledData
+) -> None:
     assert np.isfinite(data.features).all()
-    lanes = rows["ego_lane_id"].to_pylist()
+    lanes = carla_rows["ego_lane_id"].to_pylist()
     np.testing.assert_array_equal(data.ego_side, [SIDES[lane] for lane in lanes])
     f = dict(zip(data.names, data.features.T, strict=True))
     straight = np.hypot(
-        rows["ego_x"].to_numpy() - rows["junction_x"].to_numpy(),
-        rows["ego_y"].to_numpy() - rows["junction_y"].to_numpy(),
+        carla_rows["ego_x"].to_numpy() - carla_rows["junction_x"].to_numpy(),
+        carla_rows["ego_y"].to_numpy() - carla_rows["junction_y"].to_numpy(),
     )
     np.testing.assert_allclose(f["ego_distance"], straight)
     # The route features measure the same junction: its entry lies ahead, before its centre.
-    driving = rows["ego_distance_to_junction_m"].to_numpy()
+    driving = carla_rows["ego_distance_to_junction_m"].to_numpy()
     assert np.all(f["ego_to_junction_m"] > 0.0) and np.all(f["ego_to_junction_m"] < driving)
 
 
 def test_a_model_trained_on_town01_predicts_its_scenes(
-    model: RelevanceModel, model_dir: Path, rows: pa.Table, data: LabelledData
+    model: RelevanceModel, model_dir: Path, carla_rows: pa.Table, data: LabelledData
 ) -> None:
     metrics = json.loads((model_dir / "metrics.json").read_text())
     assert math.isfinite(metrics["rmse"]) and metrics["n"] > 0
     # Inference picks the junction from the ego's route: the one the rows were sampled at.
-    for scenario_id, scene in list(scenarios_from_table(rows))[:4]:
+    for scenario_id, scene in list(scenarios_from_table(carla_rows))[:4]:
         predicted = model.predict(scene)
         assert model.predict(scene, junction="278") == predicted
         mine = data.scenario_id == scenario_id
@@ -119,36 +112,36 @@ def test_a_model_trained_on_town01_predicts_its_scenes(
         )
 
 
-def test_a_heatmap_around_the_papers_junction(model: RelevanceModel, town01: LaneMap) -> None:
-    ego = top_ego(town01)
-    centre = town01.junctions["278"].center
+def test_a_heatmap_around_the_papers_junction(model: RelevanceModel, carla_map: LaneMap) -> None:
+    ego = top_ego(carla_map)
+    centre = carla_map.junctions["278"].center
     builder = HeatmapBuilder(model, HeatmapConfig(half_extent=60.0))
-    grid = builder.grid(str(town01.path), ego)
+    grid = builder.grid(str(carla_map.path), ego)
     assert grid.relevance.shape == (60, 60)
     np.testing.assert_allclose([grid.x_edges[[0, -1]].mean(), grid.y_edges[[0, -1]].mean()], centre)
     road = np.isfinite(grid.relevance)
     assert 250 < road.sum() < 600 and (grid.relevance[road] >= 0.0).all()
     assert math.isnan(grid.value_at(centre[0] + 25.0, centre[1] + 25.0))  # a block, no road
     for lane_id in SIDES:  # every approach, 8 m before its end (10 m ahead of the ego on its own)
-        lane = town01.lanes[lane_id]
+        lane = carla_map.lanes[lane_id]
         p = lane_point(lane, lane.length - 8.0)
         assert math.isfinite(grid.value_at(p.x, p.y)), lane_id
     assert math.isnan(grid.value_at(ego.x, ego.y))  # no car starts on the ego
     # The junction the ego approaches, named: the same grid; another one: its own window.
-    named = builder.grid(str(town01.path), ego, junction="278")
+    named = builder.grid(str(carla_map.path), ego, junction="278")
     np.testing.assert_array_equal(named.relevance, grid.relevance)
-    other = builder.grid(str(town01.path), ego, junction="194")
-    assert other.x_edges[[0, -1]].mean() == pytest.approx(town01.junctions["194"].center[0])
-    assert other.y_edges[[0, -1]].mean() == pytest.approx(town01.junctions["194"].center[1])
+    other = builder.grid(str(carla_map.path), ego, junction="194")
+    assert other.x_edges[[0, -1]].mean() == pytest.approx(carla_map.junctions["194"].center[0])
+    assert other.y_edges[[0, -1]].mean() == pytest.approx(carla_map.junctions["194"].center[1])
 
 
 def test_heatmap_cli_on_the_map_folder(
-    model_dir: Path, town01: LaneMap, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    model_dir: Path, carla_map: LaneMap, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    ego = top_ego(town01)
+    ego = top_ego(carla_map)
     state = {"x": ego.x, "y": ego.y, "heading": ego.heading, "speed": ego.speed}
     scene = {
-        "map": str(town01.path.parent),
+        "map": str(carla_map.path.parent),
         "ego": {**state, "goal": {"x": ego.goal_x, "y": ego.goal_y}},
     }
     path = tmp_path / "ego.json"
