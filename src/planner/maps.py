@@ -7,11 +7,19 @@ traffic-light programs discarded (the paper's junctions have none), no U-turns, 
 only (netconvert skips sidewalks and shoulders unless asked), detailed internal junction lanes.
 Coordinates are netconvert's default: the OpenDRIVE coordinates plus the net offset it reports
 (for CARLA's Town01, (0.06, 328.61): the frame the relevance paper's authors used).
+
+netconvert heads its output with a comment holding the time and the input and output paths;
+the import replaces it with one that names the input file, its SHA-256, the netconvert version
+and the options. So importing the same file again, into any folder, writes the same bytes, and
+a dataset generated on the first import resumes on the second (the manifest keeps the map's
+SHA-256).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
+import re
 import shutil
 import subprocess
 import sys
@@ -62,8 +70,29 @@ def import_opendrive(xodr: Path, out_dir: Path) -> Path:
     if proc.returncode != 0 or not net.is_file():
         lines = (proc.stderr or proc.stdout).strip().splitlines()
         raise MapError(f"netconvert failed on {xodr}: {lines[-1] if lines else proc.returncode}")
+    # Those after --opendrive-files X --output-file Y, as name=value ("--" ends an XML comment).
+    options = ", ".join(
+        f"{k.lstrip('-')}={v}" for k, v in zip(command[5::2], command[6::2], strict=True)
+    )
+    net.write_text(stable_header(net.read_text(encoding="utf-8"), xodr, options), encoding="utf-8")
     load_map(net)  # it must load as a lane graph
     return net
+
+
+def stable_header(text: str, xodr: Path, options: str) -> str:
+    """netconvert's output with its first comment (time, paths) replaced by the input's name
+    and SHA-256, the netconvert version and the options (module docstring)."""
+    start = text.find("<!--")
+    end = text.find("-->", start)
+    if start < 0 or end < 0:
+        return text
+    version = re.search(r"netconvert ([\w.+-]+)", text[start:end])
+    digest = hashlib.sha256(xodr.read_bytes()).hexdigest()
+    comment = (
+        f"<!-- {xodr.name} (SHA-256 {digest}) imported by planner.maps with Eclipse SUMO"
+        f" netconvert {version.group(1) if version else '(unknown version)'}: {options} -->"
+    )
+    return text[:start] + comment + text[end + len("-->") :]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

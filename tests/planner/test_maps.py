@@ -11,7 +11,7 @@ import pytest
 from carla_support import PAPER_JUNCTION_ID, PAPER_JUNCTION_XY
 from planner import PlanStatus, Scenario, plan
 from planner.lanemap import load_map, nearest_junction
-from planner.maps import main
+from planner.maps import import_opendrive, main
 
 
 def test_town01_imports_and_plans_at_the_papers_junction(
@@ -60,3 +60,15 @@ def test_a_missing_opendrive_file_exits_2(
         main(["import-opendrive", str(tmp_path / "nope.xodr"), "--out", str(tmp_path / "m")])
     assert exc.value.code == 2
     assert "no such OpenDRIVE file" in capsys.readouterr().err
+
+
+def test_a_reimport_writes_the_same_bytes(
+    carla_town01: Path, carla_town01_xodr: Path, tmp_path: Path
+) -> None:
+    """netconvert's own header (time, paths) is replaced by a stable one, so the map's SHA-256,
+    which a dataset's manifest keeps to resume on, survives a re-import into any folder."""
+    again = import_opendrive(carla_town01_xodr, tmp_path / "elsewhere")
+    assert again.read_bytes() == carla_town01.read_bytes()
+    header = again.read_text(encoding="utf-8")[:500]
+    assert "Town01.xodr (SHA-256 " in header and "netconvert 1." in header
+    assert str(tmp_path) not in header and "generated on" not in header
