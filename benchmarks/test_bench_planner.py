@@ -9,7 +9,7 @@ import numpy as np
 
 from dense_scene import dense_scene
 from planner import Scenario, plan
-from planner.planner import clear_ego_caches
+from planner.planner import clear_ego_caches, plan_prepared, prepare
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -81,4 +81,16 @@ def test_plan_new_dense_scenes(benchmark, record_target) -> None:
         benchmark.stats.stats.median,
         float("inf"),
         "ms",
+    )
+    # Its QP solves: the empty scene's (the reference the objects' timing comes from) and the
+    # constrained one (none when the objects leave the empty-scene plan as it is).
+    solves = []
+    for scenario in scenes * 4:
+        clear_ego_caches()
+        prepared = prepare(scenario)
+        constrained = plan_prepared(prepared)
+        own = 0.0 if constrained.speed_reused else constrained.solve_time_s
+        solves.append(prepared.free.solve_time_s + own)
+    record_target(
+        "  of which QP solves (median, no target)", float(np.median(solves)), float("inf"), "ms"
     )
