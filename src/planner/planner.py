@@ -295,7 +295,7 @@ def guess_ramp(
     horizon plus _GUESS_EXTRA_TIME, sampled along the path it reaches."""
     v_target = float(np.interp(s0, path.s, path.speed_limit))
     horizon = t[-1] + _GUESS_EXTRA_TIME
-    ramp_t = np.linspace(0.0, horizon, t.size)
+    ramp_t = _ramp_times(horizon, t.size)
     ramp = velocity_profile(
         ramp_t, s0, v0, a0, v_target, lim.max_accel, lim.min_accel, lim.max_jerk
     )
@@ -307,6 +307,14 @@ def guess_ramp(
     v_along = np.interp(path.s[lo:hi], s_ramp, ramp.v)
     v_along.setflags(write=False)
     return GuessRamp(lo, hi, v_along)
+
+
+@functools.lru_cache(maxsize=16)
+def _ramp_times(horizon: float, count: int) -> np.ndarray:
+    """(count,) times [s] evenly from 0 to horizon (read-only; the same for every ego)."""
+    times = np.linspace(0.0, horizon, count)
+    times.setflags(write=False)
+    return times
 
 
 def _stop_times(v0: float, lim: MotionLimits, dt: float, horizon: float) -> np.ndarray:

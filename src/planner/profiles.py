@@ -171,7 +171,7 @@ def velocity_profile(
     inp.control_interface = ruckig.ControlInterface.Velocity
     inp.current_position = [s0]
     inp.current_velocity = [v0]
-    inp.current_acceleration = [float(np.clip(a0, min_accel, max_accel))]
+    inp.current_acceleration = [min(max(float(a0), min_accel), max_accel)]
     inp.target_velocity = [v_target]
     inp.target_acceleration = [0.0]
     inp.max_velocity = [max(v0, v_target) + 1.0]
@@ -204,14 +204,17 @@ def sample_trajectory(
         s, v, a = out[:, 0], out[:, 1], out[:, 2]
         beyond = np.maximum(t - traj.duration, 0.0)
         return s + v * beyond, v, np.where(beyond > 0.0, 0.0, a)
-    durations = np.asarray(profile.t, dtype=float)
-    starts = np.concatenate([[0.0], np.cumsum(durations)])
+    # Phase k starts at starts[k] with state (p_k, v_k, a_k) and jerk j_k (k = 0..6); the
+    # eighth state is the end (jerk 0).
+    starts = np.zeros(8)
+    np.cumsum(np.asarray(profile.t, dtype=float), out=starts[1:])
     p_k = np.asarray(profile.p, dtype=float)
     v_k = np.asarray(profile.v, dtype=float)
     a_k = np.asarray(profile.a, dtype=float)
-    j_k = np.append(np.asarray(profile.j, dtype=float), 0.0)
+    j_k = np.zeros(8)
+    j_k[:7] = profile.j
     end = starts[-1]
-    phase = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, 6)
+    phase = np.minimum(np.maximum(np.searchsorted(starts, t, side="right") - 1, 0), 6)
     tau = np.minimum(t, end) - starts[phase]
     p0, vv, aa, jj = p_k[phase], v_k[phase], a_k[phase], j_k[phase]
     s = p0 + vv * tau + aa * tau**2 / 2.0 + jj * tau**3 / 6.0
