@@ -466,7 +466,7 @@ def _ignored_part(object_id: str, size: int) -> ObjectConstraint:
     return ObjectConstraint(ObjectDecision(object_id, Decision.IGNORE), none, none)
 
 
-def _plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:
+def plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:
     """(N+1,) the analysis step [-] nearest each planner time t_plan (N+1,) [s]."""
     return np.minimum(np.rint(t_plan / dt_an).astype(np.intp), steps_an - 1)
 
@@ -531,7 +531,7 @@ def object_constraint(
     if valid is None:
         valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
         if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
-            return part(ObjectDecision(oid, Decision.IGNORE))
+            return _ignored_part(oid, n1)
     k_in = int(valid.argmax())
     ks = np.flatnonzero(valid)
     lead = bool(valid[0] and occ.aligned[i, 0])
@@ -561,7 +561,7 @@ def object_constraint(
     if merging:
         if ego.time_at(float(occ.s_hi[i, k_in]) + half_len) <= t_an[k_in]:
             # The ego is past the merge point before the object enters: it merges behind.
-            return part(ObjectDecision(oid, Decision.IGNORE))
+            return _ignored_part(oid, n1)
         span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
         if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
             # Merging into the ego's exit from a foe lane while the ego's link is minor:
@@ -582,7 +582,7 @@ def object_constraint(
         # predicted, and be able to stop behind its final position beyond the horizon.
         block = rear - config.stop_margin - half_len
         final_block = float(block[ks[-1]])
-        plan_idx = _plan_index(t_plan, dt_an, t_an.size)
+        plan_idx = plan_index(t_plan, dt_an, t_an.size)
         bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
         if lead:
             bound = np.minimum(bound, final_block)
@@ -597,7 +597,7 @@ def object_constraint(
         - config.safe_distance_margin
         + v_obj**2 / (2.0 * abs(config.object_min_accel))
     )
-    plan_idx = _plan_index(t_plan, dt_an, t_an.size)
+    plan_idx = plan_index(t_plan, dt_an, t_an.size)
     base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
     base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
     # Beyond the prediction it holds its last position: be able to stop behind it.

@@ -37,6 +37,7 @@ from planner.obstacles import (
     analyse,
     combine,
     object_constraint,
+    plan_index,
 )
 from planner.profiles import (
     JerkLimitedProfile,
@@ -672,7 +673,7 @@ def _satisfies(
         envelope = envelope_with_stop(
             road.envelopes[decel], road.path.s, min(constraints.stop_s), decel, jerk
         )
-        if (free.v > np.interp(free.s, road.path.s, envelope) + _BOUND_TOLERANCE).any():
+        if (free.v > _bounds_at(envelope, road.path, free.s) + _BOUND_TOLERANCE).any():
             return False
     return True
 
@@ -718,10 +719,10 @@ def _corridor_hits(
     if not rows:
         return []
     occ = constraints.occupancy
-    idx = np.minimum(np.rint(t / analysis_dt).astype(int), occ.t.size - 1)
+    idx = plan_index(t, analysis_dt, occ.t.size)
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
-    at = np.ix_(rows, idx)
+    at = np.ix_(np.asarray(rows), idx)
     hit = occ.inside[at] & (occ.s_lo[at] <= front) & (occ.s_hi[at] >= rear)
     hits: list[bool] = np.asarray(hit.any(axis=1)).tolist()
     return [j for j, h in zip(rows, hits, strict=True) if h]
