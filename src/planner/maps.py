@@ -51,30 +51,21 @@ def import_opendrive(xodr: Path, out_dir: Path) -> Path:
         raise MapError(f"no such OpenDRIVE file: {xodr}")
     out_dir.mkdir(parents=True, exist_ok=True)
     net = out_dir / f"{out_dir.resolve().name}.net.xml"
-    command = [
-        netconvert_binary(),
-        "--opendrive-files",
-        str(xodr),
-        "--output-file",
-        str(net),
-        "--tls.discard-loaded",
-        "true",
-        "--no-turnarounds",
-        "true",
-        "--junctions.internal-link-detail",
-        "20",
-        "--no-warnings",
-        "true",
-    ]
+    options = {
+        "tls.discard-loaded": "true",
+        "no-turnarounds": "true",
+        "junctions.internal-link-detail": "20",
+        "no-warnings": "true",
+    }
+    command = [netconvert_binary(), "--opendrive-files", str(xodr), "--output-file", str(net)]
+    command += [arg for name, value in options.items() for arg in (f"--{name}", value)]
     proc = subprocess.run(command, capture_output=True, text=True, check=False)
     if proc.returncode != 0 or not net.is_file():
         lines = (proc.stderr or proc.stdout).strip().splitlines()
         raise MapError(f"netconvert failed on {xodr}: {lines[-1] if lines else proc.returncode}")
-    # Those after --opendrive-files X --output-file Y, as name=value ("--" ends an XML comment).
-    options = ", ".join(
-        f"{k.lstrip('-')}={v}" for k, v in zip(command[5::2], command[6::2], strict=True)
-    )
-    net.write_text(stable_header(net.read_text(encoding="utf-8"), xodr, options), encoding="utf-8")
+    # As name=value: "--" would end the XML comment.
+    named = ", ".join(f"{name}={value}" for name, value in options.items())
+    net.write_text(stable_header(net.read_text(encoding="utf-8"), xodr, named), encoding="utf-8")
     load_map(net)  # it must load as a lane graph
     return net
 
