@@ -132,6 +132,9 @@ class ObstacleConfig:
         object_min_accel: RSS object deceleration a_o [m/s^2] < 0 (min_object_accel_for_rss
             -1.0).
         safe_distance_margin: RSS margin [m] (obstacle_cruise_planner safe_distance_margin 6.0).
+        contact_margin: The ego's front stays this far behind a followed object's box even
+            where the RSS distance is given up (a lead too close for the hard limits) [m] (our
+            choice: more than the QP's tolerance and the reintegration's centimetres).
         lead_heading_threshold: An object moves along the path when its heading is within this
             of the path's [rad] (45 degrees; obstacle_cruise_planner's
             crossing_obstacle_traj_angle_threshold plays the same role).
@@ -161,6 +164,7 @@ class ObstacleConfig:
     ego_min_accel: float = -1.0
     object_min_accel: float = -1.0
     safe_distance_margin: float = 6.0
+    contact_margin: float = 0.2
     lead_heading_threshold: float = 0.7853981633974483
     priority_margin_before: float = 2.0
     priority_margin_after: float = 0.0
@@ -177,6 +181,8 @@ class ObstacleConfig:
         """Raises ConfigError on impossible values."""
         if self.ego_min_accel >= 0.0 or self.object_min_accel >= 0.0:
             raise ConfigError("obstacles: ego_min_accel and object_min_accel must be < 0")
+        if self.contact_margin < 0.0:
+            raise ConfigError("obstacles: contact_margin must be >= 0")
         if self.analysis_dt <= 0.0 or self.analysis_horizon <= 0.0 or self.idle_time < 0.0:
             raise ConfigError(
                 "obstacles: need analysis_dt > 0, analysis_horizon > 0, idle_time >= 0"

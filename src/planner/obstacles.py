@@ -21,7 +21,10 @@ in the compiled planner._kernels).
 3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), the RSS distance
    s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= b_k (linearised by the planner around an estimate of
    the ego's speed and iterated), and stop points that the speed envelope must respect beyond
-   the horizon.
+   the horizon. A followed object also bounds the ego centre to where its front is
+   contact_margin behind the object's box in the corridor (s_k <= s_lo_k - L / 2 - margin): the
+   RSS distance may be given up when even the hard limits cannot keep it, the box may not (the
+   planner bounds the ego by it there, never tighter than the tier's hardest stop allows).
 """
 
 from __future__ import annotations
@@ -101,6 +104,9 @@ class ObstacleConstraints:
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
         follow_base: (N+1,) right-hand side of the RSS constraint
             s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= follow_base_k [m] (inf where none).
+        contact: (N+1,) upper bound on the ego centre's s that keeps its front contact_margin
+            behind a followed object's box [m] (inf where none): a bound where the planner gives
+            up the RSS distance, never tighter than the tier's hardest stop.
         stop_s: Stop positions of the ego centre beyond which it may not go [m] (for the
             envelope, so that stops beyond the horizon are respected).
         decisions: One per object, in the scene's order.
@@ -109,6 +115,7 @@ class ObstacleConstraints:
 
     s_max: np.ndarray
     follow_base: np.ndarray
+    contact: np.ndarray
     stop_s: tuple[float, ...]
     decisions: tuple[ObjectDecision, ...]
     occupancy: Occupancy
@@ -331,12 +338,15 @@ class ObjectConstraint:
         decision: What the planner does about it.
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
         follow_base: (N+1,) RSS right-hand side [m] (inf where none).
+        contact: (N+1,) the ego centre's s where its front meets the object's box [m] (inf
+            where none; set for followed objects).
         stop_s: Stop positions for the envelope [m].
     """
 
     decision: ObjectDecision
     s_max: np.ndarray
     follow_base: np.ndarray
+    contact: np.ndarray
     stop_s: tuple[float, ...] = ()
 
 
@@ -374,6 +384,7 @@ def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
     n1 = analysis.t_plan.size
     s_max = np.full(n1, np.inf)
     follow_base = np.full(n1, np.inf)
+    contact = np.full(n1, np.inf)
     stops: list[float] = []
     # Most parts share the unbounded array: the minimum with it changes nothing.
     none = _unbounded(n1)
@@ -382,10 +393,13 @@ def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
             np.minimum(s_max, part.s_max, out=s_max)
         if part.follow_base is not none:
             np.minimum(follow_base, part.follow_base, out=follow_base)
+        if part.contact is not none:
+            np.minimum(contact, part.contact, out=contact)
         stops.extend(part.stop_s)
     return ObstacleConstraints(
         s_max=s_max,
         follow_base=follow_base,
+        contact=contact,
         stop_s=tuple(stops),
         decisions=tuple(p.decision for p in analysis.parts),
         occupancy=analysis.occupancy,
@@ -463,7 +477,7 @@ def _ignored_part(object_id: str, size: int) -> ObjectConstraint:
     `size`): most objects are ignored, and an object is analysed again in every scene it is
     in."""
     none = _unbounded(size)
-    return ObjectConstraint(ObjectDecision(object_id, Decision.IGNORE), none, none)
+    return ObjectConstraint(ObjectDecision(object_id, Decision.IGNORE), none, none, none)
 
 
 def plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:
@@ -519,8 +533,9 @@ def object_constraint(
         s_max: np.ndarray = none,
         follow_base: np.ndarray = none,
         stops: tuple[float, ...] = (),
+        contact: np.ndarray = none,
     ) -> ObjectConstraint:
-        return ObjectConstraint(decision, s_max, follow_base, stops)
+        return ObjectConstraint(decision, s_max, follow_base, contact, stops)
 
     def held_bound(hold: float, release: float) -> tuple[np.ndarray, tuple[float, ...]]:
         bound = np.where(t_plan <= release, hold, np.inf)
@@ -600,7 +615,12 @@ def object_constraint(
     plan_idx = plan_index(t_plan, dt_an, t_an.size)
     base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
     base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
+    # The ego's front kept contact_margin behind the box (s_lo is finite wherever the
+    # occupancy is valid).
+    contact = np.where(
+        valid[plan_idx], occ.s_lo[i, plan_idx] - half_len - config.contact_margin, np.inf
+    )
     # Beyond the prediction it holds its last position: be able to stop behind it.
     if v_obj[ks[-1]] < config.stop_speed_threshold:
         stops = (*stops, float(rear[ks[-1]]) - config.stop_margin - half_len)
-    return part(ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, stops)
+    return part(ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, stops, contact)

@@ -65,6 +65,11 @@ _RAMP_TOLERANCE = 0.5
 # hardest stop leaves that stop as the only feasible plan, a degenerate problem on which ADMM
 # stalls.
 _INTERIOR_MARGIN = 0.3
+# Where a followed object's box (with its contact_margin) is closer than the tier's hardest
+# stop keeps, the ego's position bound is set this far past that stop instead [m]: an interior
+# for ADMM, as _INTERIOR_MARGIN (at 0.05 m ADMM stalled on such a scene: 4,500 iterations
+# against 380 at 0.1 m).
+_CONTACT_MARGIN = 0.1
 # A QP iterate that stopped at the iteration limit is still used if it keeps every bound to
 # this (in the rows' units: m, m/s, m/s^2, m/s^3) [-].
 _USABLE_VIOLATION = 0.05
@@ -456,12 +461,15 @@ def solve_speed(
     rss_decel = -config.obstacles.ego_min_accel
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
+    contact: np.ndarray | None = None
     road_limit = road.road_limit
     s_stop = max(road.s_goal, s0)
     stop_at = math.inf
     if constraints is not None:
         s_max = np.minimum(s_max, constraints.s_max)
         follow_base = constraints.follow_base
+        if np.isfinite(constraints.contact).any():
+            contact = constraints.contact
         if constraints.stop_s:
             stop_at = min(constraints.stop_s)
             road_limit = np.where(path.s >= stop_at, 0.0, road_limit)
@@ -485,11 +493,17 @@ def solve_speed(
         # as the hard limits allow (the follow rows are never tighter than the hardest stop)
         # and the plan says so.
         relaxed = tier.relaxed
+        s_hold = s_max
         brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
         if (brake_rss > follow_base + 1.0e-6).any():
             if tier.name == "comfortable":
                 continue
             relaxed = (*relaxed, "rss")
+            # Given up the RSS distance, a followed object's box still bounds the ego like a
+            # wall, but never tighter than the hardest stop: where even that stop meets it the
+            # collision is unavoidable (and reported), and the ego brakes as the tier allows.
+            if contact is not None:
+                s_hold = np.minimum(s_max, np.maximum(contact, brake.s + _CONTACT_MARGIN))
         if own_road:
             envelope = road.envelopes[decel]
             s_g, v_g, a_g = start.guess
@@ -498,7 +512,7 @@ def solve_speed(
             s_g, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
         # The guess knows the envelope but not the time-dependent holds: where it runs past
         # one, the solution will be at the hold (or behind it).
-        s_g = np.maximum(np.minimum(s_g, s_max), brake.s)
+        s_g = np.maximum(np.minimum(s_g, s_hold), brake.s)
         v_bound = _bounds_at(envelope, path, s_g)
         v_hat = v_g
         # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of
@@ -507,7 +521,7 @@ def solve_speed(
         solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         y0: np.ndarray | None = None
         following = np.isfinite(follow_base)
-        s_max_rel, s_min_rel = s_max - s0, np.full(n + 1, -np.inf)
+        s_max_rel, s_min_rel = s_hold - s0, np.full(n + 1, -np.inf)
         for _ in range(_MAX_BOUND_ITERATIONS):
             # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
             # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
@@ -523,7 +537,7 @@ def solve_speed(
             v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
             # A follow row that the position and speed bounds already imply is dropped: it
             # cannot bind, and left in it would still nudge ADMM's iterates.
-            follow_max = np.where(s_max + coef * v_max <= follow_max, np.inf, follow_max)
+            follow_max = np.where(s_hold + coef * v_max <= follow_max, np.inf, follow_max)
             follows = np.isfinite(follow_max)
             problem = SpeedProblem(
                 dt=config.horizon.dt,

@@ -125,6 +125,25 @@ def test_a_slower_lead_is_followed_at_the_rss_distance() -> None:
     assert 8.0 <= tr.speed[-1] < 8.6
 
 
+def test_a_lead_too_close_for_the_rss_distance_is_not_touched_when_a_hard_stop_avoids_it() -> None:
+    # At 11 m/s, 27.5 m bumper to bumper behind a standing car that drives off after 2 s
+    # (2 m/s^2): no stop keeps the RSS distance, and the hardest stop (-2.5 m/s^2, 1.5 m/s^3)
+    # passes 0.29 m behind the car's box at t = 3.8 s. The plan gives up the RSS distance,
+    # brakes as hard as it may, and stays off the box (it touched it before the box became a
+    # bound of its own, planner.obstacles step 3).
+    ego_state = ego(2.0, -100.0, NORTH, 11.0, GOAL_TOP)
+    lead = car("lead", 2.0, -67.5, NORTH, 0.0, GOAL_TOP, delay=2.0, accel=2.0)
+    result = plan(scene(ego_state, lead))
+    assert decision(result, "lead") is Decision.FOLLOW
+    assert result.status is PlanStatus.OK and "rss" in result.relaxed
+    assert result.collisions == ()
+    tr = result.trajectory
+    assert tr.accel.min() == pytest.approx(-2.5, abs=0.02)
+    moved = np.maximum(tr.t - 2.0, 0.0)
+    lead_rear = -67.5 - 2.5 + 0.5 * 2.0 * moved**2
+    assert np.all(lead_rear - (tr.y + 2.5) >= 0.1)
+
+
 def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
     ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_BOTTOM)
     from_top = car("top", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)

@@ -10,13 +10,18 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, car, ego, scene
 
-from planner import PlanStatus, Scenario, plan
-from planner.planner import clear_caches
+from planner import PlannerConfig, PlanStatus, Scenario, plan
+from planner.planner import clear_caches, prepare
 from planner.predict import object_dict
+from planner.profiles import emergency_stop
 from planner.scenario import box_corners
 from planner.town01_t import APPROACHES, EXITS
 
 DT = 0.1
+# A collision counts as unavoidable when the hardest stop also passes the object closer than
+# this [m]: the planner keeps a followed object's box as a bound no tighter than 0.1 m past
+# that stop (planner.planner), and the QP meets it to its tolerance.
+UNAVOIDABLE_WITHIN = 0.15
 
 
 @st.composite
@@ -80,6 +85,24 @@ def object_boxes(sc: Scenario, t: np.ndarray) -> list[np.ndarray]:
     ]
 
 
+def hardest_stop_boxes(sc: Scenario, t: np.ndarray) -> np.ndarray:
+    """The ego's boxes at t (T,) [s] on the jerk-limited stop with the hard limits (the
+    planner's emergency stop), along its path at its initial lateral offset."""
+    road = prepare(sc).road
+    hard = PlannerConfig().limits
+    stop = emergency_stop(
+        np.concatenate([[0.0], t]), road.s0, sc.ego.speed, 0.0, hard.hard_min_accel,
+        hard.hard_max_jerk,
+    )  # fmt: skip
+    x, y, heading = road.path.to_cartesian(stop.s[1:], np.full(t.size, road.d0))
+    return shapely.polygons(
+        [
+            box_corners(*pose, sc.ego.length, sc.ego.width)
+            for pose in zip(x, y, heading, strict=True)
+        ]
+    )
+
+
 @settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenes())
 def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenario) -> None:
@@ -93,11 +116,17 @@ def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenar
         jerk = np.diff(np.concatenate([[0.0], tr.accel])) / DT
         assert np.all(tr.accel >= -2.5 - 0.02) and np.all(tr.accel <= 1.0 + 0.02)
         assert np.all(np.abs(jerk) <= 1.5 + 0.1)
-    # The planner's own collision report covers every real overlap of the boxes.
+    # The planner's own collision report covers every real overlap of the boxes, and each is
+    # unavoidable: the hardest stop from the initial state meets the object too, or passes it
+    # closer than the planner's margin for a stop that close (UNAVOIDABLE_WITHIN).
     ego_poly = ego_boxes(sc, result)
+    hardest = None
     for oid, boxes in zip(sc.objects.ids, object_boxes(sc, tr.t), strict=True):
         if np.any(shapely.intersects(ego_poly, boxes)):
             assert oid in result.collisions, f"{oid} overlaps the plan unreported"
+            hardest = hardest_stop_boxes(sc, tr.t) if hardest is None else hardest
+            clearance = float(shapely.distance(hardest, boxes).min())
+            assert clearance < UNAVOIDABLE_WITHIN, f"{oid} hit, the hardest stop clears it"
         else:
             assert oid not in result.collisions, f"{oid} reported, but never overlaps the plan"
 

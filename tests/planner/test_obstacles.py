@@ -12,7 +12,7 @@ from planner import _kernels
 from planner.config import ObstacleConfig
 from planner.frenet import build_reference_path
 from planner.lanemap import LaneMap
-from planner.obstacles import EgoTiming, clip_boxes_to_band, occupancy
+from planner.obstacles import Decision, EgoTiming, analyse, clip_boxes_to_band, occupancy
 from planner.scenario import ObjectTracks
 
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
@@ -152,3 +152,23 @@ def test_ego_timing_interpolates_between_its_samples() -> None:
     np.testing.assert_array_equal(
         [timing.time_at(float(s)) for s in positions], np.interp(positions, timing.s, timing.t)
     )
+
+
+def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town01: LaneMap) -> None:
+    path = build_reference_path(town01, STRAIGHT)
+    # The ego centre at s = 50 at 10 m/s; the lead from s = 100 at 5 m/s (box from 97.5 + 5 t).
+    objects = _tracks([(-2.0, 200.0, -math.pi / 2, 5.0)])
+    timing = EgoTiming(s=np.array([50.0, 250.0]), t=np.array([0.0, 20.0]), length=5.0, width=2.1)
+    t_plan = np.arange(51) * 0.1
+    config = ObstacleConfig()
+    part = analyse(town01, path, objects, timing, 50.0, t_plan, config).parts[0]
+    assert part.decision.decision is Decision.FOLLOW
+    rear = 97.5 + 5.0 * t_plan
+    # RSS: rear - L/2 - margin + v_o^2 / (2 |a_o|); the box: rear - L/2 - contact_margin.
+    np.testing.assert_allclose(part.follow_base, rear - 2.5 - 6.0 + 12.5, atol=1e-9)
+    np.testing.assert_allclose(part.contact, rear - 2.5 - config.contact_margin, atol=1e-9)
+    assert np.isinf(part.s_max).all() and part.stop_s == ()
+    # An ignored object bounds nothing.
+    behind = analyse(town01, path, _tracks([(-2.0, 280.0, -math.pi / 2, 5.0)]), timing, 50.0,
+                     t_plan, config).parts[0]  # fmt: skip
+    assert behind.decision.decision is Decision.IGNORE and np.isinf(behind.contact).all()
