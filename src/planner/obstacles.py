@@ -17,7 +17,9 @@ in the compiled planner._kernels).
    - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
      junction link is minor) until the object has left it plus the after-margin;
-   - pass: crossing, but the ego clears the zone first with the before-margin.
+   - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
+     the path behind the ego, which is past the merge point before the object enters (the
+     planner yields to it after all when other objects make the ego too late for that).
 3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), the RSS distance
    s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= b_k (linearised by the planner around an estimate of
    the ego's speed and iterated), and stop points that the speed envelope must respect beyond
@@ -87,6 +89,8 @@ class ObjectDecision:
         zone: (s_in, s_out) of its conflict zone along the path [m], or None.
         window: (t_in, t_out) of its occupancy of the zone [s] (t_out = inf if it stays).
         block_s: For stop/yield: the ego centre's bound [m]; else None.
+        merging: For pass: the object merges into the path behind the ego (zone: its extent
+            where it enters; window: from when) instead of crossing it.
     """
 
     object_id: str
@@ -94,6 +98,7 @@ class ObjectDecision:
     zone: tuple[float, float] | None = None
     window: tuple[float, float] | None = None
     block_s: float | None = None
+    merging: bool = False
 
 
 @dataclass(frozen=True)
@@ -574,9 +579,11 @@ def object_constraint(
     s_max = none
     stops: tuple[float, ...] = ()
     if merging:
-        if ego.time_at(float(occ.s_hi[i, k_in]) + half_len) <= t_an[k_in]:
+        entry = (float(occ.s_lo[i, k_in]), float(occ.s_hi[i, k_in]))
+        if not force_yield and ego.time_at(entry[1] + half_len) <= t_an[k_in]:
             # The ego is past the merge point before the object enters: it merges behind.
-            return _ignored_part(oid, n1)
+            window = (float(t_an[k_in]), math.inf)
+            return part(ObjectDecision(oid, Decision.PASS, entry, window, merging=True))
         span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
         if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
             # Merging into the ego's exit from a foe lane while the ego's link is minor:

@@ -742,6 +742,18 @@ def _corridor_hits(
     return [j for j, h in zip(rows, hits, strict=True) if h]
 
 
+def _cut_off(merger: ObjectDecision, solution: SpeedSolution, t: np.ndarray, length: float) -> bool:
+    """Whether the ego of `solution` (on the time grid t (N+1,) [s]) is no longer past the
+    merge point (its rear beyond the object's front where it enters, merger.zone) when the
+    object enters (merger.window[0]), as the free plan was; entries beyond the horizon are not
+    checked."""
+    assert merger.zone is not None and merger.window is not None
+    t_in = merger.window[0]
+    if t_in > t[-1]:
+        return False
+    return bool(np.interp(t_in, t, solution.s) < merger.zone[1] + 0.5 * length)
+
+
 @dataclass(frozen=True, eq=False)
 class PreparedScene:
     """A scene analysed once, to plan it and any of its counterfactuals (subsets of its
@@ -896,12 +908,18 @@ def _plan_with_objects(
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
     passing = [j for j, d in enumerate(constraints.decisions) if d.decision is Decision.PASS]
+    crossing = [j for j in passing if not constraints.decisions[j].merging]
     passed = _corridor_hits(
-        constraints, solution, t, ego.length, passing, cfg.obstacles.analysis_dt
+        constraints, solution, t, ego.length, crossing, cfg.obstacles.analysis_dt
     )
+    if solution is not free:
+        decisions = constraints.decisions
+        merging = [j for j in passing if decisions[j].merging]
+        passed += [j for j in merging if _cut_off(decisions[j], solution, t, ego.length)]
+        passed.sort()
     if passed:
         # Another object slowed the ego down: an object it meant to pass first is now in
-        # its way. Yield to those too and plan again.
+        # its way (or merges in ahead of it). Yield to those too and plan again.
         analysis = redo(dict.fromkeys(passed, "force_yield"))
         constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)

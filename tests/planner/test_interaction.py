@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from pathlib import Path
+
 import numpy as np
 import pytest
 from planner_scenes import (
@@ -19,11 +22,12 @@ from planner_scenes import (
     scene,
 )
 
-from planner import PlannerConfig, PlanStatus, plan
+from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, ObstacleConfig
 from planner.obstacles import Decision
 from planner.profiles import emergency_stop
 
+DATA = Path(__file__).resolve().parent / "data"
 # 20 s of plan and of prediction checks: long enough to settle.
 LONG = PlannerConfig(
     horizon=HorizonConfig(steps=200), obstacles=ObstacleConfig(analysis_horizon=20.0)
@@ -142,6 +146,25 @@ def test_a_lead_too_close_for_the_rss_distance_is_not_touched_when_a_hard_stop_a
     moved = np.maximum(tr.t - 2.0, 0.0)
     lead_rear = -67.5 - 2.5 + 0.5 * 2.0 * moved**2
     assert np.all(lead_rear - (tr.y + 2.5) >= 0.1)
+
+
+def test_a_car_merging_behind_the_ego_is_yielded_to_when_a_lead_makes_the_ego_late() -> None:
+    # From generated traffic (town01_t, seed 2026, scenario 911; the two objects that matter):
+    # the ego goes north through the junction at 5.8 m/s behind a car turning left (v58); a car
+    # waiting at the stem's stop line (v6) turns left into the ego's exit, entering its
+    # corridor at t = 4.6 s.
+    sc = Scenario.load(DATA / "late_for_a_merging_car.json")
+    merger_only = replace(sc, objects=sc.objects.subset(np.array([1])))
+    alone = plan(merger_only)
+    # Alone, the ego is past the merge point before v6 enters: it passes first, plan unchanged.
+    merger = next(d for d in alone.decisions if d.object_id == "v6")
+    assert merger.decision is Decision.PASS and merger.merging
+    assert identical(alone, plan(replace(sc, objects=sc.objects.subset(np.array([], int)))))
+    # Behind v58 it is too late for that: v6 merges in ahead, and the ego lets it (it used to
+    # plan into v6's side, merging cars being ignored once the empty-scene plan passed them).
+    result = plan(sc)
+    assert decision(result, "v6") is Decision.FOLLOW
+    assert result.collisions == ()
 
 
 def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
