@@ -248,12 +248,18 @@ class SolverConfig:
     iterations against 25-350 at 1e-4, with positions within 0.1 m of a 1e-7 reference
     solution. Polishing is off by default: on these problems it mostly failed (degenerate
     active sets: a speed bound equal to the reference speed) and cost ~170 us a solve.
+
+    The iteration limit: ADMM converges slowly where only plans close to the hardest stop are
+    feasible. On 2,000 generated scenarios (seed 2026) a limit of 1,500 left 13 empty-scene
+    plans, 12 full-scene plans and 44 add-one plans to the emergency stop with solves that
+    stopped at it; 4,000 leaves 0, 3 and 3, for 10% more iterations in all (a solve that
+    converges within 1,500 iterations gives the same plan either way).
     """
 
     name: str = "osqp"
     eps_abs: float = 1.0e-3
     eps_rel: float = 1.0e-3
-    max_iter: int = 1500
+    max_iter: int = 4000
     polish: bool = False
     rho: float = 0.3
     check_termination: int = 5
