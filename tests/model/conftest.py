@@ -52,7 +52,9 @@ def corridor_model(
     from model import RelevanceModel
     from model.heatmap import PAPER_FIGURES, HeatmapBuilder
 
-    lgb = LightGBMConfig(max_rounds=300, learning_rate=0.2)
+    # Leaves of 5 rows (LightGBM's default 20): the label is a rule of the features, to be
+    # learnt exactly; with 20 a few rows leaked 0.07 m into cells behind the ego.
+    lgb = LightGBMConfig(max_rounds=300, learning_rate=0.2, min_data_in_leaf=5)
     config = TrainConfig(feature_set=FeatureSet.EXTENDED, lightgbm=lgb)
     data = load_data(causal_dataset, config.feature_set, config.features)
     builder = HeatmapBuilder(RelevanceModel.load(extended_model))
