@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
+import pyarrow as pa
 import shapely
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from planner_scenes import EAST, NORTH, SOUTH, V_LIMIT, car, ego, scene
 
-from planner import PlannerConfig, PlanStatus, Scenario, plan
+from planner import PlannerConfig, PlanResult, PlanStatus, Scenario, plan
+from planner.obstacles import Decision
 from planner.planner import clear_caches, prepare
 from planner.predict import object_dict
 from planner.profiles import emergency_stop
@@ -103,15 +106,15 @@ def hardest_stop_boxes(sc: Scenario, t: np.ndarray) -> np.ndarray:
     )
 
 
-@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(scenes())
-def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenario) -> None:
-    result = plan(sc)
+def assert_invariants(sc: Scenario, result: PlanResult) -> None:
+    """The issue's invariants of one plan: finite; 0 <= v <= the path's speed limit + 0.3 m/s;
+    the hard acceleration and jerk limits unless it fell back; every overlap of the ego's
+    planned boxes with an object's predicted boxes reported, and unavoidable."""
     tr = result.trajectory
     for name in ("x", "y", "heading", "speed", "accel"):
         assert np.all(np.isfinite(getattr(tr, name))), name
     assert np.all(tr.speed >= 0.0)
-    assert np.all(tr.speed <= V_LIMIT + 0.3)
+    assert np.all(tr.speed <= float(result.path.speed_limit.max()) + 0.3)
     if result.status is PlanStatus.OK:
         jerk = np.diff(np.concatenate([[0.0], tr.accel])) / DT
         assert np.all(tr.accel >= -2.5 - 0.02) and np.all(tr.accel <= 1.0 + 0.02)
@@ -129,6 +132,29 @@ def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenar
             assert clearance < UNAVOIDABLE_WITHIN, f"{oid} hit, the hardest stop clears it"
         else:
             assert oid not in result.collisions, f"{oid} reported, but never overlaps the plan"
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes())
+def test_plans_are_finite_within_limits_and_never_collide_unknowingly(sc: Scenario) -> None:
+    assert_invariants(sc, plan(sc))
+
+
+def test_the_invariants_hold_in_generated_traffic_on_town01(carla_rows: pa.Table) -> None:
+    """CARLA's Town01 and SUMO traffic (the 40 scenarios of carla_town01_dataset at the
+    paper's junction): every full scene, and every object the planner reacts to alone."""
+    from counterfactual.dataset import scenarios_from_table
+
+    checked = 0
+    for _, sc in scenarios_from_table(carla_rows):
+        full = plan(sc)
+        assert_invariants(sc, full)
+        for i, d in enumerate(full.decisions):
+            if d.decision is not Decision.IGNORE:
+                alone = replace(sc, objects=sc.objects.subset(np.array([i])))
+                assert_invariants(alone, plan(alone))
+                checked += 1
+    assert checked > 0
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
