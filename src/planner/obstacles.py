@@ -343,8 +343,8 @@ class ObjectConstraint:
         decision: What the planner does about it.
         s_max: (N+1,) upper bound on the ego centre's s [m] (inf where none).
         follow_base: (N+1,) RSS right-hand side [m] (inf where none).
-        contact: (N+1,) the ego centre's s where its front meets the object's box [m] (inf
-            where none; set for followed objects).
+        contact: (N+1,) the ego centre's s that keeps its front contact_margin behind the
+            object's box [m] (inf where none; set for followed objects).
         stop_s: Stop positions for the envelope [m].
     """
 
@@ -433,7 +433,8 @@ def analyse(
         s0: The ego centre's s at t = 0 [m].
         t_plan: (N+1,) the planner's time grid [s].
         config: Obstacle parameters.
-        force_yield: Crossing objects to yield to even where the ego would pass first.
+        force_yield: Crossing or merging objects to yield to (or follow) even where the ego
+            would pass first.
         nudged: Static objects the ego passes laterally (no longitudinal constraint).
         s_end: The ego's front never goes beyond this [m] (its goal): occupancy past it is
             ignored.
