@@ -767,6 +767,7 @@ class PreparedScene:
         timing: When the free plan reaches each s (None without objects).
         analysis: Every object's occupancy and own constraint (None without objects).
         t: (N+1,) the planner's time grid [s].
+        lane_map: The scene's map (for the objects' right of way).
     """
 
     scenario: Scenario
@@ -776,6 +777,7 @@ class PreparedScene:
     timing: EgoTiming | None
     analysis: SceneAnalysis | None
     t: np.ndarray
+    lane_map: LaneMap
 
 
 def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> PreparedScene:
@@ -794,9 +796,9 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     free = free_plan(road, ego.speed, cfg)
     timing: EgoTiming | None = None
     analysis: SceneAnalysis | None = None
+    lane_map = load_map(scenario.map)
     if len(scenario.objects):
         timing = ego_timing(road, ego.speed, cfg, ego.length, ego.width)
-        lane_map = load_map(scenario.map)
         analysis = analyse(
             lane_map,
             road.path,
@@ -807,7 +809,7 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
             cfg.obstacles,
             s_end=road.s_goal + 0.5 * ego.length,
         )
-    return PreparedScene(scenario, cfg, road, free, timing, analysis, t)
+    return PreparedScene(scenario, cfg, road, free, timing, analysis, t, lane_map)
 
 
 def plan_prepared(
@@ -876,7 +878,7 @@ def _plan_with_objects(
     timing = prepared.timing
     ego = prepared.scenario.ego
     analysis = prepared.analysis if index is None else prepared.analysis.subset(index)
-    lane_map = load_map(prepared.scenario.map)
+    lane_map = prepared.lane_map
 
     def redo(changes: dict[int, str]) -> SceneAnalysis:
         """The analysis with some objects decided again: forced to yield ('force_yield') or
