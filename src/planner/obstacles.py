@@ -621,13 +621,11 @@ def object_constraint(
         + v_obj**2 / (2.0 * abs(config.object_min_accel))
     )
     plan_idx = plan_index(t_plan, dt_an, t_an.size)
-    base_plan = np.where(valid[plan_idx], base[plan_idx], np.inf)
+    at = valid[plan_idx]
+    base_plan = np.where(at, base[plan_idx], np.inf)
     base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
-    # The ego's front kept contact_margin behind the box (s_lo is finite wherever the
-    # occupancy is valid).
-    contact = np.where(
-        valid[plan_idx], occ.s_lo[i, plan_idx] - half_len - config.contact_margin, np.inf
-    )
+    # The ego's front kept contact_margin behind the box (the rear is finite where valid).
+    contact = np.where(at, rear[plan_idx] - half_len - config.contact_margin, np.inf)
     # Beyond the prediction it holds its last position: be able to stop behind it.
     if v_obj[ks[-1]] < config.stop_speed_threshold:
         stops = (*stops, float(rear[ks[-1]]) - config.stop_margin - half_len)

@@ -909,14 +909,14 @@ def _plan_with_objects(
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
-    passing = [j for j, d in enumerate(constraints.decisions) if d.decision is Decision.PASS]
-    crossing = [j for j in passing if not constraints.decisions[j].merging]
+    decisions = constraints.decisions
+    passing = [j for j, d in enumerate(decisions) if d.decision is Decision.PASS]
+    crossing = [j for j in passing if not decisions[j].merging]
+    merging = [j for j in passing if decisions[j].merging]
     passed = _corridor_hits(
         constraints, solution, t, ego.length, crossing, cfg.obstacles.analysis_dt
     )
     if solution is not free:
-        decisions = constraints.decisions
-        merging = [j for j in passing if decisions[j].merging]
         passed += [j for j in merging if _cut_off(decisions[j], solution, t, ego.length)]
         passed.sort()
     if passed:

@@ -63,14 +63,19 @@ def scenes(draw: st.DrawFn) -> Scenario:
     return scene(draw(ego_states()), *[draw(objects(i)) for i in range(count)])
 
 
-def ego_boxes(sc: Scenario, result) -> np.ndarray:
-    tr = result.trajectory
+def ego_boxes_at(sc: Scenario, x: np.ndarray, y: np.ndarray, heading: np.ndarray) -> np.ndarray:
+    """The ego's boxes at the poses (x, y, heading), each (T,)."""
     return shapely.polygons(
         [
-            box_corners(x, y, h, sc.ego.length, sc.ego.width)
-            for x, y, h in zip(tr.x, tr.y, tr.heading, strict=True)
+            box_corners(*pose, sc.ego.length, sc.ego.width)
+            for pose in zip(x, y, heading, strict=True)
         ]
     )
+
+
+def ego_boxes(sc: Scenario, result) -> np.ndarray:
+    tr = result.trajectory
+    return ego_boxes_at(sc, tr.x, tr.y, tr.heading)
 
 
 def object_boxes(sc: Scenario, t: np.ndarray) -> list[np.ndarray]:
@@ -97,13 +102,7 @@ def hardest_stop_boxes(sc: Scenario, t: np.ndarray) -> np.ndarray:
         np.concatenate([[0.0], t]), road.s0, sc.ego.speed, 0.0, hard.hard_min_accel,
         hard.hard_max_jerk,
     )  # fmt: skip
-    x, y, heading = road.path.to_cartesian(stop.s[1:], np.full(t.size, road.d0))
-    return shapely.polygons(
-        [
-            box_corners(*pose, sc.ego.length, sc.ego.width)
-            for pose in zip(x, y, heading, strict=True)
-        ]
-    )
+    return ego_boxes_at(sc, *road.path.to_cartesian(stop.s[1:], np.full(t.size, road.d0)))
 
 
 def assert_invariants(sc: Scenario, result: PlanResult) -> None:
