@@ -19,7 +19,8 @@ in the compiled planner._kernels).
      junction link is minor) until the object has left it plus the after-margin;
    - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
      the path behind the ego, which is past the merge point before the object enters (the
-     planner yields to it after all when other objects make the ego too late for that).
+     planner decides each pass again with the timing of the plan with the other objects, and
+     yields to the object or follows it when they make the ego too late for that).
 3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), the RSS distance
    s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= b_k (linearised by the planner around an estimate of
    the ego's speed and iterated), and stop points that the speed envelope must respect beyond

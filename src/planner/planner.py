@@ -31,8 +31,10 @@ from planner.nudge import LateralPlan, NudgeObstacle, ego_offset_range, plan_lat
 from planner.obstacles import (
     Decision,
     EgoTiming,
+    ObjectConstraint,
     ObjectDecision,
     ObstacleConstraints,
+    Occupancy,
     SceneAnalysis,
     analyse,
     combine,
@@ -609,26 +611,46 @@ def free_plan(road: RoadContext, v0: float, config: PlannerConfig) -> SpeedSolut
 def ego_timing(
     road: RoadContext, v0: float, config: PlannerConfig, length: float, width: float
 ) -> EgoTiming:
-    """When the ego of the free plan reaches each s: the plan, then a Ruckig continuation under
-    the comfortable envelope up to the obstacle analysis horizon (cached per ego)."""
-    free = free_plan(road, v0, config)
+    """When the ego of the free plan reaches each s (timing_of the free plan, cached per ego)."""
+    return timing_of(road, free_plan(road, v0, config), config, length, width)
+
+
+def timing_of(
+    road: RoadContext, plan: SpeedSolution, config: PlannerConfig, length: float, width: float
+) -> EgoTiming:
+    """When the ego of a speed plan reaches each s: the plan, then a Ruckig continuation under
+    the comfortable envelope from its last state up to the obstacle analysis horizon (beyond
+    the horizon the plan is not known; a plan held at a stop goes on from there)."""
     dt = config.horizon.dt
     lim = limit_tiers(config.limits)[0].limits
-    extra = max(config.obstacles.analysis_horizon - free.s.size * dt, 0.0) + 2.0
+    extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
     t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
     s_ext, _, _ = initial_guess(
         road.path,
         road.envelopes[-lim.min_accel],
         t_ext,
-        float(free.s[-1]),
-        float(free.v[-1]),
-        float(free.a[-1]),
+        float(plan.s[-1]),
+        float(plan.v[-1]),
+        float(plan.a[-1]),
         lim,
     )
-    s_all = np.concatenate([free.s, s_ext[1:]])
-    t_all = np.concatenate([np.arange(free.s.size) * dt, free.s.size * dt - dt + t_ext[1:]])
-    keep = np.concatenate([[True], np.diff(s_all) > 1.0e-9])
-    s_keep, t_keep = s_all[keep], t_all[keep]
+    s_all = np.concatenate([plan.s, s_ext[1:]])
+    t_all = np.concatenate([np.arange(plan.s.size) * dt, plan.s.size * dt - dt + t_ext[1:]])
+    return _timing(s_all, t_all, length, width)
+
+
+def _plan_timing(plan: SpeedSolution, dt: float, length: float, width: float) -> EgoTiming:
+    """When the ego of a speed plan on the time grid of step dt [s] reaches each s, within the
+    plan only (timing_of without the continuation: the same times up to plan.s[-1], inf
+    beyond)."""
+    return _timing(plan.s, np.arange(plan.s.size) * dt, length, width)
+
+
+def _timing(s: np.ndarray, t: np.ndarray, length: float, width: float) -> EgoTiming:
+    """The EgoTiming of positions s (M,) [m] at times t (M,) [s]: the first time at each
+    position (samples where the ego stands are dropped)."""
+    keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
+    s_keep, t_keep = s[keep], t[keep]
     s_keep.setflags(write=False)
     t_keep.setflags(write=False)
     return EgoTiming(s=s_keep, t=t_keep, length=length, width=width)
@@ -719,20 +741,67 @@ def _box_collisions(
     return tuple(oid for oid, h in zip(objects.ids, hit.tolist(), strict=True) if h)
 
 
+def _failed_passes(
+    prepared: PreparedScene,
+    analysis: SceneAnalysis,
+    objects: ObjectTracks,
+    solution: SpeedSolution,
+) -> list[int]:
+    """The objects of `analysis` (at their indices in `objects`) decided `pass` that the ego of
+    `solution` no longer passes first: each decided again, as analyse decides it, with the
+    timing of that plan instead of the free plan's."""
+    passing = [j for j, p in enumerate(analysis.parts) if p.decision.decision is Decision.PASS]
+    if not passing:
+        return []
+    cfg, road, ego = prepared.config, prepared.road, prepared.scenario.ego
+    # Each decision asks when the ego reaches positions up to its zone's end (plus half the
+    # ego's length); the continuation beyond the plan is built only when one lies beyond it.
+    zones = [analysis.parts[j].decision.zone for j in passing]
+    reach = max(z[1] for z in zones if z is not None) + 0.5 * ego.length
+    if reach <= solution.s[-1]:
+        timing = _plan_timing(solution, cfg.horizon.dt, ego.length, ego.width)
+    else:
+        timing = timing_of(road, solution, cfg, ego.length, ego.width)
+    return [
+        j
+        for j in passing
+        if object_constraint(
+            prepared.lane_map,
+            road.path,
+            analysis.occupancy,
+            j,
+            objects.ids[j],
+            timing,
+            road.s0,
+            prepared.t,
+            cfg.obstacles,
+            s_end=road.s_goal + 0.5 * ego.length,
+        ).decision.decision
+        is not Decision.PASS
+    ]
+
+
+def _holds(start: TierStart, part: ObjectConstraint) -> bool:
+    """Whether a tier's hardest stop (`start`) keeps an object's position bounds and stops
+    before its stop points: if it cannot, no plan with the tier's limits can."""
+    if (start.brake.s > part.s_max + 1.0e-6).any():
+        return False
+    return not part.stop_s or bool(start.brake_full.s[-1] <= min(part.stop_s) + 1.0e-6)
+
+
 def _corridor_hits(
-    constraints: ObstacleConstraints,
+    occ: Occupancy,
     solution: SpeedSolution,
     t: np.ndarray,
     length: float,
     rows: list[int],
     analysis_dt: float,
 ) -> list[int]:
-    """Those of the objects at `rows` (the ones the ego meant to pass first) whose corridor
-    occupancy overlaps the ego box at a planned step: the ego now meets them (the reported
+    """Those of the objects at `rows` of the occupancy whose corridor occupancy overlaps the
+    ego box of `solution` (on the time grid t (N+1,) [s]) at a planned step (the reported
     collisions are checked box against box, _box_collisions)."""
     if not rows:
         return []
-    occ = constraints.occupancy
     idx = plan_index(t, analysis_dt, occ.t.size)
     front = solution.s + 0.5 * length
     rear = solution.s - 0.5 * length
@@ -740,18 +809,6 @@ def _corridor_hits(
     hit = occ.inside[at] & (occ.s_lo[at] <= front) & (occ.s_hi[at] >= rear)
     hits: list[bool] = np.asarray(hit.any(axis=1)).tolist()
     return [j for j, h in zip(rows, hits, strict=True) if h]
-
-
-def _cut_off(merger: ObjectDecision, solution: SpeedSolution, t: np.ndarray, length: float) -> bool:
-    """Whether the ego of `solution` (on the time grid t (N+1,) [s]) is no longer past the
-    merge point (its rear beyond the object's front where it enters, merger.zone) when the
-    object enters (merger.window[0]), as the free plan was; entries beyond the horizon are not
-    checked."""
-    assert merger.zone is not None and merger.window is not None
-    t_in = merger.window[0]
-    if t_in > t[-1]:
-        return False
-    return bool(np.interp(t_in, t, solution.s) < merger.zone[1] + 0.5 * length)
 
 
 @dataclass(frozen=True, eq=False)
@@ -909,20 +966,28 @@ def _plan_with_objects(
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
-    decisions = constraints.decisions
-    passing = [j for j, d in enumerate(decisions) if d.decision is Decision.PASS]
-    crossing = [j for j in passing if not decisions[j].merging]
-    merging = [j for j in passing if decisions[j].merging]
-    passed = _corridor_hits(
-        constraints, solution, t, ego.length, crossing, cfg.obstacles.analysis_dt
-    )
-    if solution is not free:
-        passed += [j for j in merging if _cut_off(decisions[j], solution, t, ego.length)]
-        passed.sort()
-    if passed:
-        # Another object slowed the ego down: an object it meant to pass first is now in
-        # its way (or merges in ahead of it). Yield to those too and plan again.
-        analysis = redo(dict.fromkeys(passed, "force_yield"))
+    # The pass decisions were taken against the free plan. Where other objects slow the ego
+    # down, each is decided again against the constrained plan by its own criterion (a
+    # crossing cleared with the time margins, a merge point passed before the object enters);
+    # those the ego no longer passes first are yielded to (or followed), and the plan made
+    # again, until every pass still holds.
+    for _ in range(len(objects)):
+        if solution is free:
+            break
+        failed = _failed_passes(prepared, analysis, objects, solution)
+        forced = redo(dict.fromkeys(failed, "force_yield")).parts
+        # Past the pass judge line (Autoware's intersection module: where the ego can no
+        # longer stop before the stop position) it goes on: an object it can no longer yield
+        # to even with the hard limits stays passed, unless the plan meets it.
+        met = _corridor_hits(
+            constraints.occupancy, solution, t, ego.length, failed, cfg.obstacles.analysis_dt
+        )
+        hard = tier_start(road, ego.speed, cfg, limit_tiers(cfg.limits)[1].name)
+        kept = [j for j in failed if j in met or _holds(hard, forced[j])]
+        if not kept:
+            break
+        parts = tuple(forced[j] if j in kept else p for j, p in enumerate(analysis.parts))
+        analysis = replace(analysis, parts=parts)
         constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)
     return solution, constraints.decisions, lateral

@@ -167,6 +167,26 @@ def test_a_car_merging_behind_the_ego_is_yielded_to_when_a_lead_makes_the_ego_la
     assert result.collisions == ()
 
 
+def test_a_crossing_car_not_cleared_with_the_margin_behind_a_lead_is_yielded_to() -> None:
+    # The Fig. 3 car, 25 m further back on the stem: it enters the conflict zone at 6.8 s, and
+    # the free ego has cleared it at 4.9 s, more than the 2.0 s margin before.
+    crossing = car("o1", -60.0, -2.0, EAST, 8.0, GOAL_TOP)
+    alone = plan(scene(EGO_TOP, crossing))
+    assert decision(alone, "o1") is Decision.PASS
+    assert identical(alone, plan(scene(EGO_TOP)))
+    # Behind a lead at 6 m/s the ego clears the zone only at ~7.9 s, after the car is in it.
+    # The overlap would come beyond the 5 s horizon, where the plan does not see it; the
+    # margin criterion does, so the ego yields: it stays yield_distance behind the zone.
+    lead = car("lead", -2.0, 35.0, SOUTH, 6.0, GOAL_BOTTOM)
+    result = plan(scene(EGO_TOP, lead, crossing))
+    yielded = next(d for d in result.decisions if d.object_id == "o1")
+    assert yielded.decision is Decision.YIELD and yielded.window[0] == pytest.approx(6.8)
+    assert result.status is PlanStatus.OK and result.collisions == ()
+    hold = yielded.zone[0] - ObstacleConfig().yield_distance - 2.5
+    assert np.all(result.trajectory.s <= hold + 0.05)
+    assert ade(result, plan(scene(EGO_TOP, lead))) > 0.05
+
+
 def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
     ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_BOTTOM)
     from_top = car("top", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)
