@@ -187,6 +187,26 @@ def test_a_crossing_car_not_cleared_with_the_margin_behind_a_lead_is_yielded_to(
     assert ade(result, plan(scene(EGO_TOP, lead))) > 0.05
 
 
+def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() -> None:
+    # 15 m before the junction at 10 m/s the ego clears the stem car's conflict zone, alone,
+    # 2.0 s before the car enters it (at 4.0 s); behind a lead at 5 m/s it no longer does,
+    # but even the hardest stop cannot keep it behind the zone any more: it goes on.
+    ego_near = ego(-2.0, 15.0, SOUTH, 10.0, GOAL_BOTTOM)
+    crossing = car("o1", -38.0, -2.0, EAST, 8.0, GOAL_TOP)
+    lead = car("lead", -2.0, -20.0, SOUTH, 5.0, GOAL_BOTTOM)
+    assert decision(plan(scene(ego_near, crossing)), "o1") is Decision.PASS
+    behind_lead = plan(scene(ego_near, lead))
+    result = plan(scene(ego_near, lead, crossing))
+    passed = next(d for d in result.decisions if d.object_id == "o1")
+    assert passed.decision is Decision.PASS and passed.window[0] == pytest.approx(4.0)
+    cleared_at = np.interp(passed.zone[1] + 2.5, result.trajectory.s, result.trajectory.t)
+    assert cleared_at > passed.window[0] - 2.0  # the margin is not kept
+    hard = emergency_stop(np.arange(0.0, 10.0, 0.1), 0.0, 10.0, 0.0, -2.5, 1.5)
+    s0 = float(result.path.to_frenet(np.array([-2.0, 15.0]))[0])
+    assert s0 + hard.s[-1] > passed.zone[0] - ObstacleConfig().yield_distance - 2.5
+    assert identical(result, behind_lead) and result.collisions == ()
+
+
 def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
     ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_BOTTOM)
     from_top = car("top", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)
