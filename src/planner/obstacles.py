@@ -16,7 +16,9 @@ in the compiled planner._kernels).
    - follow: on the path, moving along it: keep the RSS distance (obstacle_cruise_planner);
    - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
-     junction link is minor) until the object has left it plus the after-margin;
+     junction link is minor) until the object has left it plus the after-margin; except past
+     the pass judge line (intersection module), where even the ego's hardest stop cannot keep
+     that, and the ego would not meet the object (it passes);
    - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
      the path behind the ego, which is past the merge point before the object enters (the
      planner decides each pass again with the timing of the plan with the other objects, and
@@ -143,12 +145,31 @@ class EgoTiming:
         t: (M,) times it reaches them [s] (inf beyond where it stops).
         length: Ego length [m].
         width: Ego width [m].
+        stop_t: (K,) times [s] of the ego's hardest stop (the hard limits, from its initial
+            state at t = 0), to standstill; None: not known (the ego can hold anywhere).
+        stop_s: (K,) the ego centre's positions along that stop [m].
     """
 
     s: np.ndarray
     t: np.ndarray
     length: float
     width: float
+    stop_t: np.ndarray | None = None
+    stop_s: np.ndarray | None = None
+
+    def can_hold(self, hold: float, release: float) -> bool:
+        """Whether the hardest stop keeps the ego centre at or before `hold` [m] until
+        `release` [s]: if it cannot, no plan can (the ego is past the pass judge line)."""
+        if self.stop_t is None or self.stop_s is None:
+            return True
+        reached = float(np.interp(release, self.stop_t, self.stop_s))
+        return reached <= hold + 1.0e-6
+
+    def positions_at(self, t: np.ndarray) -> np.ndarray:
+        """(T,) the ego centre's s at times t (T,) [s]: linear between the samples, the last
+        position held after them."""
+        finite = np.isfinite(self.t)
+        return np.interp(t, self.t[finite], self.s[finite])
 
     @functools.cached_property
     def _lists(self) -> tuple[list[float], list[float]]:
@@ -569,6 +590,13 @@ def object_constraint(
         )
         zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
         held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
+        if held is not None and not force_yield and not ego.can_hold(*held):
+            # Past the pass judge line (Autoware's intersection module: where the ego can no
+            # longer stop before the stop position) it goes on, unless it would meet the object.
+            s_e = ego.positions_at(t_an)
+            meets = valid & (occ.s_lo[i] <= s_e + half_len) & (occ.s_hi[i] >= s_e - half_len)
+            if not meets.any():
+                held = None
         if held is None:
             return part(ObjectDecision(oid, Decision.PASS, zone, window))
         bound, held_stops = held_bound(*held)
@@ -598,7 +626,8 @@ def object_constraint(
                 t_out=float(t_an[gone[0]]) if gone.size else math.inf,
             )
             held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
-            if held is not None:
+            if held is not None and (force_yield or ego.can_hold(*held)):
+                # (Past the pass judge line it is followed, not waited for.)
                 s_max, stops = held_bound(*held)
                 decision, hold = Decision.YIELD, held[0]
     if float(v_obj[ks].max()) < config.stop_speed_threshold:

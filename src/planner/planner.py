@@ -31,15 +31,12 @@ from planner.nudge import LateralPlan, NudgeObstacle, ego_offset_range, plan_lat
 from planner.obstacles import (
     Decision,
     EgoTiming,
-    ObjectConstraint,
     ObjectDecision,
     ObstacleConstraints,
-    Occupancy,
     SceneAnalysis,
     analyse,
     combine,
     object_constraint,
-    plan_index,
 )
 from planner.profiles import (
     JerkLimitedProfile,
@@ -612,15 +609,21 @@ def ego_timing(
     road: RoadContext, v0: float, config: PlannerConfig, length: float, width: float
 ) -> EgoTiming:
     """When the ego of the free plan reaches each s (timing_of the free plan, cached per ego)."""
-    return timing_of(road, free_plan(road, v0, config), config, length, width)
+    return timing_of(road, v0, free_plan(road, v0, config), config, length, width)
 
 
 def timing_of(
-    road: RoadContext, plan: SpeedSolution, config: PlannerConfig, length: float, width: float
+    road: RoadContext,
+    v0: float,
+    plan: SpeedSolution,
+    config: PlannerConfig,
+    length: float,
+    width: float,
 ) -> EgoTiming:
-    """When the ego of a speed plan reaches each s: the plan, then a Ruckig continuation under
-    the comfortable envelope from its last state up to the obstacle analysis horizon (beyond
-    the horizon the plan is not known; a plan held at a stop goes on from there)."""
+    """When the ego of a speed plan from speed v0 [m/s] reaches each s: the plan, then a Ruckig
+    continuation under the comfortable envelope from its last state up to the obstacle
+    analysis horizon (beyond the horizon the plan is not known; a plan held at a stop goes on
+    from there); with the ego's hardest stop."""
     dt = config.horizon.dt
     lim = limit_tiers(config.limits)[0].limits
     extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
@@ -636,24 +639,40 @@ def timing_of(
     )
     s_all = np.concatenate([plan.s, s_ext[1:]])
     t_all = np.concatenate([np.arange(plan.s.size) * dt, plan.s.size * dt - dt + t_ext[1:]])
-    return _timing(s_all, t_all, length, width)
+    return _timing(road, v0, s_all, t_all, config, length, width)
 
 
-def _plan_timing(plan: SpeedSolution, dt: float, length: float, width: float) -> EgoTiming:
-    """When the ego of a speed plan on the time grid of step dt [s] reaches each s, within the
-    plan only (timing_of without the continuation: the same times up to plan.s[-1], inf
-    beyond)."""
-    return _timing(plan.s, np.arange(plan.s.size) * dt, length, width)
+def _plan_timing(
+    road: RoadContext,
+    v0: float,
+    plan: SpeedSolution,
+    config: PlannerConfig,
+    length: float,
+    width: float,
+) -> EgoTiming:
+    """timing_of within the plan only, without the continuation: the same times up to
+    plan.s[-1], inf beyond."""
+    t = np.arange(plan.s.size) * config.horizon.dt
+    return _timing(road, v0, plan.s, t, config, length, width)
 
 
-def _timing(s: np.ndarray, t: np.ndarray, length: float, width: float) -> EgoTiming:
-    """The EgoTiming of positions s (M,) [m] at times t (M,) [s]: the first time at each
-    position (samples where the ego stands are dropped)."""
+def _timing(
+    road: RoadContext,
+    v0: float,
+    s: np.ndarray,
+    t: np.ndarray,
+    config: PlannerConfig,
+    length: float,
+    width: float,
+) -> EgoTiming:
+    """The EgoTiming of positions s (M,) [m] at times t (M,) [s] (the first time at each
+    position: samples where the ego stands are dropped), with the hard tier's stop."""
     keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
     s_keep, t_keep = s[keep], t[keep]
     s_keep.setflags(write=False)
     t_keep.setflags(write=False)
-    return EgoTiming(s=s_keep, t=t_keep, length=length, width=width)
+    stop = tier_start(road, v0, config, limit_tiers(config.limits)[1].name).brake_full
+    return EgoTiming(s_keep, t_keep, length, width, stop.t, stop.s)
 
 
 def _reintegrate(
@@ -759,9 +778,9 @@ def _failed_passes(
     zones = [analysis.parts[j].decision.zone for j in passing]
     reach = max(z[1] for z in zones if z is not None) + 0.5 * ego.length
     if reach <= solution.s[-1]:
-        timing = _plan_timing(solution, cfg.horizon.dt, ego.length, ego.width)
+        timing = _plan_timing(road, ego.speed, solution, cfg, ego.length, ego.width)
     else:
-        timing = timing_of(road, solution, cfg, ego.length, ego.width)
+        timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width)
     return [
         j
         for j in passing
@@ -779,36 +798,6 @@ def _failed_passes(
         ).decision.decision
         is not Decision.PASS
     ]
-
-
-def _holds(start: TierStart, part: ObjectConstraint) -> bool:
-    """Whether a tier's hardest stop (`start`) keeps an object's position bounds and stops
-    before its stop points: if it cannot, no plan with the tier's limits can."""
-    if (start.brake.s > part.s_max + 1.0e-6).any():
-        return False
-    return not part.stop_s or bool(start.brake_full.s[-1] <= min(part.stop_s) + 1.0e-6)
-
-
-def _corridor_hits(
-    occ: Occupancy,
-    solution: SpeedSolution,
-    t: np.ndarray,
-    length: float,
-    rows: list[int],
-    analysis_dt: float,
-) -> list[int]:
-    """Those of the objects at `rows` of the occupancy whose corridor occupancy overlaps the
-    ego box of `solution` (on the time grid t (N+1,) [s]) at a planned step (the reported
-    collisions are checked box against box, _box_collisions)."""
-    if not rows:
-        return []
-    idx = plan_index(t, analysis_dt, occ.t.size)
-    front = solution.s + 0.5 * length
-    rear = solution.s - 0.5 * length
-    at = np.ix_(np.asarray(rows), idx)
-    hit = occ.inside[at] & (occ.s_lo[at] <= front) & (occ.s_hi[at] >= rear)
-    hits: list[bool] = np.asarray(hit.any(axis=1)).tolist()
-    return [j for j, h in zip(rows, hits, strict=True) if h]
 
 
 @dataclass(frozen=True, eq=False)
@@ -975,19 +964,9 @@ def _plan_with_objects(
         if solution is free:
             break
         failed = _failed_passes(prepared, analysis, objects, solution)
-        forced = redo(dict.fromkeys(failed, "force_yield")).parts
-        # Past the pass judge line (Autoware's intersection module: where the ego can no
-        # longer stop before the stop position) it goes on: an object it can no longer yield
-        # to even with the hard limits stays passed, unless the plan meets it.
-        met = _corridor_hits(
-            constraints.occupancy, solution, t, ego.length, failed, cfg.obstacles.analysis_dt
-        )
-        hard = tier_start(road, ego.speed, cfg, limit_tiers(cfg.limits)[1].name)
-        kept = [j for j in failed if j in met or _holds(hard, forced[j])]
-        if not kept:
+        if not failed:
             break
-        parts = tuple(forced[j] if j in kept else p for j, p in enumerate(analysis.parts))
-        analysis = replace(analysis, parts=parts)
+        analysis = redo(dict.fromkeys(failed, "force_yield"))
         constraints = combine(analysis)
         solution = solve_speed(road, ego.speed, cfg, constraints)
     return solution, constraints.decisions, lateral

@@ -187,6 +187,24 @@ def test_a_crossing_car_not_cleared_with_the_margin_behind_a_lead_is_yielded_to(
     assert ade(result, plan(scene(EGO_TOP, lead))) > 0.05
 
 
+def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_crossing_car() -> None:
+    # 15 m before the junction at 10 m/s even the hardest stop ends past the stem car's
+    # conflict zone. A car that enters the zone at 2.5 s, 1.0 s after the ego has left it
+    # (less than the 2.0 s margin), is passed: the plan is the empty scene's, and clear of it.
+    # An emergency stop would have left the ego standing in the zone.
+    ego_near = ego(-2.0, 15.0, SOUTH, 10.0, GOAL_BOTTOM)
+    empty = plan(scene(ego_near))
+    later = plan(scene(ego_near, car("o1", -26.0, -2.0, EAST, 8.0, GOAL_TOP)))
+    passed = later.decisions[0]
+    assert passed.decision is Decision.PASS and passed.window[0] == pytest.approx(2.5)
+    assert identical(later, empty) and later.collisions == ()
+    # One that enters the zone at 1.3 s, while the ego is in it, is met: the ego brakes as
+    # hard as it can (the collision is unavoidable, and reported).
+    sooner = plan(scene(ego_near, car("o1", -16.0, -2.0, EAST, 8.0, GOAL_TOP)))
+    assert sooner.decisions[0].decision is Decision.YIELD
+    assert sooner.status is PlanStatus.FALLBACK and sooner.collisions == ("o1",)
+
+
 def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() -> None:
     # 15 m before the junction at 10 m/s the ego clears the stem car's conflict zone, alone,
     # 2.0 s before the car enters it (at 4.0 s); behind a lead at 5 m/s it no longer does,

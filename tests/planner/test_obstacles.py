@@ -154,6 +154,20 @@ def test_ego_timing_interpolates_between_its_samples() -> None:
     )
 
 
+def test_ego_timing_knows_where_the_hardest_stop_can_hold_and_where_the_ego_is() -> None:
+    # The hardest stop from s = 0: at 12 m after 1 s, standing at 20 m from 2 s.
+    stop_t, stop_s = np.array([0.0, 1.0, 2.0]), np.array([0.0, 12.0, 20.0])
+    timing = EgoTiming(np.array([0.0, 10.0, 20.0]), np.array([0.0, 1.0, 3.0]), 5.0, 2.0,
+                       stop_t, stop_s)  # fmt: skip
+    assert timing.can_hold(20.0, math.inf) and not timing.can_hold(19.9, math.inf)
+    # Held only until 1 s, the stop need be behind the hold only then.
+    assert timing.can_hold(12.0, 1.0) and not timing.can_hold(11.9, 1.0)
+    # Without a known stop the ego can hold anywhere (as before the stop was known).
+    assert EgoTiming(timing.s, timing.t, 5.0, 2.0).can_hold(-100.0, math.inf)
+    np.testing.assert_allclose(timing.positions_at(np.array([0.0, 0.5, 2.0, 9.0])),
+                               [0.0, 5.0, 15.0, 20.0])  # fmt: skip
+
+
 def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town01: LaneMap) -> None:
     path = build_reference_path(town01, STRAIGHT)
     # The ego centre at s = 50 at 10 m/s; the lead from s = 100 at 5 m/s (box from 97.5 + 5 t).
