@@ -478,12 +478,32 @@ def _map_sha256(map_name: str) -> str:
     return hashlib.sha256(resolve_map_path(map_name).read_bytes()).hexdigest()
 
 
+@functools.cache
+def labeller_code_sha256() -> str:
+    """SHA-256 of the source the labels depend on: every .py and .c file of the planner and
+    counterfactual packages, by name and content (a resumed dataset must come from the same
+    code: another planner gives other labels under the same configuration)."""
+    import counterfactual
+    import planner
+
+    digest = hashlib.sha256()
+    for package in (planner, counterfactual):
+        root = Path(str(package.__file__)).resolve().parent
+        files = sorted(p for p in root.rglob("*") if p.suffix in (".py", ".c") and p.is_file())
+        for path in files:
+            digest.update(f"{package.__name__}/{path.relative_to(root).as_posix()}\0".encode())
+            digest.update(path.read_bytes())
+            digest.update(b"\0")
+    return digest.hexdigest()
+
+
 def _identity(config: GenerateConfig) -> dict[str, Any]:
     """What must agree for a resumed run to continue an existing dataset."""
     return {
         "format": FORMAT_VERSION,
         "config": config.to_dict(),
         "map_sha256": _map_sha256(config.map),
+        "code_sha256": labeller_code_sha256(),
     }
 
 
@@ -492,6 +512,11 @@ def _check_directory(out: Path, identity: dict[str, Any]) -> None:
     if manifest.exists():
         existing = shards.read_json(manifest)
         old = {key: existing.get(key) for key in identity}
+        if old["code_sha256"] != identity["code_sha256"] and old["config"] == identity["config"]:
+            raise DatasetError(
+                f"{out} holds a dataset labelled by other planner or labeller code "
+                "(code_sha256 differs); its labels would mix with this code's: use another --out"
+            )
         if old != identity:
             differing = _first_difference(old, identity) or "format"
             raise DatasetError(

@@ -138,7 +138,8 @@ def _load_dataset(path: Path, kind: FeatureSet, cfg: FeatureConfig) -> LabelledD
     names = feature_names(kind, cfg)
     side_e = features[:, names.index("ego_angle")]
     side_o = features[:, names.index("obj_initial_angle")]
-    kept = {k: manifest[k] for k in ("config", "counts", "versions", "map_sha256") if k in manifest}
+    provenance = ("config", "counts", "versions", "map_sha256", "code_sha256")
+    kept = {k: manifest[k] for k in provenance if k in manifest}
     return LabelledData(
         features=features,
         names=names,

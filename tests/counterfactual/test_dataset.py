@@ -25,6 +25,7 @@ from counterfactual.dataset import (
     WorkerError,
     WorkUnit,
     generate_dataset,
+    labeller_code_sha256,
     local_executor,
     scenarios_from_table,
     work_units,
@@ -293,6 +294,13 @@ def test_another_configuration_is_refused(small_dataset: Path, tmp_path: Path) -
     named = GenerateConfig(**SMALL, ego=EgoConfig(junction="C"))  # type: ignore[arg-type]
     with pytest.raises(DatasetError, match=r"ego\.junction differs"):
         generate_dataset(named, copy, progress=False)
+    # The same configuration labelled by other code: its rows would mix two planners' labels.
+    manifest = copy / "manifest.json"
+    recorded = json.loads(manifest.read_text())
+    assert recorded["code_sha256"] == labeller_code_sha256()
+    manifest.write_text(json.dumps({**recorded, "code_sha256": "0" * 64}))
+    with pytest.raises(DatasetError, match="other planner or labeller code"):
+        generate_dataset(GenerateConfig(**SMALL), copy, progress=False)  # type: ignore[arg-type]
     stranger = tmp_path / "stranger"
     stranger.mkdir()
     (stranger / "notes.txt").write_text("mine")
