@@ -428,6 +428,23 @@ class TierStart:
 
 
 @functools.lru_cache(maxsize=4096)
+def hardest_stop(
+    road: RoadContext, v0: float, config: PlannerConfig, lim: MotionLimits
+) -> JerkLimitedProfile:
+    """The hardest jerk-limited stop under `lim` from the initial state (speed v0 [m/s], at
+    rest in acceleration), sampled at dt until standstill or the horizon, whichever is later
+    (read-only; cached per ego)."""
+    dt = config.horizon.dt
+    horizon = config.horizon.steps * dt
+    stop = emergency_stop(
+        _stop_times(v0, lim, dt, horizon), road.s0, v0, 0.0, lim.min_accel, lim.max_jerk
+    )
+    for array in (stop.t, stop.s, stop.v, stop.a):
+        array.setflags(write=False)
+    return stop
+
+
+@functools.lru_cache(maxsize=4096)
 def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: str) -> TierStart:
     """The ego-only part of a tier (cached like the free plan: every counterfactual of an ego
     starts from the same)."""
@@ -435,12 +452,10 @@ def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: s
     lim, n, dt = tier.limits, config.horizon.steps, config.horizon.dt
     t = np.arange(n + 1) * dt
     a0 = 0.0
-    brake_full = emergency_stop(
-        _stop_times(v0, lim, dt, t[-1]), road.s0, v0, a0, lim.min_accel, lim.max_jerk
-    )
+    brake_full = hardest_stop(road, v0, config, lim)
     ramp = guess_ramp(road.path, t, road.s0, v0, a0, lim)
     guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim, ramp)
-    for array in (brake_full.t, brake_full.s, brake_full.v, brake_full.a, *guess):
+    for array in guess:
         array.setflags(write=False)
     return TierStart(brake_full, _head(brake_full, n + 1), guess, ramp)
 
@@ -671,7 +686,7 @@ def _timing(
     s_keep, t_keep = s[keep], t[keep]
     s_keep.setflags(write=False)
     t_keep.setflags(write=False)
-    stop = tier_start(road, v0, config, limit_tiers(config.limits)[1].name).brake_full
+    stop = hardest_stop(road, v0, config, limit_tiers(config.limits)[1].limits)
     return EgoTiming(s_keep, t_keep, length, width, stop.t, stop.s)
 
 
@@ -1031,6 +1046,7 @@ def clear_ego_caches() -> None:
     routes or the OSQP objects: the next plan of any ego solves its empty scene again."""
     free_plan.cache_clear()
     tier_start.cache_clear()
+    hardest_stop.cache_clear()
     ego_timing.cache_clear()
 
 
