@@ -66,6 +66,10 @@ EXAMPLES = {
         ego(-30.0, -2.0, EAST, 6.0, BOTTOM),
         [car("o1", -2.0, 40.0, SOUTH, 10.0, BOTTOM)],
     ),
+    "past_the_pass_judge_line": (
+        ego(-2.0, 15.0, SOUTH, 10.0, BOTTOM),
+        [car("o1", -26.0, -2.0, EAST, 8.0, TOP)],
+    ),
     "parked_car_nudge": (
         ego(-2.0, 100.0, SOUTH, 10.0, BOTTOM),
         [car("o1", -3.6, 60.0, SOUTH, 0.0)],
