@@ -974,9 +974,11 @@ def _plan_with_objects(
     # down, each is decided again against the constrained plan by its own criterion (a
     # crossing cleared with the time margins, a merge point passed before the object enters);
     # those the ego no longer passes first are yielded to (or followed), and the plan made
-    # again, until every pass still holds.
+    # again, until every pass still holds. An emergency stop (fallback) is not made again:
+    # more constraints cannot give a QP solution where fewer gave none, and the stop is the
+    # same whatever the constraints.
     for _ in range(len(objects)):
-        if solution is free:
+        if solution is free or solution.status is PlanStatus.FALLBACK:
             break
         failed = _failed_passes(prepared, analysis, objects, solution)
         if not failed:
