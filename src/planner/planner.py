@@ -634,12 +634,17 @@ def timing_of(
     config: PlannerConfig,
     length: float,
     width: float,
+    continued: bool = True,
 ) -> EgoTiming:
     """When the ego of a speed plan from speed v0 [m/s] reaches each s: the plan, then a Ruckig
     continuation under the comfortable envelope from its last state up to the obstacle
     analysis horizon (beyond the horizon the plan is not known; a plan held at a stop goes on
-    from there); with the ego's hardest stop."""
+    from there); with the ego's hardest stop. Not `continued`: the plan alone (the same times
+    up to plan.s[-1], inf beyond)."""
     dt = config.horizon.dt
+    t_plan = np.arange(plan.s.size) * dt
+    if not continued:
+        return _timing(road, v0, plan.s, t_plan, config, length, width)
     lim = limit_tiers(config.limits)[0].limits
     extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
     t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
@@ -653,22 +658,8 @@ def timing_of(
         lim,
     )
     s_all = np.concatenate([plan.s, s_ext[1:]])
-    t_all = np.concatenate([np.arange(plan.s.size) * dt, plan.s.size * dt - dt + t_ext[1:]])
+    t_all = np.concatenate([t_plan, plan.s.size * dt - dt + t_ext[1:]])
     return _timing(road, v0, s_all, t_all, config, length, width)
-
-
-def _plan_timing(
-    road: RoadContext,
-    v0: float,
-    plan: SpeedSolution,
-    config: PlannerConfig,
-    length: float,
-    width: float,
-) -> EgoTiming:
-    """timing_of within the plan only, without the continuation: the same times up to
-    plan.s[-1], inf beyond."""
-    t = np.arange(plan.s.size) * config.horizon.dt
-    return _timing(road, v0, plan.s, t, config, length, width)
 
 
 def _timing(
@@ -792,10 +783,8 @@ def _failed_passes(
     # ego's length); the continuation beyond the plan is built only when one lies beyond it.
     zones = [analysis.parts[j].decision.zone for j in passing]
     reach = max(z[1] for z in zones if z is not None) + 0.5 * ego.length
-    if reach <= solution.s[-1]:
-        timing = _plan_timing(road, ego.speed, solution, cfg, ego.length, ego.width)
-    else:
-        timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width)
+    continued = reach > solution.s[-1]
+    timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width, continued)
     return [
         j
         for j in passing
