@@ -17,7 +17,7 @@ demo: $(STAMP)
 	$(BIN)/python -m model.demo --out artifacts
 
 # The paper's experiment at its size (10,000 scenarios; at most 30 minutes on 2 cores):
-# artifacts/reproduce/report.md. Re-running resumes the dataset.
+# artifacts/reproduce/report.md. Re-running resumes the dataset (anew after a planner change).
 reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce
 

@@ -47,7 +47,7 @@ from counterfactual.sampling import (
     sample_ego,
     select_objects,
 )
-from counterfactual.shards import SCHEMA, DatasetError
+from counterfactual.shards import SCHEMA, DatasetError, StaleDatasetError
 from counterfactual.snapshot import Snapshot
 from planner.lanemap import load_map, resolve_map_path
 from planner.scenario import EgoState, ObjectTracks, Scenario
@@ -513,7 +513,7 @@ def _check_directory(out: Path, identity: dict[str, Any]) -> None:
         existing = shards.read_json(manifest)
         old = {key: existing.get(key) for key in identity}
         if old["code_sha256"] != identity["code_sha256"] and old["config"] == identity["config"]:
-            raise DatasetError(
+            raise StaleDatasetError(
                 f"{out} holds a dataset labelled by other planner or labeller code "
                 "(code_sha256 differs); its labels would mix with this code's: use another --out"
             )

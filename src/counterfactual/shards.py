@@ -95,6 +95,11 @@ class DatasetError(ValueError):
     The message is one line."""
 
 
+class StaleDatasetError(DatasetError):
+    """A dataset directory holds this configuration's dataset, labelled by other planner or
+    labeller code (its manifest's code_sha256 differs)."""
+
+
 def shard_path(root: Path, unit: int) -> Path:
     """Path of a work unit's shard."""
     return root / SHARD_DIR / f"part-{unit:05d}.parquet"
@@ -160,6 +165,40 @@ def remove_temporaries(root: Path) -> int:
                     tmp.unlink()
                     count += 1
     return count
+
+
+def remove_dataset(root: Path) -> None:
+    """Deletes a dataset folder: its manifest and its shards (and temporary files).
+
+    Raises:
+        DatasetError: the folder holds anything else (nothing is deleted then).
+    """
+    folder = root / SHARD_DIR
+
+    def temporary(p: Path) -> bool:
+        return p.name.startswith(".") and p.name.endswith(_TMP_SUFFIX)
+
+    others = [
+        p.name for p in root.iterdir() if p.name not in (MANIFEST, SHARD_DIR) and not temporary(p)
+    ]
+    if folder.is_dir():
+        others += [
+            f"{SHARD_DIR}/{p.name}"
+            for p in folder.iterdir()
+            if shard_unit(p) is None and not temporary(p)
+        ]
+    if others:
+        raise DatasetError(
+            f"{root} holds files that are not the dataset's ({', '.join(sorted(others))}):"
+            " not deleted"
+        )
+    remove_temporaries(root)
+    if folder.is_dir():
+        for shard in folder.iterdir():
+            shard.unlink()
+        folder.rmdir()
+    (root / MANIFEST).unlink(missing_ok=True)
+    root.rmdir()
 
 
 def existing_units(root: Path) -> set[int]:

@@ -10,8 +10,9 @@
 4. plans the examples (planner.demo): OUT/plans;
 5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states: OUT/heatmaps.
 
-Re-running with the same arguments resumes the dataset and redoes the rest. Prints where
-everything is.
+Re-running with the same arguments resumes the dataset (generated anew when another version
+of the planner or labeller made it) and redoes the rest. Prints where everything is; a
+dataset folder of other arguments is one line `error: ...` and exit code 2.
 """
 
 from __future__ import annotations
@@ -74,6 +75,9 @@ def run_demo(out: Path, scenarios: int, seed: int, workers: int) -> dict[str, An
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
+    from counterfactual import ConfigError, DatasetError
+    from model.data import DataError
+    from model.inference import ModelError
     from planner.cli import fail
 
     parser = argparse.ArgumentParser(prog="python -m model.demo", description=__doc__)
@@ -86,8 +90,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         fail(f"--scenarios must be >= 10, got {args.scenarios}")
     if args.workers < 1:
         fail(f"--workers must be >= 1, got {args.workers}")
+    if args.out.exists() and not args.out.is_dir():
+        fail(f"--out {args.out} is not a directory")
     start = time.perf_counter()
-    summary = run_demo(args.out, args.scenarios, args.seed, args.workers)
+    try:
+        summary = run_demo(args.out, args.scenarios, args.seed, args.workers)
+    except (DatasetError, ConfigError, DataError, ModelError) as e:
+        fail(str(e))
     print(f"\n== done in {time.perf_counter() - start:.0f} s; everything is under {args.out}:")
     for key, value in summary.items():
         print(f"  {key:18s} {value}")

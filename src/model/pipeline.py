@@ -93,17 +93,25 @@ def generate_step(
 ) -> dict[str, Any]:
     """Generates, or resumes, the causal dataset in `out` (the dataset's default traffic,
     ego sampling and labeller: counterfactual.config; egos at `junction` when given, else at a
-    junction drawn per scenario). Returns its manifest."""
+    junction drawn per scenario). `out` is the pipeline's own folder: a dataset there that other
+    planner or labeller code labelled is deleted and generated anew (its labels are not this
+    code's). Returns its manifest."""
     from counterfactual import EgoConfig, GenerateConfig
     from counterfactual.dataset import generate_dataset, work_units
+    from counterfactual.shards import StaleDatasetError, remove_dataset
 
     config = GenerateConfig(
         map=map_name, scenarios=scenarios, seed=seed, ego=EgoConfig(junction=junction)
     )
     units = {u.index: u.scenarios for u in work_units(config)}
+    try:
+        with progress_lines(out, units):
+            return generate_dataset(config, out, workers=workers)
+    except StaleDatasetError:
+        remove_dataset(out)
+        print(f"{out}: labelled by other planner or labeller code; generating it anew", flush=True)
     with progress_lines(out, units):
-        manifest = generate_dataset(config, out, workers=workers)
-    return manifest
+        return generate_dataset(config, out, workers=workers)
 
 
 @dataclass(frozen=True)

@@ -20,8 +20,9 @@
 --junction ID samples every ego at that junction (e.g. `--map town01 --junction 278`, the
 paper's T on CARLA's Town01 once imported: README, "Maps"); the Fig. 3-6 ego states are those
 of the built-in map, so on another map Fig. 3 and 4 are planned on the built-in one and the
-heatmaps are skipped. Re-running with the same arguments resumes the dataset and redoes the
-rest. Invalid arguments: one line `error: ...` on stderr, exit code 2.
+heatmaps are skipped. Re-running with the same arguments resumes the dataset (generated anew
+when another version of the planner or labeller made it) and redoes the rest. Invalid
+arguments: one line `error: ...` on stderr, exit code 2.
 """
 
 from __future__ import annotations
