@@ -476,7 +476,6 @@ def solve_speed(
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
     contact: np.ndarray | None = None
-    road_limit = road.road_limit
     s_stop = max(road.s_goal, s0)
     stop_at = math.inf
     if constraints is not None:
@@ -486,7 +485,6 @@ def solve_speed(
             contact = constraints.contact
         if constraints.stop_s:
             stop_at = min(constraints.stop_s)
-            road_limit = np.where(path.s >= stop_at, 0.0, road_limit)
             s_stop = min(s_stop, max(stop_at, s0))
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
@@ -494,10 +492,9 @@ def solve_speed(
         decel, jerk = -lim.min_accel, -lim.min_jerk
         start = tier_start(road, v0, config, tier.name)
         brake_full, brake = start.brake_full, start.brake
-        own_road = road_limit is road.road_limit
-        if not _brake_feasible(
-            brake_full, None if tier.raise_speed_bound else road_limit, path, s_stop
-        ):
+        # (The road's own limits: the stop is checked as a position, s_stop.)
+        road_limit = None if tier.raise_speed_bound else road.road_limit
+        if not _brake_feasible(brake_full, road_limit, path, s_stop):
             continue
         # Position bounds must hold even for the hardest stop, or the tier cannot work.
         if (brake.s > s_max + 1.0e-6).any():
@@ -518,7 +515,7 @@ def solve_speed(
             # collision is unavoidable (and reported), and the ego brakes as the tier allows.
             if contact is not None:
                 s_hold = np.minimum(s_max, np.maximum(contact, brake.s + _CONTACT_MARGIN))
-        if own_road:
+        if math.isinf(stop_at):
             envelope = road.envelopes[decel]
             s_g, v_g, a_g = start.guess
         else:
