@@ -21,6 +21,7 @@ from planner_scenes import (
     identical,
     scene,
 )
+from test_invariants import assert_invariants
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, ObstacleConfig
@@ -203,6 +204,22 @@ def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_cross
     sooner = plan(scene(ego_near, car("o1", -16.0, -2.0, EAST, 8.0, GOAL_TOP)))
     assert sooner.decisions[0].decision is Decision.YIELD
     assert sooner.status is PlanStatus.FALLBACK and sooner.collisions == ("o1",)
+
+
+def test_past_the_pass_judge_line_a_car_merging_into_the_minor_links_exit_is_followed() -> None:
+    # The Fig. 1 ego, 8 m from the stem's stop line at 8 m/s: even its hardest stop ends in
+    # the junction. The car from the bottom merges into its exit and would be waited for at
+    # the stop line; the ego can no longer wait there, so it follows the car (it used to plan
+    # an emergency stop in the junction).
+    ego_late = ego(-16.0, -2.0, EAST, 8.0, GOAL_TOP)
+    sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
+    result = plan(sc)
+    assert decision(result, "B") is Decision.FOLLOW
+    assert result.status is PlanStatus.OK and "rss" in result.relaxed
+    hard = emergency_stop(np.arange(0.0, 10.0, 0.1), -16.0, 8.0, 0.0, -2.5, 1.5)
+    assert hard.s[-1] + 2.5 > STOP_LINE_STEM_X
+    # B, faster, still closes in on it: a collision the hardest stop would not avoid either.
+    assert_invariants(sc, result)
 
 
 def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() -> None:
