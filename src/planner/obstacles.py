@@ -357,6 +357,21 @@ def _yield_or_pass(
     return float(hold), conflict.t_out + after
 
 
+def _past_judge_line(
+    ego: EgoTiming, held: tuple[float, float], occ: Occupancy, i: int, valid: np.ndarray
+) -> bool:
+    """Whether the ego goes on instead of holding at held = (hold [m], release [s]) for object
+    i of the occupancy (`valid` (T,) its occupancy that can matter): past the pass judge line
+    (Autoware's intersection module: where the ego can no longer stop before the stop
+    position), unless its timing meets the object in the corridor at an analysis step."""
+    if ego.can_hold(*held):
+        return False
+    half_len = 0.5 * ego.length
+    s_e = ego.positions_at(occ.t)
+    meets = valid & (occ.s_lo[i] <= s_e + half_len) & (occ.s_hi[i] >= s_e - half_len)
+    return not bool(meets.any())
+
+
 @dataclass(frozen=True)
 class ObjectConstraint:
     """One object's contribution to the constraints, on the planner grid (N+1 steps).
@@ -590,13 +605,8 @@ def object_constraint(
         )
         zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
         held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
-        if held is not None and not force_yield and not ego.can_hold(*held):
-            # Past the pass judge line (Autoware's intersection module: where the ego can no
-            # longer stop before the stop position) it goes on, unless it would meet the object.
-            s_e = ego.positions_at(t_an)
-            meets = valid & (occ.s_lo[i] <= s_e + half_len) & (occ.s_hi[i] >= s_e - half_len)
-            if not meets.any():
-                held = None
+        if held is not None and not force_yield and _past_judge_line(ego, held, occ, i, valid):
+            held = None
         if held is None:
             return part(ObjectDecision(oid, Decision.PASS, zone, window))
         bound, held_stops = held_bound(*held)
@@ -626,8 +636,8 @@ def object_constraint(
                 t_out=float(t_an[gone[0]]) if gone.size else math.inf,
             )
             held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
-            if held is not None and (force_yield or ego.can_hold(*held)):
-                # (Past the pass judge line it is followed, not waited for.)
+            if held is not None and (force_yield or not _past_judge_line(ego, held, occ, i, valid)):
+                # (Past the pass judge line, and not met there, it is followed, not waited for.)
                 s_max, stops = held_bound(*held)
                 decision, hold = Decision.YIELD, held[0]
     if float(v_obj[ks].max()) < config.stop_speed_threshold:

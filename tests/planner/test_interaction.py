@@ -208,18 +208,22 @@ def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_cross
 
 def test_past_the_pass_judge_line_a_car_merging_into_the_minor_links_exit_is_followed() -> None:
     # The Fig. 1 ego, 8 m from the stem's stop line at 8 m/s: even its hardest stop ends in
-    # the junction. The car from the bottom merges into its exit and would be waited for at
-    # the stop line; the ego can no longer wait there, so it follows the car (it used to plan
-    # an emergency stop in the junction).
+    # the junction. A car from the bottom that merges into its exit ahead of it would be waited
+    # for at the stop line; the ego can no longer wait there, so it follows the car (it used to
+    # plan an emergency stop in the junction).
     ego_late = ego(-16.0, -2.0, EAST, 8.0, GOAL_TOP)
-    sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
-    result = plan(sc)
-    assert decision(result, "B") is Decision.FOLLOW
-    assert result.status is PlanStatus.OK and "rss" in result.relaxed
     hard = emergency_stop(np.arange(0.0, 10.0, 0.1), -16.0, 8.0, 0.0, -2.5, 1.5)
     assert hard.s[-1] + 2.5 > STOP_LINE_STEM_X
-    # B, faster, still closes in on it: a collision the hardest stop would not avoid either.
-    assert_invariants(sc, result)
+    ahead = plan(scene(ego_late, car("B", 2.0, -15.0, NORTH, 10.0, GOAL_TOP)))
+    assert decision(ahead, "B") is Decision.FOLLOW
+    assert ahead.status is PlanStatus.OK and ahead.collisions == ()
+    # One 15 m further back would meet the ego where it merges: the ego brakes as hard as it
+    # can (and is hit from the side anyway: unavoidable, and reported).
+    sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
+    met = plan(sc)
+    assert decision(met, "B") is Decision.YIELD
+    assert met.status is PlanStatus.FALLBACK and met.collisions == ("B",)
+    assert_invariants(sc, met)
 
 
 def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() -> None:
