@@ -165,6 +165,14 @@ class EgoTiming:
         reached = float(np.interp(release, self.stop_t, self.stop_s))
         return reached <= hold + 1.0e-6
 
+    def stays_behind(self, t: np.ndarray, s: np.ndarray) -> bool:
+        """Whether the hardest stop keeps the ego's front at or behind s (K,) [m] at the times
+        t (K,) [s] (True when the stop is not known)."""
+        if self.stop_t is None or self.stop_s is None:
+            return True
+        front = np.interp(t, self.stop_t, self.stop_s) + 0.5 * self.length
+        return bool((front <= s + 1.0e-6).all())
+
     def positions_at(self, t: np.ndarray) -> np.ndarray:
         """(T,) the ego centre's s at times t (T,) [s]: linear between the samples, the last
         position held after them."""
@@ -364,12 +372,18 @@ def _past_judge_line(
     i of the occupancy (`valid` (T,) its occupancy that can matter): past the pass judge line
     (Autoware's intersection module: where the ego can no longer stop before the stop
     position), unless its timing meets the object in the corridor at an analysis step."""
-    if ego.can_hold(*held):
-        return False
+    return not ego.can_hold(*held) and not _meets(ego, occ, i, valid)
+
+
+def _meets(
+    ego: EgoTiming, occ: Occupancy, i: int, valid: np.ndarray, until: float = math.inf
+) -> bool:
+    """Whether the ego, moving as `ego` times it, overlaps object i's occupancy of the corridor
+    at an analysis step where it can matter (`valid` (T,)), up to time `until` [s]."""
     half_len = 0.5 * ego.length
     s_e = ego.positions_at(occ.t)
     meets = valid & (occ.s_lo[i] <= s_e + half_len) & (occ.s_hi[i] >= s_e - half_len)
-    return not bool(meets.any())
+    return bool((meets & (occ.t <= until)).any())
 
 
 @dataclass(frozen=True)
@@ -620,8 +634,18 @@ def object_constraint(
     stops: tuple[float, ...] = ()
     if merging:
         entry = (float(occ.s_lo[i, k_in]), float(occ.s_hi[i, k_in]))
-        if not force_yield and ego.time_at(entry[1] + half_len) <= t_an[k_in]:
+        ahead = ego.time_at(entry[1] + half_len) <= t_an[k_in]
+        let_in = (
+            ahead
+            and _meets(ego, occ, i, valid, float(t_plan[-1]))
+            and ego.stays_behind(occ.t[valid], occ.s_lo[i, valid] - config.contact_margin)
+        )
+        if not force_yield and ahead and not let_in:
             # The ego is past the merge point before the object enters: it merges behind.
+            # Unless, faster, it would run into the ego within the plan, and the ego can still
+            # let it in ahead (its hardest stop stays behind the object's box): then it does.
+            # (Beyond the plan the next plans will see; where even the hardest stop meets it,
+            # braking would not avoid it.)
             window = (float(t_an[k_in]), math.inf)
             return part(ObjectDecision(oid, Decision.PASS, entry, window, merging=True))
         span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))

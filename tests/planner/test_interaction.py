@@ -246,6 +246,33 @@ def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() ->
     assert identical(result, behind_lead) and result.collisions == ()
 
 
+def test_a_fast_car_cutting_in_beside_the_ego_is_kept_off_by_its_box_not_only_the_rss() -> None:
+    # The ego at 3 m/s, 10 m before the junction centre; a car at 12 m/s from the stem turns
+    # right into the ego's lane just ahead of it. Its speed makes the RSS distance negative
+    # (v_o^2 / 2|a_o| = 72 m), so the RSS rows let the ego's front into the car's side; its
+    # box still bounds the ego, which stays behind it (it used to plan into the car).
+    slow = ego(-2.0, 10.0, SOUTH, 3.0, GOAL_BOTTOM)
+    result = plan(scene(slow, car("o1", -47.0, -2.0, EAST, 12.0, GOAL_BOTTOM)))
+    assert decision(result, "o1") is Decision.FOLLOW
+    assert result.status is PlanStatus.OK and result.relaxed == ()
+    assert result.collisions == ()
+
+
+def test_a_faster_car_merging_in_behind_that_would_run_into_the_ego_is_let_in_ahead() -> None:
+    # The ego at 4 m/s, 8 m before the junction centre; a car at 12 m/s from the stem turns
+    # right into the ego's exit behind it. Merging behind, it would run into the ego within the
+    # 5 s plan: the ego lets it in ahead and follows it.
+    slow = ego(-2.0, 8.0, SOUTH, 4.0, GOAL_BOTTOM)
+    result = plan(scene(slow, car("o1", -41.0, -2.0, EAST, 12.0, GOAL_BOTTOM)))
+    assert decision(result, "o1") is Decision.FOLLOW
+    assert result.status is PlanStatus.OK and result.collisions == ()
+    # Starting 19 m further back it stays behind within the plan: passed, nothing changes.
+    later = plan(scene(slow, car("o1", -60.0, -2.0, EAST, 12.0, GOAL_BOTTOM)))
+    passed = later.decisions[0]
+    assert passed.decision is Decision.PASS and passed.merging
+    assert identical(later, plan(scene(slow)))
+
+
 def test_turning_right_from_the_stem_the_ego_waits_for_a_car_from_the_top() -> None:
     ego_stem = ego(-30.0, -2.0, EAST, 6.0, GOAL_BOTTOM)
     from_top = car("top", -2.0, 40.0, SOUTH, 10.0, GOAL_BOTTOM)
