@@ -214,7 +214,8 @@ def find_route(
 
     Raises:
         RouteError: Field ``'ego'`` when the ego is off the road or against traffic; field
-            ``'ego.goal'`` when the goal is off the road or cannot be reached.
+            ``'ego.goal'`` when the goal is off the road, cannot be reached, or only around a
+            loop (a lane passed twice).
     """
     starts = _start_matches(lane_map, xy, heading)
     goals = _goal_targets(lane_map, goal_xy)
@@ -293,6 +294,15 @@ def _make_route(
         start = starts[origin]
         lane_ids.append(start.lane_id)
         lane_ids.reverse()
+    repeated = next((lane for k, lane in enumerate(lane_ids) if lane in lane_ids[:k]), None)
+    if repeated is not None:
+        # The reference path would pass the same points twice, and positions on it (the ego's,
+        # the objects') would be ambiguous.
+        raise RouteError(
+            "ego.goal",
+            f"the route to the goal passes lane {repeated} twice (a loop: the goal is behind "
+            "the ego on a lane it would come back to); loops are not planned",
+        )
     if len(lane_ids) == 1:
         length = goal.s - start.s
     else:

@@ -158,3 +158,13 @@ def test_left_turn_only_from_the_left_lane(crossing: LaneMap) -> None:
     assert len(route.lane_ids) == 4  # through the internal wait point
     with pytest.raises(RouteError, match="unreachable"):
         find_route(crossing, (-100.0, -4.8), EAST, (1.6, 150.0))
+
+
+def test_a_goal_behind_the_ego_around_a_block_is_refused_as_a_loop(carla_map: LaneMap) -> None:
+    # On CARLA's Town01 (a generated scenario): the goal 37 m behind the ego on its own lane
+    # -2_0, reached only around the block (205 m); the path would pass -2_0 twice, and the
+    # ego's position on it would be ambiguous (it planned an emergency stop from the copy
+    # past the goal).
+    with pytest.raises(RouteError, match="passes lane -2_0 twice") as err:
+        find_route(carla_map, np.array([107.93, 330.66]), math.pi, np.array([145.02, 330.66]))
+    assert err.value.field == "ego.goal"
