@@ -19,6 +19,10 @@ if TYPE_CHECKING:
 
 _MAX_HEADING_ERROR = math.pi / 4.0  # [rad] a lane "agrees" with the ego's heading within this
 _ROAD_MARGIN = 1.0  # [m] a point is on a lane within half its width plus this margin
+# A route that comes back within _LOOP_RADIUS of the ego after _LOOP_MIN_DRIVE of driving
+# loops (around a block, to a goal behind the ego): positions on its path are ambiguous.
+_LOOP_RADIUS = 3.0  # [m]
+_LOOP_MIN_DRIVE = 30.0  # [m]
 
 
 class RouteError(ValueError):
@@ -255,7 +259,7 @@ def find_route(
         cost, _, node = heapq.heappop(heap)
         kind, key, goal_index = node
         if kind == "goal":
-            return _make_route(lane_map, starts, goals, parent, key, goal_index, goal_xy)
+            return _make_route(lane_map, starts, goals, parent, key, goal_index, xy, goal_xy)
         lane_id = str(key)
         if cost > best.get(lane_id, math.inf):
             continue  # a stale entry
@@ -271,6 +275,26 @@ def find_route(
     )
 
 
+def _comes_back(
+    lane_map: LaneMap, lane_ids: list[str], start_s: float, xy: np.ndarray
+) -> str | None:
+    """The first lane of the route (after _LOOP_MIN_DRIVE [m] of driving from start_s [m] on
+    the first lane) whose centre line passes within _LOOP_RADIUS [m] of xy (2,), else None."""
+    drive = lane_map.lanes[lane_ids[0]].length - start_s
+    for lane_id in lane_ids[1:]:
+        shape = np.asarray(lane_map.lanes[lane_id].shape, dtype=float)
+        a, b = shape[:-1], shape[1:]
+        seg = b - a
+        seg_len = np.hypot(seg[:, 0], seg[:, 1])
+        at = drive + np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])
+        u = np.clip(((xy - a) * seg).sum(axis=1) / np.maximum(seg_len**2, 1.0e-12), 0.0, 1.0)
+        gap = np.hypot(*(a + u[:, None] * seg - xy).T)
+        if ((at >= _LOOP_MIN_DRIVE) & (gap < _LOOP_RADIUS)).any():
+            return lane_id
+        drive += float(seg_len.sum())
+    return None
+
+
 def _make_route(
     lane_map: LaneMap,
     starts: list[LaneMatch],
@@ -278,6 +302,7 @@ def _make_route(
     parent: dict[str, str | int],
     key: str | int,
     goal_index: int,
+    xy: ArrayLike,
     goal_xy: ArrayLike,
 ) -> Route:
     """Walks the parent links back from the goal's lane to the start candidate."""
@@ -294,14 +319,14 @@ def _make_route(
         start = starts[origin]
         lane_ids.append(start.lane_id)
         lane_ids.reverse()
-    repeated = next((lane for k, lane in enumerate(lane_ids) if lane in lane_ids[:k]), None)
-    if repeated is not None:
-        # The reference path would pass the same points twice, and positions on it (the ego's,
-        # the objects') would be ambiguous.
+    back = _comes_back(lane_map, lane_ids, start.s, np.asarray(xy, dtype=float))
+    if back is not None:
+        # The reference path would pass the ego's position twice, and positions on it (the
+        # ego's, the objects') would be ambiguous.
         raise RouteError(
             "ego.goal",
-            f"the route to the goal passes lane {repeated} twice (a loop: the goal is behind "
-            "the ego on a lane it would come back to); loops are not planned",
+            f"the route to the goal comes back to the ego's position on lane {back} (a loop: "
+            "the goal is behind the ego, reached around a block); loops are not planned",
         )
     if len(lane_ids) == 1:
         length = goal.s - start.s

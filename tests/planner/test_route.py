@@ -161,10 +161,17 @@ def test_left_turn_only_from_the_left_lane(crossing: LaneMap) -> None:
 
 
 def test_a_goal_behind_the_ego_around_a_block_is_refused_as_a_loop(carla_map: LaneMap) -> None:
-    # On CARLA's Town01 (a generated scenario): the goal 37 m behind the ego on its own lane
-    # -2_0, reached only around the block (205 m); the path would pass -2_0 twice, and the
-    # ego's position on it would be ambiguous (it planned an emergency stop from the copy
-    # past the goal).
-    with pytest.raises(RouteError, match="passes lane -2_0 twice") as err:
+    # On CARLA's Town01 (two generated scenarios): the goal 37 m behind the ego on its own lane
+    # -2_0, reached only around the block (205 m); the path would pass the ego's position
+    # twice, and positions on it would be ambiguous (the ego was placed on the second pass,
+    # past the goal, and the empty-scene plan fell back to an emergency stop).
+    with pytest.raises(RouteError, match="comes back to the ego.s position on lane -2_0") as err:
         find_route(carla_map, np.array([107.93, 330.66]), math.pi, np.array([145.02, 330.66]))
     assert err.value.field == "ego.goal"
+    # At the start of a junction, its goal 2.7 m behind it on the lane that ends there: no
+    # lane is passed twice, but the route's last lane ends at the ego.
+    with pytest.raises(RouteError, match="comes back to the ego.s position on lane 2_0"):
+        find_route(carla_map, np.array([145.02, 326.66]), 0.0, np.array([142.36, 326.66]))
+    # A goal 200 m ahead around the same block is planned.
+    route = find_route(carla_map, np.array([107.93, 330.66]), math.pi, np.array([2.0, 200.0]))
+    assert route.length > 100.0
