@@ -742,7 +742,7 @@ def _satisfies(
     (convex) problem's optimum where it was, and the plan is exactly the free plan."""
     if free.status is not PlanStatus.OK:
         return False
-    if (free.s > constraints.s_max).any():
+    if (free.s > constraints.s_max).any() or (free.s > constraints.contact).any():
         return False
     rss = (
         free.s + cfg.obstacles.idle_time * free.v + free.v**2 / (2.0 * -cfg.obstacles.ego_min_accel)

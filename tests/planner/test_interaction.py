@@ -26,6 +26,7 @@ from test_invariants import assert_invariants
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, ObstacleConfig
 from planner.obstacles import Decision
+from planner.predict import object_dict
 from planner.profiles import emergency_stop
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -256,6 +257,24 @@ def test_a_fast_car_cutting_in_beside_the_ego_is_kept_off_by_its_box_not_only_th
     assert decision(result, "o1") is Decision.FOLLOW
     assert result.status is PlanStatus.OK and result.relaxed == ()
     assert result.collisions == ()
+
+
+def test_a_car_cutting_in_beside_the_ego_is_not_met_even_when_the_free_plan_keeps_the_rss() -> None:
+    # A car at 13.89 m/s appears in the ego's lane at 3 s, its rear 1 m behind the ego's
+    # front: the empty-scene plan keeps the RSS distance (the car's speed makes it negative),
+    # so adding the car used to leave the plan as it was, into the car's side. The box is
+    # checked too: the ego slows down and stays behind it.
+    slow = ego(-2.0, 40.0, SOUTH, 3.0, GOAL_BOTTOM)
+    empty = plan(scene(slow))
+    k = int(np.argmin(np.abs(empty.trajectory.t - 3.0)))
+    rear = empty.trajectory.y[k] - 2.5 + 1.0  # 1 m behind the ego's front, heading south
+    t = np.arange(1, 21) * 0.5
+    points = np.stack([np.where(t < 3.0, -6.5, -2.0), rear - 2.5 + 13.89 * (3.0 - t)], axis=1)
+    cut_in = object_dict("o1", -6.5, rear - 2.5 + 13.89 * 3.0, SOUTH, 13.89, points)
+    result = plan(scene(slow, cut_in))
+    assert decision(result, "o1") is Decision.FOLLOW
+    assert result.status is PlanStatus.OK and result.collisions == ()
+    assert ade(result, empty) > 1.0
 
 
 def test_a_faster_car_merging_in_behind_that_would_run_into_the_ego_is_let_in_ahead() -> None:

@@ -165,12 +165,12 @@ def test_a_goal_behind_the_ego_around_a_block_is_refused_as_a_loop(carla_map: La
     # -2_0, reached only around the block (205 m); the path would pass the ego's position
     # twice, and positions on it would be ambiguous (the ego was placed on the second pass,
     # past the goal, and the empty-scene plan fell back to an emergency stop).
-    with pytest.raises(RouteError, match="comes back to the ego.s position on lane -2_0") as err:
+    with pytest.raises(RouteError, match="comes back to the ego's position on lane -2_0") as err:
         find_route(carla_map, np.array([107.93, 330.66]), math.pi, np.array([145.02, 330.66]))
     assert err.value.field == "ego.goal"
     # At the start of a junction, its goal 2.7 m behind it on the lane that ends there: no
     # lane is passed twice, but the route's last lane ends at the ego.
-    with pytest.raises(RouteError, match="comes back to the ego.s position on lane 2_0"):
+    with pytest.raises(RouteError, match="comes back to the ego's position on lane 2_0"):
         find_route(carla_map, np.array([145.02, 326.66]), 0.0, np.array([142.36, 326.66]))
     # A goal 200 m ahead around the same block is planned.
     route = find_route(carla_map, np.array([107.93, 330.66]), math.pi, np.array([2.0, 200.0]))
