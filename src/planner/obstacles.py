@@ -20,16 +20,20 @@ in the compiled planner._kernels).
      the pass judge line (intersection module), where even the ego's hardest stop cannot keep
      that, and the ego would not meet the object (it passes);
    - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
-     the path behind the ego, which is past the merge point before the object enters (the
-     planner decides each pass again with the timing of the plan with the other objects, and
-     yields to the object or follows it when they make the ego too late for that).
+     the path behind the ego, which is past the merge point before the object enters and is
+     not run into by it within the plan (else, where the ego can still stay behind it, it is
+     let in ahead and followed). The planner decides each pass again with the timing of the
+     plan with the other objects, and yields to the object or follows it when they make the
+     ego too late for that.
 3. Constraints: hard position bounds s_k <= s_max_k (stop and yield), the RSS distance
    s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= b_k (linearised by the planner around an estimate of
    the ego's speed and iterated), and stop points that the speed envelope must respect beyond
    the horizon. A followed object also bounds the ego centre to where its front is
    contact_margin behind the object's box in the corridor (s_k <= s_lo_k - L / 2 - margin): the
-   RSS distance may be given up when even the hard limits cannot keep it, the box may not (the
-   planner bounds the ego by it there, never tighter than the tier's hardest stop allows).
+   RSS distance may be given up when even the hard limits cannot keep it, the box may not; and
+   a fast car can make the RSS distance negative, where the box binds first (the planner bounds
+   the ego by it wherever a plan would run into it, never tighter than the tier's hardest stop
+   allows).
 """
 
 from __future__ import annotations
