@@ -17,8 +17,9 @@ in the compiled planner._kernels).
    - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
      junction link is minor) until the object has left it plus the after-margin; except past
-     the pass judge line (intersection module), where even the ego's hardest stop cannot keep
-     that, and the ego would not meet the object (it passes);
+     the pass judge line (as in Autoware's blind spot and no stopping area modules), where
+     even the ego's hardest stop cannot keep that, and the ego would not meet the object (it
+     passes);
    - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
      the path behind the ego, which is past the merge point before the object enters and is
      not run into by it within the plan (else, where the ego can still stay behind it, it is
@@ -374,8 +375,9 @@ def _past_judge_line(
 ) -> bool:
     """Whether the ego goes on instead of holding at held = (hold [m], release [s]) for object
     i of the occupancy (`valid` (T,) its occupancy that can matter): past the pass judge line
-    (Autoware's intersection module: where the ego can no longer stop before the stop
-    position), unless its timing meets the object in the corridor at an analysis step."""
+    (Autoware's behaviour velocity modules, e.g. blind spot and no stopping area, judge no stop
+    past it, to avoid a rapid brake; here it is where the ego can no longer stop before the
+    stop position), unless its timing meets the object in the corridor at an analysis step."""
     return not ego.can_hold(*held) and not _meets(ego, occ, i, valid)
 
 
