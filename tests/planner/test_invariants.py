@@ -31,7 +31,7 @@ UNAVOIDABLE_WITHIN = 0.15
 def ego_states(draw: st.DrawFn) -> dict:
     arm = draw(st.sampled_from(sorted(APPROACHES)))
     at, heading, exits = APPROACHES[arm]
-    x, y = at(draw(st.floats(15.0, 80.0)))
+    x, y = at(draw(st.floats(4.0, 80.0)))
     goal = draw(st.sampled_from(exits))
     return ego(x, y, heading, draw(st.floats(0.0, V_LIMIT)), goal)
 
