@@ -118,8 +118,9 @@ class ObstacleConstraints:
         follow_base: (N+1,) right-hand side of the RSS constraint
             s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= follow_base_k [m] (inf where none).
         contact: (N+1,) upper bound on the ego centre's s that keeps its front contact_margin
-            behind a followed object's box [m] (inf where none): a bound where the planner gives
-            up the RSS distance, never tighter than the tier's hardest stop.
+            behind a followed object's box [m] (inf where none): a hold from the start where
+            the planner gives up the RSS distance, else where a plan runs into it; never
+            tighter than the tier's hardest stop.
         stop_s: Stop positions of the ego centre beyond which it may not go [m] (for the
             envelope, so that stops beyond the horizon are respected).
         decisions: One per object, in the scene's order.

@@ -523,86 +523,19 @@ def solve_speed(
                 s_hold = box_hold
         if math.isinf(stop_at):
             envelope = road.envelopes[decel]
-            s_g0, v_g, a_g = start.guess
+            guess = start.guess
         else:
             envelope = envelope_with_stop(road.envelopes[decel], path.s, stop_at, decel, jerk)
-            s_g0, v_g, a_g = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
+            guess = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
         # Keeping the RSS distance usually keeps the ego behind the box too; not always (a car
         # that cuts in beside its front from a side road, its speed making the RSS distance
         # small): a plan that runs into the box is made again with the box as a hold.
         for _attempt in range(2):
-            # The guess knows the envelope but not the time-dependent holds: where it runs past
-            # one, the solution will be at the hold (or behind it).
-            s_g = np.maximum(np.minimum(s_g0, s_hold), brake.s)
-            v_bound = _bounds_at(envelope, path, s_g)
-            v_hat = v_g
-            # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of
-            # metres slow ADMM down.
-            x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
-            solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-            y0: np.ndarray | None = None
-            following = np.isfinite(follow_base)
-            s_max_rel, s_min_rel = s_hold - s0, np.full(n + 1, -np.inf)
-            for _ in range(_MAX_BOUND_ITERATIONS):
-                # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
-                # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
-                # c = f'(v_hat). f is convex, so the tangent row is a little looser than f except at
-                # v = v_hat, where it is exact; iterating v_hat -> v converges to the exact
-                # distance. Never tighter than what the hardest stop achieves (that keeps the QP
-                # feasible).
-                coef = np.where(following, follow_time + v_hat / rss_decel, 1.0)
-                follow_max = np.maximum(
-                    follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
-                    brake.s + coef * (brake.v + _INTERIOR_MARGIN),
-                )
-                v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
-                # A follow row that the position and speed bounds already imply is dropped: it
-                # cannot bind, and left in it would still nudge ADMM's iterates.
-                follow_max = np.where(s_hold + coef * v_max <= follow_max, np.inf, follow_max)
-                follows = np.isfinite(follow_max)
-                problem = SpeedProblem(
-                    dt=config.horizon.dt,
-                    s0=0.0,
-                    v0=v0,
-                    a0=a0,
-                    v_ref=v_bound,
-                    v_max=v_max,
-                    s_max=s_max_rel,
-                    s_min=s_min_rel,
-                    follow_coef=np.where(follows, coef, 1.0),
-                    follow_max=np.where(follows, follow_max - s0, np.inf),
-                )
-                qp, layout = build_speed_qp(problem, lim, config.cost)
-                result = solve(qp, x0, config.solver, y0)
-                solve_time += result.solve_time_s
-                iterations += result.iterations
-                # ADMM can stall on nearly degenerate problems (the only feasible plans hug the
-                # hardest stop); an iterate that keeps every bound to _USABLE_VIOLATION is used,
-                # and reintegrated below so that the motion limits hold exactly.
-                usable = (
-                    result.status == "max_iter"
-                    and constraint_violation(qp, result.x) <= _USABLE_VIOLATION
-                )
-                if not (result.ok or usable):
-                    solution = None
-                    break
-                s_q = result.x[layout.s] + s0
-                v_q, a_q = np.maximum(result.x[layout.v], 0.0), result.x[layout.a]
-                solution = (s_q, v_q, a_q)
-                # The bounds were placed at estimated positions. Re-place, at the solution's own
-                # positions, the bounds it exceeds and the binding ones that are tighter there
-                # (the guess runs ahead where the envelope binds, which would stop the plan short
-                # of a stop point); the others cannot change the solution.
-                own = _bounds_at(envelope, path, s_q)
-                violated = v_q > np.maximum(own, brake.v) + _BOUND_TOLERANCE
-                tight = (v_q >= v_bound - _BOUND_TOLERANCE) & (own > v_bound + _BOUND_TOLERANCE)
-                moved = violated | tight
-                speeds_moved = bool((np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE).any())
-                if not (moved.any() or speeds_moved):
-                    break
-                own = np.where(moved, own, v_bound)
-                v_bound, v_hat = own, v_q
-                x0, y0 = result.x.copy(), result.y.copy()
+            solution, spent, count = _solve_under_holds(
+                road, envelope, guess, s_hold, brake, follow_base, v0, lim, config
+            )
+            solve_time += spent
+            iterations += count
             if (
                 solution is None
                 or box_hold is None
@@ -630,6 +563,100 @@ def solve_speed(
         solve_time,
         iterations,
     )
+
+
+def _solve_under_holds(
+    road: RoadContext,
+    envelope: np.ndarray,
+    guess: tuple[np.ndarray, np.ndarray, np.ndarray],
+    s_hold: np.ndarray,
+    brake: JerkLimitedProfile,
+    follow_base: np.ndarray,
+    v0: float,
+    lim: MotionLimits,
+    config: PlannerConfig,
+) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
+    """One tier's QP under the position holds s_hold (N+1,) [m] and the RSS rows of
+    follow_base (N+1,) [m], from its guess (s, v, a) under the speed envelope (K,) [m/s] along
+    the path, with the speed bounds re-placed at the solution's positions and the RSS rows
+    iterated to the exact distance (up to _MAX_BOUND_ITERATIONS solves). Returns the solution
+    (s, v, a) [m, m/s, m/s^2] before reintegration, or None when a solve fails; the solver
+    time [s] and iterations it took."""
+    path, s0, a0 = road.path, road.s0, 0.0
+    follow_time = config.obstacles.idle_time
+    rss_decel = -config.obstacles.ego_min_accel
+    s_g0, v_g, a_g = guess
+    # The guess knows the envelope but not the time-dependent holds: where it runs past one,
+    # the solution will be at the hold (or behind it).
+    s_g = np.maximum(np.minimum(s_g0, s_hold), brake.s)
+    v_bound = _bounds_at(envelope, path, s_g)
+    v_hat = v_g
+    # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of metres
+    # slow ADMM down.
+    x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
+    solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+    y0: np.ndarray | None = None
+    following = np.isfinite(follow_base)
+    s_max_rel, s_min_rel = s_hold - s0, np.full(s_hold.size, -np.inf)
+    solve_time, iterations = 0.0, 0
+    for _ in range(_MAX_BOUND_ITERATIONS):
+        # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
+        # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
+        # c = f'(v_hat). f is convex, so the tangent row is a little looser than f except at
+        # v = v_hat, where it is exact; iterating v_hat -> v converges to the exact distance.
+        # Never tighter than what the hardest stop achieves (that keeps the QP feasible).
+        coef = np.where(following, follow_time + v_hat / rss_decel, 1.0)
+        follow_max = np.maximum(
+            follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
+            brake.s + coef * (brake.v + _INTERIOR_MARGIN),
+        )
+        v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
+        # A follow row that the position and speed bounds already imply is dropped: it cannot
+        # bind, and left in it would still nudge ADMM's iterates.
+        follow_max = np.where(s_hold + coef * v_max <= follow_max, np.inf, follow_max)
+        follows = np.isfinite(follow_max)
+        problem = SpeedProblem(
+            dt=config.horizon.dt,
+            s0=0.0,
+            v0=v0,
+            a0=a0,
+            v_ref=v_bound,
+            v_max=v_max,
+            s_max=s_max_rel,
+            s_min=s_min_rel,
+            follow_coef=np.where(follows, coef, 1.0),
+            follow_max=np.where(follows, follow_max - s0, np.inf),
+        )
+        qp, layout = build_speed_qp(problem, lim, config.cost)
+        result = solve(qp, x0, config.solver, y0)
+        solve_time += result.solve_time_s
+        iterations += result.iterations
+        # ADMM can stall on nearly degenerate problems (the only feasible plans hug the
+        # hardest stop); an iterate that keeps every bound to _USABLE_VIOLATION is used, and
+        # reintegrated by the caller so that the motion limits hold exactly.
+        usable = (
+            result.status == "max_iter" and constraint_violation(qp, result.x) <= _USABLE_VIOLATION
+        )
+        if not (result.ok or usable):
+            return None, solve_time, iterations
+        s_q = result.x[layout.s] + s0
+        v_q, a_q = np.maximum(result.x[layout.v], 0.0), result.x[layout.a]
+        solution = (s_q, v_q, a_q)
+        # The bounds were placed at estimated positions. Re-place, at the solution's own
+        # positions, the bounds it exceeds and the binding ones that are tighter there (the
+        # guess runs ahead where the envelope binds, which would stop the plan short of a stop
+        # point); the others cannot change the solution.
+        own = _bounds_at(envelope, path, s_q)
+        violated = v_q > np.maximum(own, brake.v) + _BOUND_TOLERANCE
+        tight = (v_q >= v_bound - _BOUND_TOLERANCE) & (own > v_bound + _BOUND_TOLERANCE)
+        moved = violated | tight
+        speeds_moved = bool((np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE).any())
+        if not (moved.any() or speeds_moved):
+            break
+        own = np.where(moved, own, v_bound)
+        v_bound, v_hat = own, v_q
+        x0, y0 = result.x.copy(), result.y.copy()
+    return solution, solve_time, iterations
 
 
 @functools.lru_cache(maxsize=4096)
