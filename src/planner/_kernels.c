@@ -109,8 +109,16 @@ static double wrap_angle(double a) {
     const double two_pi = 2.0 * PI;
     double m = a + PI;
     if (!(m >= 0.0 && m < two_pi)) {
-        m = fmod(m, two_pi);
-        if (m < 0.0) m += two_pi;
+        /* Within one turn below or above, fmod is m itself or (exactly, by Sterbenz's lemma)
+         * m - 2 pi: the same without the call. */
+        if (m < 0.0 && m > -two_pi)
+            m += two_pi;
+        else if (m >= two_pi && m < 2.0 * two_pi)
+            m -= two_pi;
+        else {
+            m = fmod(m, two_pi);
+            if (m < 0.0) m += two_pi;
+        }
     }
     return m - PI;
 }
@@ -474,11 +482,13 @@ done:
     return result;
 }
 
-/* np.interp(x, xp, fp) for increasing xp (K >= 2), x within [xp[0], xp[K-1]]. */
-static double interp(double x, const double *xp, const double *fp, Py_ssize_t k, double step) {
+/* np.interp(x, xp, fp) for increasing xp (K >= 2) of about uniform spacing; inv_step, the
+ * inverse of that spacing, only guesses the segment (then found exactly). */
+static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
+                     double inv_step) {
     if (x >= xp[k - 1]) return fp[k - 1];
     if (x <= xp[0]) return fp[0];
-    Py_ssize_t j = (Py_ssize_t)floor((x - xp[0]) / step);
+    Py_ssize_t j = (Py_ssize_t)((x - xp[0]) * inv_step);
     if (j < 0) j = 0;
     if (j > k - 2) j = k - 2;
     while (j > 0 && xp[j] > x) j--;
@@ -554,6 +564,7 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
     }
     Py_ssize_t segments = k1 - 1;
     double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
+    double inv_ds = 1.0 / path_ds;
     for (Py_ssize_t q = 0; q < nrows; q++) {
         Py_ssize_t i = (Py_ssize_t)rows[q];
         const double *kn = knots + 2 * i * k1, *si = s_k + i * k1, *di = d_k + i * k1;
@@ -579,7 +590,7 @@ static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
             int in = 0, along = 0;
             if (fabs(d_c) <= reach) {
                 double at = clampd(s_c, path_s[0], path_s[kp - 1]);
-                double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, path_ds)));
+                double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, inv_ds)));
                 in = clip_box(s_c, d_c, phi, len[i], wid[i], half_width, &lo, &hi);
                 if (in) along = fabs(phi) < lead_threshold;
                 else lo = hi = NAN;
@@ -851,6 +862,263 @@ done:
     return result;
 }
 
+/* ---------------------------------------------------------------- speed profiles */
+
+/* The first `count` items of a sequence of floats (a list or tuple from Ruckig) into out;
+ * else an error naming it. */
+static int float_items(PyObject *seq, Py_ssize_t count, double *out, const char *name) {
+    PyObject *fast = PySequence_Fast(seq, name);
+    if (fast == NULL) return -1;
+    if (PySequence_Fast_GET_SIZE(fast) < count) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd items", name, count);
+        Py_DECREF(fast);
+        return -1;
+    }
+    PyObject **items = PySequence_Fast_ITEMS(fast);
+    for (Py_ssize_t i = 0; i < count; i++) {
+        out[i] = PyFloat_AsDouble(items[i]);
+        if (out[i] == -1.0 && PyErr_Occurred()) {
+            Py_DECREF(fast);
+            return -1;
+        }
+    }
+    Py_DECREF(fast);
+    return 0;
+}
+
+/* sample_phases(durations, p, v, a, j, t, s_out, v_out, a_out): a one-DoF Ruckig profile of
+ * seven constant-jerk phases (durations (7,) [s]; the state p, v, a at each phase's start and
+ * at the end (8,); the phases' jerks j (7,) [m/s^3]) sampled at the times t (T,) [s]
+ * (planner.profiles.sample_trajectory); after its end the motion goes on at the final speed.
+ * Writes s_out, v_out, a_out (T,). */
+static PyObject *sample_phases(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *seq[5], *o[4];
+    Py_buffer b[4];
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4], &o[0],
+                          &o[1], &o[2], &o[3]))
+        return NULL;
+    double dur[7], p[8], v[8], a[8], jerk[8], starts[8];
+    if (float_items(seq[0], 7, dur, "durations") < 0 || float_items(seq[1], 8, p, "p") < 0 ||
+        float_items(seq[2], 8, v, "v") < 0 || float_items(seq[3], 8, a, "a") < 0 ||
+        float_items(seq[4], 7, jerk, "j") < 0)
+        return NULL;
+    jerk[7] = 0.0;
+    starts[0] = 0.0;
+    for (int k = 0; k < 7; k++) starts[k + 1] = starts[k] + dur[k];
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[4] = {"t", "s_out", "v_out", "a_out"};
+    for (int i = 0; i < 4; i++)
+        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
+    const double *t = b[0].buf;
+    double *s_out = b[1].buf, *v_out = b[2].buf, *a_out = b[3].buf;
+    double end = starts[7];
+    for (Py_ssize_t i = 0; i < n; i++) {
+        /* The last phase that starts at or before t (searchsorted right, minus one), in 0..6. */
+        int k = 0;
+        while (k < 6 && starts[k + 1] <= t[i]) k++;
+        double tau = (t[i] < end ? t[i] : end) - starts[k];
+        double tau2 = tau * tau;
+        double s = p[k] + v[k] * tau + a[k] * tau2 / 2.0 + jerk[k] * (tau2 * tau) / 6.0;
+        double beyond = t[i] - end;
+        if (beyond > 0.0) {
+            s_out[i] = s + v[7] * beyond;
+            v_out[i] = v[7];
+            a_out[i] = 0.0;
+        } else {
+            s_out[i] = s;
+            v_out[i] = v[k] + a[k] * tau + jerk[k] * tau2 / 2.0;
+            a_out[i] = a[k] + jerk[k] * tau;
+        }
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, 4);
+    return result;
+}
+
+/* np.interp(x, xp, fp) for non-decreasing xp (K >= 1) of any spacing: fp[0] at or before
+ * xp[0], fp[K-1] at or after xp[K-1], else linear in the segment j with xp[j] <= x < xp[j+1]
+ * (from the guess *j, moved as needed; the segment is left in *j for the next, larger x). */
+static double interp_search(double x, const double *xp, const double *fp, Py_ssize_t k,
+                            Py_ssize_t *j) {
+    if (x <= xp[0]) return fp[0];
+    if (x >= xp[k - 1]) return fp[k - 1];
+    Py_ssize_t i = *j;
+    if (i < 0) i = 0;
+    if (i > k - 2) i = k - 2;
+    while (i > 0 && xp[i] > x) i--;
+    while (i < k - 2 && xp[i + 1] <= x) i++;
+    *j = i;
+    if (xp[i] == x) return fp[i];
+    double slope = (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i]);
+    return slope * (x - xp[i]) + fp[i];
+}
+
+/* time_parameterise(s, v, s0, t, s_out, v_out): the speed profile v(s) (K,) along s (K,)
+ * [m/s, m] sampled in time from s0 at t = 0 (planner.profiles.time_parameterise): each
+ * segment crossed in 2 ds / (v_i + v_i+1), the motion ending where the mean speed of a segment
+ * is 1e-6 m/s or less. Writes s_out, v_out (T,) at the times t (T,) [s]. */
+static PyObject *time_parameterise(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[5];
+    Py_buffer b[5];
+    double s0;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOdOOO", &o[0], &o[1], &s0, &o[2], &o[3], &o[4])) return NULL;
+    PyObject *result = NULL;
+    double *ss = NULL, *vv = NULL, *ts = NULL;
+    Py_ssize_t k = item_count(o[0]), n = item_count(o[2]);
+    if (k < 0 || n < 0) return NULL;
+    if (k < 1) {
+        PyErr_SetString(PyExc_ValueError, "time_parameterise: need >= 1 sample");
+        return NULL;
+    }
+    static const char *names[5] = {"s", "v", "t", "s_out", "v_out"};
+    Py_ssize_t counts[5] = {k, k, n, n, n};
+    for (int i = 0; i < 5; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 3, names[i]) < 0) goto done;
+    const double *s = b[0].buf, *v = b[1].buf, *t = b[2].buf;
+    double *s_out = b[3].buf, *v_out = b[4].buf;
+    ss = malloc(sizeof(double) * (size_t)(k + 1));
+    vv = malloc(sizeof(double) * (size_t)(k + 1));
+    ts = malloc(sizeof(double) * (size_t)(k + 1));
+    if (ss == NULL || vv == NULL || ts == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    Py_ssize_t guess = 0;
+    ss[0] = s0;
+    vv[0] = interp_search(s0, s, v, k, &guess);
+    ts[0] = 0.0;
+    Py_ssize_t m = 1;
+    for (Py_ssize_t i = 0; i < k; i++) {
+        if (!(s[i] > s0)) continue;
+        double mean = 0.5 * (v[i] + vv[m - 1]);
+        if (mean <= 1.0e-6) break;
+        ss[m] = s[i];
+        vv[m] = v[i];
+        ts[m] = ts[m - 1] + (s[i] - ss[m - 1]) / mean;
+        m++;
+    }
+    Py_ssize_t j = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        Py_ssize_t at = j;
+        s_out[i] = interp_search(t[i], ts, ss, m, &at);
+        v_out[i] = interp_search(t[i], ts, vv, m, &j);
+    }
+    result = Py_NewRef(Py_None);
+done:
+    free(ss);
+    free(vv);
+    free(ts);
+    release_buffers(b, 5);
+    return result;
+}
+
+/* max(a, b) as np.maximum computes it (NaN if either is NaN). */
+static double np_maximum(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
+
+/* follow_rows(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold, follow_time,
+ *             rss_decel, interior, s0, coef, follow_max, v_max):
+ * one solve's linearised RSS rows and speed bounds (planner.planner._solve_under_holds), each
+ * (N+1,): the tangent coefficient c = t_idle + v_hat / |a_e| where `following` (else 1), the
+ * right-hand side max(base - f(v_hat) + c v_hat, s_brake + c (v_brake + interior)) with
+ * f(v) = v t_idle + v^2 / (2 |a_e|), the speed bound max(v_bound, v_brake (+ interior where it
+ * exceeds v_bound)); a row the position and speed bounds imply (s_hold + c v_max <= rhs) is
+ * dropped. Writes coef (1 where dropped), follow_max relative to s0 (inf where dropped) and
+ * v_max. */
+static PyObject *follow_rows(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[10];
+    Py_buffer b[10];
+    double follow_time, rss_decel, interior, s0;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOddddOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &o[6], &follow_time, &rss_decel, &interior, &s0, &o[7], &o[8], &o[9]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[1]);
+    if (n < 0) return NULL;
+    static const char *names[10] = {"following", "follow_base", "v_hat", "v_bound", "brake_s",
+                                    "brake_v", "s_hold", "coef", "follow_max", "v_max"};
+    for (int i = 0; i < 10; i++)
+        if (get_buffer(o[i], &b[i], i == 0 ? '?' : 'd', n, i >= 7, names[i]) < 0) goto done;
+    const uint8_t *following = b[0].buf;
+    const double *base = b[1].buf, *v_hat = b[2].buf, *v_bound = b[3].buf;
+    const double *brake_s = b[4].buf, *brake_v = b[5].buf, *s_hold = b[6].buf;
+    double *coef_out = b[7].buf, *fmax_out = b[8].buf, *vmax_out = b[9].buf;
+    double two_decel = 2.0 * rss_decel;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double v = v_hat[k];
+        double c = following[k] ? follow_time + v / rss_decel : 1.0;
+        double rss = v * follow_time + v * v / two_decel;
+        double fmax = np_maximum(base[k] - rss + c * v, brake_s[k] + c * (brake_v[k] + interior));
+        double lift = brake_v[k] > v_bound[k] ? interior : 0.0;
+        double vmax = np_maximum(v_bound[k], brake_v[k] + lift);
+        if (s_hold[k] + c * vmax <= fmax) fmax = INFINITY;
+        int follows = isfinite(fmax);
+        coef_out[k] = follows ? c : 1.0;
+        fmax_out[k] = follows ? fmax - s0 : INFINITY;
+        vmax_out[k] = vmax;
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, 10);
+    return result;
+}
+
+/* replace_speed_bounds(s, v, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
+ *                      tolerance, v_bound_out) -> bool:
+ * after a solve with positions s and speeds v (N+1,) (planner.planner._solve_under_holds):
+ * the envelope (K,) [m/s] along path_s (uniform step path_ds) at s, taken where v exceeds it
+ * (and the hardest stop's v_brake) by more than the tolerance, or where v is at its bound and
+ * the envelope there is looser by more than it; elsewhere the old bound. Writes v_bound_out
+ * (N+1,); True when a bound moved or a followed row's (finite follow_max) speed moved from
+ * v_hat by more than the tolerance. */
+static PyObject *replace_speed_bounds(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[9];
+    Py_buffer b[9];
+    double path_ds, tol;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOddO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6],
+                          &o[7], &path_ds, &tol, &o[8]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]), kp = item_count(o[6]);
+    if (n < 0 || kp < 0) return NULL;
+    if (kp < 2 || !(path_ds > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "replace_speed_bounds: need >= 2 path samples");
+        return NULL;
+    }
+    static const char *names[9] = {"s", "v", "v_hat", "v_bound", "brake_v", "follow_max",
+                                   "path_s", "envelope", "v_bound_out"};
+    for (int i = 0; i < 9; i++)
+        if (get_buffer(o[i], &b[i], 'd', (i == 6 || i == 7) ? kp : n, i == 8, names[i]) < 0)
+            goto done;
+    const double *s = b[0].buf, *v = b[1].buf, *v_hat = b[2].buf, *v_bound = b[3].buf;
+    const double *brake_v = b[4].buf, *fmax = b[5].buf, *path_s = b[6].buf, *env = b[7].buf;
+    double *out = b[8].buf;
+    int changed = 0;
+    double inv_ds = 1.0 / path_ds;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double own = interp(s[k], path_s, env, kp, inv_ds);
+        int violated = v[k] > np_maximum(own, brake_v[k]) + tol;
+        int tight = v[k] >= v_bound[k] - tol && own > v_bound[k] + tol;
+        int moved = violated || tight;
+        out[k] = moved ? own : v_bound[k];
+        if (moved || (isfinite(fmax[k]) && fabs(v[k] - v_hat[k]) > tol)) changed = 1;
+    }
+    result = PyBool_FromLong(changed);
+done:
+    release_buffers(b, 9);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"overlapping_boxes", overlapping_boxes, METH_VARARGS,
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
@@ -868,6 +1136,14 @@ static PyMethodDef methods[] = {
      "s-extent of oriented boxes clipped to the band |d| <= half_width (planner.obstacles)."},
     {"box_collisions", box_collisions, METH_VARARGS,
      "Objects whose predicted box overlaps the ego's planned box (planner.planner)."},
+    {"follow_rows", follow_rows, METH_VARARGS,
+     "One speed solve's linearised RSS rows and speed bounds (planner.planner)."},
+    {"replace_speed_bounds", replace_speed_bounds, METH_VARARGS,
+     "The speed bounds re-placed at a speed solution's positions (planner.planner)."},
+    {"sample_phases", sample_phases, METH_VARARGS,
+     "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
+    {"time_parameterise", time_parameterise, METH_VARARGS,
+     "A speed profile along s sampled in time (planner.profiles)."},
     {"occupancy_rows", occupancy_rows, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {NULL, NULL, 0, NULL}};

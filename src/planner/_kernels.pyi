@@ -1,4 +1,6 @@
 # Types of the compiled kernels (src/planner/_kernels.c); arrays are C-contiguous buffers.
+from collections.abc import Sequence
+
 import numpy as np
 
 def frenet_refine(
@@ -140,3 +142,55 @@ def overlapping_boxes(
     out: np.ndarray,
     /,
 ) -> None: ...
+def sample_phases(
+    durations: Sequence[float],
+    p: Sequence[float],
+    v: Sequence[float],
+    a: Sequence[float],
+    j: Sequence[float],
+    t: np.ndarray,
+    s_out: np.ndarray,
+    v_out: np.ndarray,
+    a_out: np.ndarray,
+    /,
+) -> None: ...
+def time_parameterise(
+    s: np.ndarray,
+    v: np.ndarray,
+    s0: float,
+    t: np.ndarray,
+    s_out: np.ndarray,
+    v_out: np.ndarray,
+    /,
+) -> None: ...
+def follow_rows(
+    following: np.ndarray,
+    follow_base: np.ndarray,
+    v_hat: np.ndarray,
+    v_bound: np.ndarray,
+    brake_s: np.ndarray,
+    brake_v: np.ndarray,
+    s_hold: np.ndarray,
+    follow_time: float,
+    rss_decel: float,
+    interior: float,
+    s0: float,
+    coef: np.ndarray,
+    follow_max: np.ndarray,
+    v_max: np.ndarray,
+    /,
+) -> None: ...
+def replace_speed_bounds(
+    s: np.ndarray,
+    v: np.ndarray,
+    v_hat: np.ndarray,
+    v_bound: np.ndarray,
+    brake_v: np.ndarray,
+    follow_max: np.ndarray,
+    path_s: np.ndarray,
+    envelope: np.ndarray,
+    path_ds: float,
+    tolerance: float,
+    v_bound_out: np.ndarray,
+    /,
+) -> bool: ...

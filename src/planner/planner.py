@@ -604,17 +604,28 @@ def _solve_under_holds(
         # tangent at the speed estimate: s + c v <= base - f(v_hat) + c v_hat with
         # c = f'(v_hat). f is convex, so the tangent row is a little looser than f except at
         # v = v_hat, where it is exact; iterating v_hat -> v converges to the exact distance.
-        # Never tighter than what the hardest stop achieves (that keeps the QP feasible).
-        coef = np.where(following, follow_time + v_hat / rss_decel, 1.0)
-        follow_max = np.maximum(
-            follow_base - _rss(v_hat, follow_time, rss_decel) + coef * v_hat,
-            brake.s + coef * (brake.v + _INTERIOR_MARGIN),
-        )
-        v_max = np.maximum(v_bound, brake.v + _INTERIOR_MARGIN * (brake.v > v_bound))
+        # Never tighter than what the hardest stop achieves (that keeps the QP feasible); the
+        # speed bound never below that stop's speed (plus _INTERIOR_MARGIN where it would be).
         # A follow row that the position and speed bounds already imply is dropped: it cannot
-        # bind, and left in it would still nudge ADMM's iterates.
-        follow_max = np.where(s_hold + coef * v_max <= follow_max, np.inf, follow_max)
-        follows = np.isfinite(follow_max)
+        # bind, and left in it would still nudge ADMM's iterates. (The element-wise maths runs
+        # in the compiled planner._kernels.)
+        coef, follow_max, v_max = (np.empty(s_hold.size) for _ in range(3))
+        _kernels.follow_rows(
+            following,
+            follow_base,
+            v_hat,
+            v_bound,
+            brake.s,
+            brake.v,
+            s_hold,
+            follow_time,
+            rss_decel,
+            _INTERIOR_MARGIN,
+            s0,
+            coef,
+            follow_max,
+            v_max,
+        )
         problem = SpeedProblem(
             dt=config.horizon.dt,
             s0=0.0,
@@ -624,8 +635,8 @@ def _solve_under_holds(
             v_max=v_max,
             s_max=s_max_rel,
             s_min=s_min_rel,
-            follow_coef=np.where(follows, coef, 1.0),
-            follow_max=np.where(follows, follow_max - s0, np.inf),
+            follow_coef=coef,
+            follow_max=follow_max,
         )
         qp, layout = build_speed_qp(problem, lim, config.cost)
         result = solve(qp, x0, config.solver, y0)
@@ -645,15 +656,23 @@ def _solve_under_holds(
         # The bounds were placed at estimated positions. Re-place, at the solution's own
         # positions, the bounds it exceeds and the binding ones that are tighter there (the
         # guess runs ahead where the envelope binds, which would stop the plan short of a stop
-        # point); the others cannot change the solution.
-        own = _bounds_at(envelope, path, s_q)
-        violated = v_q > np.maximum(own, brake.v) + _BOUND_TOLERANCE
-        tight = (v_q >= v_bound - _BOUND_TOLERANCE) & (own > v_bound + _BOUND_TOLERANCE)
-        moved = violated | tight
-        speeds_moved = bool((np.abs(v_q - v_hat)[follows] > _BOUND_TOLERANCE).any())
-        if not (moved.any() or speeds_moved):
+        # point); the others cannot change the solution. Done when none moved and no followed
+        # row's speed moved from its estimate (by _BOUND_TOLERANCE).
+        own = np.empty(s_q.size)
+        if not _kernels.replace_speed_bounds(
+            s_q,
+            v_q,
+            v_hat,
+            v_bound,
+            brake.v,
+            follow_max,
+            path.s,
+            envelope,
+            path.ds,
+            _BOUND_TOLERANCE,
+            own,
+        ):
             break
-        own = np.where(moved, own, v_bound)
         v_bound, v_hat = own, v_q
         x0, y0 = result.x.copy(), result.y.copy()
     return solution, solve_time, iterations

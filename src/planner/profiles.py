@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import ruckig
 
+from planner import _kernels
+
 
 def curve_speed_limit(
     curvature: np.ndarray, max_lateral_accel: float, min_curve_speed: float
@@ -111,17 +113,17 @@ def time_parameterise(
     Returns:
         Positions (T,) [m] and speeds (T,) [m/s] at t.
     """
-    v_start = float(np.interp(s0, s, v))
-    ahead = s > s0
-    ss = np.concatenate([[s0], s[ahead]])
-    vv = np.concatenate([[v_start], v[ahead]])
-    mean_speed = 0.5 * (vv[1:] + vv[:-1])
-    stopped = np.flatnonzero(mean_speed <= 1.0e-6)
-    end = stopped[0] if stopped.size else mean_speed.size
-    ss, vv = ss[: end + 1], vv[: end + 1]
-    seg_t = np.diff(ss) / mean_speed[:end]
-    ts = np.concatenate([[0.0], np.cumsum(seg_t)])
-    return np.interp(t, ts, ss), np.interp(t, ts, vv)
+    s_out, v_out = np.empty(np.size(t)), np.empty(np.size(t))
+    # The loop over the segments runs in the compiled planner._kernels.
+    _kernels.time_parameterise(
+        np.ascontiguousarray(s, dtype=float),
+        np.ascontiguousarray(v, dtype=float),
+        float(s0),
+        np.ascontiguousarray(t, dtype=float),
+        s_out,
+        v_out,
+    )
+    return s_out, v_out
 
 
 @dataclass(frozen=True)
@@ -193,8 +195,9 @@ def sample_trajectory(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Position, speed and acceleration (each (T,)) of a one-DoF Ruckig trajectory at t.
 
-    Evaluates Ruckig's seven constant-jerk phases in one vectorised pass (Trajectory.at_time
-    costs ~1 us a sample from Python); after the end the motion continues at constant speed.
+    Evaluates Ruckig's seven constant-jerk phases in one compiled pass (Trajectory.at_time
+    costs ~1 us a sample from Python, numpy on the phases 25 us a profile); after the end the
+    motion continues at constant speed.
     A profile with a braking pre-phase (initial state beyond the limits) is sampled with
     at_time instead.
     """
@@ -204,24 +207,22 @@ def sample_trajectory(
         s, v, a = out[:, 0], out[:, 1], out[:, 2]
         beyond = np.maximum(t - traj.duration, 0.0)
         return s + v * beyond, v, np.where(beyond > 0.0, 0.0, a)
-    # Phase k starts at starts[k] with state (p_k, v_k, a_k) and jerk j_k (k = 0..6); the
-    # eighth state is the end (jerk 0).
-    starts = np.zeros(8)
-    np.cumsum(np.asarray(profile.t, dtype=float), out=starts[1:])
-    p_k = np.asarray(profile.p, dtype=float)
-    v_k = np.asarray(profile.v, dtype=float)
-    a_k = np.asarray(profile.a, dtype=float)
-    j_k = np.zeros(8)
-    j_k[:7] = profile.j
-    end = starts[-1]
-    phase = np.minimum(np.maximum(np.searchsorted(starts, t, side="right") - 1, 0), 6)
-    tau = np.minimum(t, end) - starts[phase]
-    p0, vv, aa, jj = p_k[phase], v_k[phase], a_k[phase], j_k[phase]
-    s = p0 + vv * tau + aa * tau**2 / 2.0 + jj * tau**3 / 6.0
-    v = vv + aa * tau + jj * tau**2 / 2.0
-    a = aa + jj * tau
-    beyond = np.maximum(t - end, 0.0)
-    return s + v_k[-1] * beyond, np.where(beyond > 0.0, v_k[-1], v), np.where(beyond > 0.0, 0.0, a)
+    # Phase k starts at the sum of the durations before it with state (p_k, v_k, a_k) and
+    # jerk j_k (k = 0..6); the eighth state is the end. The loop over the samples runs in the
+    # compiled planner._kernels (tau^3 as tau * tau * tau).
+    s, v, a = np.empty(t.size), np.empty(t.size), np.empty(t.size)
+    _kernels.sample_phases(
+        profile.t,
+        profile.p,
+        profile.v,
+        profile.a,
+        profile.j,
+        np.ascontiguousarray(t, dtype=float),
+        s,
+        v,
+        a,
+    )
+    return s, v, a
 
 
 def emergency_stop(

@@ -1,11 +1,18 @@
-"""Speed-limit envelopes: known answers, and the stop envelope against the full backward pass."""
+"""Speed-limit envelopes: known answers, and the stop envelope against the full backward pass;
+time parameterisation and Ruckig sampling (compiled) against their numpy and Ruckig forms."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+import ruckig
 
-from planner.profiles import backward_envelope, envelope_with_stop
+from planner.profiles import (
+    backward_envelope,
+    envelope_with_stop,
+    sample_trajectory,
+    time_parameterise,
+)
 
 
 def test_envelope_before_a_stop_is_the_braking_curve() -> None:
@@ -32,3 +39,79 @@ def test_stop_envelope_equals_the_backward_pass_with_the_stop(seed: int) -> None
     own = backward_envelope(s, limit, decel, jerk)
     with_stop = backward_envelope(s, np.where(s >= stop, 0.0, limit), decel, jerk)
     np.testing.assert_array_equal(envelope_with_stop(own, s, stop, decel, jerk), with_stop)
+
+
+def _time_parameterise_numpy(
+    s: np.ndarray, v: np.ndarray, s0: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """time_parameterise as numpy computes it (the compiled kernel replaced this code)."""
+    v_start = float(np.interp(s0, s, v))
+    ahead = s > s0
+    ss = np.concatenate([[s0], s[ahead]])
+    vv = np.concatenate([[v_start], v[ahead]])
+    mean_speed = 0.5 * (vv[1:] + vv[:-1])
+    stopped = np.flatnonzero(mean_speed <= 1.0e-6)
+    end = stopped[0] if stopped.size else mean_speed.size
+    ss, vv = ss[: end + 1], vv[: end + 1]
+    ts = np.concatenate([[0.0], np.cumsum(np.diff(ss) / mean_speed[:end])])
+    return np.interp(t, ts, ss), np.interp(t, ts, vv)
+
+
+def test_time_parameterise_of_a_constant_speed_is_uniform_motion() -> None:
+    s = np.arange(0.0, 200.5, 0.5)
+    t = np.arange(51) * 0.1
+    pos, speed = time_parameterise(s, np.full(s.size, 10.0), 20.25, t)
+    np.testing.assert_allclose(pos, 20.25 + 10.0 * t, atol=1e-9)
+    np.testing.assert_array_equal(speed, np.full(t.size, 10.0))
+
+
+def test_time_parameterise_ends_where_the_profile_stops() -> None:
+    s = np.arange(0.0, 100.5, 0.5)
+    v = np.where(s < 40.0, 5.0, 0.0)
+    pos, speed = time_parameterise(s, v, 0.0, np.arange(201) * 0.1)
+    # 39.5 m at 5 m/s, the last half metre at a mean of 2.5 m/s: at s = 40 after 8.1 s.
+    assert pos[-1] == 40.0 and speed[-1] == 0.0
+    assert pos[80] < 40.0
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_time_parameterise_is_bit_for_bit_its_numpy_form(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    for _ in range(200):
+        k = int(rng.integers(2, 400))
+        s = rng.uniform(0.0, 500.0) + np.arange(k) * float(rng.choice([0.25, 0.5, 1.0]))
+        v = rng.uniform(0.0, 15.0, k)
+        if rng.random() < 0.3:
+            v[int(rng.integers(0, k)) :] = 0.0
+        s0 = float(rng.uniform(s[0], s[-1])) if rng.random() < 0.8 else float(rng.choice(s))
+        t = np.arange(int(rng.integers(1, 140))) * 0.1
+        got, expected = time_parameterise(s, v, s0, t), _time_parameterise_numpy(s, v, s0, t)
+        np.testing.assert_array_equal(got[0], expected[0])
+        np.testing.assert_array_equal(got[1], expected[1])
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_sampled_ruckig_profiles_match_ruckig_at_time(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    for _ in range(100):
+        v0, vt = rng.uniform(0.0, 15.0, 2)
+        inp = ruckig.InputParameter(1)
+        inp.control_interface = ruckig.ControlInterface.Velocity
+        inp.current_position = [float(rng.uniform(0.0, 300.0))]
+        inp.current_velocity = [float(v0)]
+        inp.current_acceleration = [float(rng.uniform(-1.0, 1.0))]
+        inp.target_velocity = [float(vt)]
+        inp.target_acceleration = [0.0]
+        inp.max_velocity = [float(max(v0, vt) + 1.0)]
+        inp.max_acceleration = [1.0]
+        inp.min_acceleration = [-2.5]
+        inp.max_jerk = [1.5]
+        traj = ruckig.Trajectory(1)
+        ruckig.Ruckig(1).calculate(inp, traj)
+        t = np.arange(int(rng.integers(1, 140))) * 0.1
+        s, v, a = sample_trajectory(traj, t)
+        at = np.array([traj.at_time(float(min(x, traj.duration))) for x in t])[:, :, 0]
+        beyond = np.maximum(t - traj.duration, 0.0)
+        np.testing.assert_allclose(s, at[:, 0] + at[:, 1] * beyond, atol=1e-9)
+        np.testing.assert_allclose(v, at[:, 1], atol=1e-9)
+        np.testing.assert_allclose(a, np.where(beyond > 0.0, 0.0, at[:, 2]), atol=1e-9)

@@ -1,0 +1,138 @@
+"""The speed solve's compiled kernels (planner._kernels) against the numpy code they replaced,
+bit for bit, on random inputs like the planner's (positions along a path, speeds, the hardest
+stop, holds and RSS bases, some unbounded)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planner import _kernels
+
+FOLLOW_TIME, RSS_DECEL, INTERIOR, TOLERANCE = 2.0, 1.0, 0.3, 0.1
+
+
+def _inputs(rng: np.random.Generator, n: int = 51) -> dict[str, np.ndarray | float]:
+    s0 = float(rng.uniform(0.0, 300.0))
+    brake_v = np.maximum(float(rng.uniform(0.0, 15.0)) - 2.5 * np.arange(n) * 0.1, 0.0)
+    brake_s = s0 + np.cumsum(brake_v) * 0.1
+    follow_base = s0 + rng.uniform(-5.0, 120.0, n)
+    follow_base[rng.random(n) < 0.4] = np.inf
+    s_hold = s0 + rng.uniform(0.0, 150.0, n)
+    s_hold[rng.random(n) < 0.5] = np.inf
+    return {
+        "s0": s0,
+        "follow_base": follow_base,
+        "v_hat": rng.uniform(0.0, 15.0, n),
+        "v_bound": rng.uniform(0.0, 15.0, n),
+        "brake_s": brake_s,
+        "brake_v": brake_v,
+        "s_hold": s_hold,
+    }
+
+
+def _follow_rows_numpy(x: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    following = np.isfinite(x["follow_base"])
+    v_hat = x["v_hat"]
+    coef = np.where(following, FOLLOW_TIME + v_hat / RSS_DECEL, 1.0)
+    rss = v_hat * FOLLOW_TIME + v_hat**2 / (2.0 * RSS_DECEL)
+    follow_max = np.maximum(
+        x["follow_base"] - rss + coef * v_hat, x["brake_s"] + coef * (x["brake_v"] + INTERIOR)
+    )
+    v_max = np.maximum(x["v_bound"], x["brake_v"] + INTERIOR * (x["brake_v"] > x["v_bound"]))
+    follow_max = np.where(x["s_hold"] + coef * v_max <= follow_max, np.inf, follow_max)
+    follows = np.isfinite(follow_max)
+    return np.where(follows, coef, 1.0), np.where(follows, follow_max - x["s0"], np.inf), v_max
+
+
+def _follow_rows(x: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    n = x["follow_base"].size
+    coef, follow_max, v_max = np.empty(n), np.empty(n), np.empty(n)
+    _kernels.follow_rows(
+        np.isfinite(x["follow_base"]),
+        x["follow_base"],
+        x["v_hat"],
+        x["v_bound"],
+        x["brake_s"],
+        x["brake_v"],
+        x["s_hold"],
+        FOLLOW_TIME,
+        RSS_DECEL,
+        INTERIOR,
+        x["s0"],
+        coef,
+        follow_max,
+        v_max,
+    )
+    return coef, follow_max, v_max
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_follow_rows_are_bit_for_bit_their_numpy_form(seed: int) -> None:
+    x = _inputs(np.random.default_rng(seed))
+    for got, expected in zip(_follow_rows(x), _follow_rows_numpy(x), strict=True):
+        np.testing.assert_array_equal(got, expected)
+
+
+def test_a_follow_row_the_position_bound_implies_is_dropped() -> None:
+    n = 3
+    x = {
+        "s0": 0.0,
+        "follow_base": np.array([100.0, 100.0, np.inf]),
+        "v_hat": np.full(n, 5.0),
+        "v_bound": np.full(n, 10.0),
+        "brake_s": np.zeros(n),
+        "brake_v": np.zeros(n),
+        "s_hold": np.array([10.0, np.inf, np.inf]),
+    }
+    coef, follow_max, v_max = _follow_rows(x)
+    # Row 0: s <= 10 and v <= 10 give s + 7 v <= 80, within 100 - 22.5 + 35 = 112.5.
+    assert coef[0] == 1.0 and follow_max[0] == np.inf
+    assert coef[1] == 7.0 and follow_max[1] == 112.5
+    assert follow_max[2] == np.inf and (v_max == 10.0).all()
+
+
+def _replace_numpy(x: dict, s: np.ndarray, v: np.ndarray, path_s, envelope, follow_max):
+    own = np.interp(s, path_s, envelope)
+    violated = v > np.maximum(own, x["brake_v"]) + TOLERANCE
+    tight = (v >= x["v_bound"] - TOLERANCE) & (own > x["v_bound"] + TOLERANCE)
+    moved = violated | tight
+    follows = np.isfinite(follow_max)
+    changed = bool(moved.any() or (np.abs(v - x["v_hat"])[follows] > TOLERANCE).any())
+    return np.where(moved, own, x["v_bound"]), changed
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_replaced_speed_bounds_are_bit_for_bit_their_numpy_form(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    x = _inputs(rng)
+    path_s = x["s0"] - 20.0 + np.arange(800) * 0.5
+    envelope = np.minimum(rng.uniform(0.0, 15.0, path_s.size), 13.9)
+    s = np.sort(x["s0"] + rng.uniform(-1.0, 420.0, 51))  # some beyond the path's end
+    s[0] = x["s0"]
+    v = np.where(rng.random(51) < 0.5, x["v_bound"], rng.uniform(0.0, 15.0, 51))
+    _, follow_max, _ = _follow_rows(x)
+    out = np.empty(51)
+    changed = _kernels.replace_speed_bounds(
+        s,
+        v,
+        x["v_hat"],
+        x["v_bound"],
+        x["brake_v"],
+        follow_max,
+        path_s,
+        envelope,
+        0.5,
+        TOLERANCE,
+        out,
+    )
+    expected, expected_changed = _replace_numpy(x, s, v, path_s, envelope, follow_max)
+    np.testing.assert_array_equal(out, expected)
+    assert changed is expected_changed
+
+
+def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
+    x = _inputs(np.random.default_rng(0))
+    x["v_hat"] = x["v_hat"][:-1]
+    with pytest.raises(ValueError, match="v_hat: expected 51 items, got 50"):
+        _follow_rows(x)
