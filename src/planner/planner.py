@@ -805,6 +805,17 @@ def _satisfies(
     return True
 
 
+def _same_speed_problem(a: ObstacleConstraints, b: ObstacleConstraints) -> bool:
+    """Whether solve_speed gives the same plan under a and b: the same holds, RSS bases and
+    boxes, and the same nearest stop (the only one it uses)."""
+    return (
+        np.array_equal(a.s_max, b.s_max)
+        and np.array_equal(a.follow_base, b.follow_base)
+        and np.array_equal(a.contact, b.contact)
+        and min(a.stop_s, default=math.inf) == min(b.stop_s, default=math.inf)
+    )
+
+
 def _box_collisions(
     trajectory: Trajectory, ego: EgoState, objects: ObjectTracks
 ) -> tuple[str, ...]:
@@ -1031,7 +1042,9 @@ def _plan_with_objects(
     # those the ego no longer passes first are yielded to (or followed), and the plan made
     # again, until every pass still holds. An emergency stop (fallback) is not made again:
     # more constraints cannot give a QP solution where fewer gave none, and the stop is the
-    # same whatever the constraints.
+    # same whatever the constraints. Nor is a plan whose speed problem the new decisions leave
+    # as it was (often: the leads that slowed the ego down hold it behind the crossing for
+    # longer than the yield would): every other pass was decided against it.
     for _ in range(len(objects)):
         if solution is free or solution.status is PlanStatus.FALLBACK:
             break
@@ -1039,7 +1052,9 @@ def _plan_with_objects(
         if not failed:
             break
         analysis = redo(dict.fromkeys(failed, "force_yield"))
-        constraints = combine(analysis)
+        before, constraints = constraints, combine(analysis)
+        if _same_speed_problem(before, constraints):
+            break
         solution = solve_speed(road, ego.speed, cfg, constraints)
     return solution, constraints.decisions, lateral
 
