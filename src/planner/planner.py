@@ -1036,6 +1036,8 @@ def _plan_with_objects(
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
         solution = solve_speed(road, ego.speed, cfg, constraints)
+    # The QP time and iterations of every solve made for this plan (not only the last).
+    spent, iterations, solved_again = solution.solve_time_s, solution.iterations, False
     # The pass decisions were taken against the free plan. Where other objects slow the ego
     # down, each is decided again against the constrained plan by its own criterion (a
     # crossing cleared with the time margins, a merge point passed before the object enters);
@@ -1056,6 +1058,10 @@ def _plan_with_objects(
         if _same_speed_problem(before, constraints):
             break
         solution = solve_speed(road, ego.speed, cfg, constraints)
+        spent, iterations = spent + solution.solve_time_s, iterations + solution.iterations
+        solved_again = True
+    if solved_again:
+        solution = replace(solution, solve_time_s=spent, iterations=iterations)
     return solution, constraints.decisions, lateral
 
 

@@ -189,6 +189,27 @@ def test_a_crossing_car_not_cleared_with_the_margin_behind_a_lead_is_yielded_to(
     assert ade(result, plan(scene(EGO_TOP, lead))) > 0.05
 
 
+def test_a_plan_solved_again_for_a_pass_reports_the_qp_time_of_every_solve(monkeypatch) -> None:
+    # The scene above: the plan behind the lead, then again with the crossing car yielded to.
+    import planner.planner as planner_module
+
+    constrained = []
+    solve_speed = planner_module.solve_speed
+
+    def recording(road, v0, config, constraints=None):
+        solution = solve_speed(road, v0, config, constraints)
+        if constraints is not None:
+            constrained.append(solution)
+        return solution
+
+    monkeypatch.setattr(planner_module, "solve_speed", recording)
+    lead = car("lead", -2.0, 35.0, SOUTH, 6.0, GOAL_BOTTOM)
+    result = plan(scene(EGO_TOP, lead, car("o1", -60.0, -2.0, EAST, 8.0, GOAL_TOP)))
+    assert len(constrained) == 2
+    assert result.iterations == sum(s.iterations for s in constrained) > 0
+    assert result.solve_time_s == pytest.approx(sum(s.solve_time_s for s in constrained))
+
+
 def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_crossing_car() -> None:
     # 15 m before the junction at 10 m/s even the hardest stop ends past the stem car's
     # conflict zone. A car that enters the zone at 2.5 s, 1.0 s after the ego has left it
