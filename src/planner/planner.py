@@ -7,9 +7,17 @@ Steps, each a pure function of the input:
    ahead is met with the comfortable deceleration (so nothing beyond the horizon is forgotten).
 3. An initial guess: a Ruckig jerk-limited speed change from the initial state, capped by the
    envelope and parameterised in time. It warm-starts the QP and places the speed bounds in time.
-4. The speed QP with the comfortable limits; if it has no solution, again with the hard limits;
-   if that fails too, a Ruckig jerk-limited emergency stop (status `fallback`).
-5. The trajectory: s(t) mapped back to x, y, heading.
+4. The objects (planner.obstacles): each one's predicted boxes against the ego's corridor, with
+   the empty-scene plan's timing and the junction's right of way, give its decision (ignore,
+   follow, stop, yield, pass) and its constraint: position holds, RSS rows, stops. A static
+   object that leaves room in the lane is passed by a lateral nudge (planner.nudge) instead.
+5. The speed QP with the comfortable limits; if it has no solution, again with the hard limits;
+   if that fails too, a Ruckig jerk-limited emergency stop (status `fallback`). Objects whose
+   constraints the empty-scene plan already keeps leave it exactly as it is.
+6. Every pass is decided again against the constrained plan; the objects it no longer passes
+   first are yielded to (or followed) and the QP solved again, until every pass holds.
+7. The trajectory: s(t) and the lateral offset mapped back to x, y, heading; the objects whose
+   boxes it still overlaps are reported (unavoidable collisions).
 """
 
 from __future__ import annotations
