@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
+import pytest
 import shapely
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -182,6 +187,48 @@ def test_the_caches_are_not_what_makes_plans_equal() -> None:
     again = plan(sc).trajectory
     assert np.array_equal(first.x, again.x) and np.array_equal(first.speed, again.speed)
     assert math.isfinite(float(again.x[-1]))
+
+
+# Plans the examples and prints a digest of their trajectories (run in a fresh interpreter).
+_DIGEST_OF_THE_EXAMPLES = """
+import glob, hashlib, sys
+from planner import Scenario, plan
+digest = hashlib.sha256()
+for path in sorted(glob.glob(sys.argv[1] + "/*.json")):
+    tr = plan(Scenario.load(path)).trajectory
+    for array in (tr.x, tr.y, tr.speed, tr.heading):
+        digest.update(array.tobytes())
+print(digest.hexdigest())
+"""
+
+# numpy's SIMD code paths above the x86-64-v2 baseline (numpy 2's names, then numpy 1's; names
+# numpy does not know are ignored).
+_ABOVE_BASELINE = "X86_V3 X86_V4 AVX512_ICL AVX512_SPR AVX2 FMA3 AVX512F AVX512CD AVX512_SKX"
+
+
+def test_plans_do_not_depend_on_the_cpus_simd_paths_of_numpy() -> None:
+    """numpy picks a SIMD implementation per CPU for some float64 functions (x**3 through
+    np.power differs in the last bit for 5% of values between AVX-512 and the x86-64-v2
+    baseline on this project's machines): plans must not depend on it. The examples plan the
+    same with numpy's code paths above the baseline disabled (on a CPU without them, the same
+    paths are compared)."""
+    examples = Path(__file__).resolve().parents[2] / "examples"
+
+    def digest(env: dict[str, str]) -> str:
+        out = subprocess.run(
+            [sys.executable, "-c", _DIGEST_OF_THE_EXAMPLES, str(examples)],
+            capture_output=True,
+            text=True,
+            env=env,
+            check=False,
+        )
+        if "cannot disable CPU feature" in out.stderr:
+            pytest.skip("this numpy's baseline includes a feature the test disables")
+        assert out.returncode == 0, out.stderr
+        return out.stdout.strip()
+
+    env = {k: v for k, v in os.environ.items() if k != "NPY_DISABLE_CPU_FEATURES"}
+    assert digest(env) == digest({**env, "NPY_DISABLE_CPU_FEATURES": _ABOVE_BASELINE})
 
 
 def test_a_car_turning_across_an_emergency_stop_in_a_curve_is_reported() -> None:
