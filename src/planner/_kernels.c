@@ -482,19 +482,31 @@ done:
     return result;
 }
 
-/* np.interp(x, xp, fp) for increasing xp (K >= 2) of about uniform spacing; inv_step, the
- * inverse of that spacing, only guesses the segment (then found exactly). */
+/* np.interp(x, xp, fp) for non-decreasing xp (K >= 1) of any spacing: fp[0] at or before
+ * xp[0], fp[K-1] at or after xp[K-1], else linear in the segment j with xp[j] <= x < xp[j+1]
+ * (from the guess *j, moved as needed; the segment is left in *j for the next, larger x). */
+static double interp_search(double x, const double *xp, const double *fp, Py_ssize_t k,
+                            Py_ssize_t *j) {
+    if (x <= xp[0]) return fp[0];
+    if (x >= xp[k - 1]) return fp[k - 1];
+    Py_ssize_t i = *j;
+    if (i < 0) i = 0;
+    if (i > k - 2) i = k - 2;
+    while (i > 0 && xp[i] > x) i--;
+    while (i < k - 2 && xp[i + 1] <= x) i++;
+    *j = i;
+    if (xp[i] == x) return fp[i];
+    double slope = (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i]);
+    return slope * (x - xp[i]) + fp[i];
+}
+
+/* np.interp(x, xp, fp) for increasing xp (K >= 2) of about uniform spacing: interp_search
+ * from the segment that the inverse spacing inv_step guesses. */
 static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
                      double inv_step) {
-    if (x >= xp[k - 1]) return fp[k - 1];
-    if (x <= xp[0]) return fp[0];
-    Py_ssize_t j = (Py_ssize_t)((x - xp[0]) * inv_step);
-    if (j < 0) j = 0;
-    if (j > k - 2) j = k - 2;
-    while (j > 0 && xp[j] > x) j--;
-    while (j < k - 2 && xp[j + 1] <= x) j++;
-    double slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j]);
-    return slope * (x - xp[j]) + fp[j];
+    Py_ssize_t j = 0;
+    if (x > xp[0] && x < xp[k - 1]) j = (Py_ssize_t)((x - xp[0]) * inv_step);
+    return interp_search(x, xp, fp, k, &j);
 }
 
 /* occupancy_rows(rows, knots, s_k, d_k, heading0, length, width, knot_dt, t, path_s,
@@ -938,24 +950,6 @@ static PyObject *sample_phases(PyObject *self, PyObject *args) {
 done:
     release_buffers(b, 4);
     return result;
-}
-
-/* np.interp(x, xp, fp) for non-decreasing xp (K >= 1) of any spacing: fp[0] at or before
- * xp[0], fp[K-1] at or after xp[K-1], else linear in the segment j with xp[j] <= x < xp[j+1]
- * (from the guess *j, moved as needed; the segment is left in *j for the next, larger x). */
-static double interp_search(double x, const double *xp, const double *fp, Py_ssize_t k,
-                            Py_ssize_t *j) {
-    if (x <= xp[0]) return fp[0];
-    if (x >= xp[k - 1]) return fp[k - 1];
-    Py_ssize_t i = *j;
-    if (i < 0) i = 0;
-    if (i > k - 2) i = k - 2;
-    while (i > 0 && xp[i] > x) i--;
-    while (i < k - 2 && xp[i + 1] <= x) i++;
-    *j = i;
-    if (xp[i] == x) return fp[i];
-    double slope = (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i]);
-    return slope * (x - xp[i]) + fp[i];
 }
 
 /* time_parameterise(s, v, s0, t, s_out, v_out): the speed profile v(s) (K,) along s (K,)
