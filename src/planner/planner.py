@@ -39,6 +39,7 @@ from planner.nudge import LateralPlan, NudgeObstacle, ego_offset_range, plan_lat
 from planner.obstacles import (
     Decision,
     EgoTiming,
+    ObjectConstraint,
     ObjectDecision,
     ObstacleConstraints,
     SceneAnalysis,
@@ -873,20 +874,37 @@ def _failed_passes(
     return [
         j
         for j in passing
-        if object_constraint(
-            prepared.lane_map,
-            road.path,
-            analysis.occupancy,
-            j,
-            objects.ids[j],
-            timing,
-            road.s0,
-            prepared.t,
-            cfg.obstacles,
-            s_end=road.s_goal + 0.5 * ego.length,
-        ).decision.decision
+        if _decide_again(prepared, analysis, objects, j, timing).decision.decision
         is not Decision.PASS
     ]
+
+
+def _decide_again(
+    prepared: PreparedScene,
+    analysis: SceneAnalysis,
+    objects: ObjectTracks,
+    j: int,
+    timing: EgoTiming,
+    force_yield: bool = False,
+    nudged: bool = False,
+) -> ObjectConstraint:
+    """Object j of `analysis` (at index j of `objects`) decided again as analyse decides it,
+    with the ego's `timing`, forced to yield or nudged if asked."""
+    road, ego = prepared.road, prepared.scenario.ego
+    return object_constraint(
+        prepared.lane_map,
+        road.path,
+        analysis.occupancy,
+        j,
+        objects.ids[j],
+        timing,
+        road.s0,
+        prepared.t,
+        prepared.config.obstacles,
+        s_end=road.s_goal + 0.5 * ego.length,
+        force_yield=force_yield,
+        nudged=nudged,
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -1009,35 +1027,29 @@ def _plan_with_objects(
     """Decisions, the constrained speed plan and a lateral nudge if any, for the objects at
     `index` (None: all; `objects`, the scene's objects at `index`)."""
     assert prepared.analysis is not None and prepared.timing is not None
-    cfg, road, free, t = prepared.config, prepared.road, prepared.free, prepared.t
+    cfg, road, free = prepared.config, prepared.road, prepared.free
     timing = prepared.timing
     ego = prepared.scenario.ego
     analysis = prepared.analysis if index is None else prepared.analysis.subset(index)
-    lane_map = prepared.lane_map
 
     def redo(changes: dict[int, str]) -> SceneAnalysis:
         """The analysis with some objects decided again: forced to yield ('force_yield') or
         nudged ('nudged')."""
         parts = list(analysis.parts)
         for j, change in changes.items():
-            parts[j] = object_constraint(
-                lane_map,
-                road.path,
-                analysis.occupancy,
+            parts[j] = _decide_again(
+                prepared,
+                analysis,
+                objects,
                 j,
-                objects.ids[j],
                 timing,
-                road.s0,
-                t,
-                cfg.obstacles,
-                s_end=road.s_goal + 0.5 * ego.length,
                 force_yield=change == "force_yield",
                 nudged=change == "nudged",
             )
         return replace(analysis, parts=tuple(parts))
 
     constraints = combine(analysis)
-    lateral, nudged = _nudge(objects, ego, road, constraints, lane_map, cfg)
+    lateral, nudged = _nudge(objects, ego, road, constraints, prepared.lane_map, cfg)
     if nudged:
         analysis = redo(dict.fromkeys(nudged, "nudged"))
         constraints = combine(analysis)
