@@ -51,7 +51,7 @@ def record_target():
     return record
 
 
-_SCALE = {"ms": 1e3, "us": 1e6, "s": 1.0, "min": 1.0 / 60.0}
+_SCALE = {"%": 100.0, "ms": 1e3, "us": 1e6, "s": 1.0, "min": 1.0 / 60.0}
 
 
 def pytest_terminal_summary(terminalreporter: Any) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+from math import inf
 from pathlib import Path
 
 import numpy as np
@@ -50,15 +51,45 @@ def test_plan_one_crossing_object(benchmark) -> None:
     assert result.decisions[0].decision.value == "yield"
 
 
-def test_plan_dense_scene_of_20_objects(benchmark, record_target) -> None:
+DENSE_SEEDS = range(25)
+
+
+def test_plan_dense_scenes_of_20_objects(benchmark, record_target) -> None:
+    """20 objects, 25 dense scenes in turn, each planned before (its ego's reference plan and
+    timing cached, as when the labeller plans a scene's counterfactuals): the target. The
+    scenes differ in how many solves they take (3 to 6: a pass that the re-check turns into a
+    yield solves again), so one scene alone is not the median."""
+    scenes = [dense_scene(20, seed=k) for k in DENSE_SEEDS]
+    for scenario in scenes:
+        plan(scenario)
+    turn = itertools.cycle(scenes)
+    result = benchmark.pedantic(
+        plan, setup=lambda: ((next(turn),), {}), rounds=500, warmup_rounds=25
+    )
+    assert result.status.value == "ok"
+    record_target("plan, 20 objects (median)", benchmark.stats.stats.median, 2.0e-3, "ms")
+    # How much of a plan is the QP solve itself: the median plan's, and the share of all the
+    # planning time (four rounds of the 25 scenes).
+    results = [plan(scenario) for scenario in scenes * 4]
+    solves = [r.solve_time_s for r in results]
+    record_target("  of which QP solve (median, no target)", float(np.median(solves)), inf, "ms")
+    share = sum(solves) / sum(r.plan_time_s for r in results)
+    record_target("  QP share of planning time (no target)", share, inf, "%")
+
+
+def test_plan_one_dense_scene_again(benchmark, record_target) -> None:
+    """The dense scene of seed 3 (3 solves) planned again and again: no target, kept for
+    comparison with earlier measurements, which took this scene alone for the target."""
     scenario = dense_scene(20)
     plan(scenario)
     result = benchmark(plan, scenario)
     assert result.status.value == "ok"
-    record_target("plan, 20 objects (median)", benchmark.stats.stats.median, 2.0e-3, "ms")
-    # How much of a plan is the QP solve itself.
-    solve = np.median([plan(scenario).solve_time_s for _ in range(50)])
-    record_target("  of which QP solve (median, no target)", float(solve), float("inf"), "ms")
+    record_target(
+        "plan, 20 objects, one scene (median, no target)",
+        benchmark.stats.stats.median,
+        inf,
+        "ms",
+    )
 
 
 def test_plan_new_dense_scenes(benchmark, record_target) -> None:
@@ -79,7 +110,7 @@ def test_plan_new_dense_scenes(benchmark, record_target) -> None:
     record_target(
         "plan, 20 objects, new scene (median, no target)",
         benchmark.stats.stats.median,
-        float("inf"),
+        inf,
         "ms",
     )
     # Its QP solves: the empty scene's (the reference the objects' timing comes from) and the
@@ -91,6 +122,4 @@ def test_plan_new_dense_scenes(benchmark, record_target) -> None:
         constrained = plan_prepared(prepared)
         own = 0.0 if constrained.speed_reused else constrained.solve_time_s
         solves.append(prepared.free.solve_time_s + own)
-    record_target(
-        "  of which QP solves (median, no target)", float(np.median(solves)), float("inf"), "ms"
-    )
+    record_target("  of which QP solves (median, no target)", float(np.median(solves)), inf, "ms")

@@ -469,6 +469,33 @@ def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: s
     return TierStart(brake_full, _head(brake_full, n + 1), guess, ramp)
 
 
+@functools.lru_cache(maxsize=4096)
+def stop_envelope(road: RoadContext, stop: float, decel: float, jerk: float) -> np.ndarray:
+    """(K,) the road's envelope for the deceleration and jerk magnitudes [m/s^2, m/s^3] with a
+    stop at `stop` [m] along the path [m/s] (read-only; cached: a scene's counterfactuals, and
+    its plan made again after the pass re-check, stop at the same objects)."""
+    envelope = envelope_with_stop(road.envelopes[decel], road.path.s, stop, decel, jerk)
+    envelope.setflags(write=False)
+    return envelope
+
+
+@functools.lru_cache(maxsize=4096)
+def stopping_start(
+    road: RoadContext, v0: float, config: PlannerConfig, tier_name: str, stop: float
+) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """A tier's envelope with a stop at `stop` [m] (stop_envelope) and its initial guess from
+    speed v0 [m/s] under it, as tier_start has them without the stop (read-only; cached per
+    ego and stop)."""
+    start = tier_start(road, v0, config, tier_name)
+    lim = next(tr for tr in limit_tiers(config.limits) if tr.name == tier_name).limits
+    envelope = stop_envelope(road, stop, -lim.min_accel, -lim.min_jerk)
+    t = np.arange(config.horizon.steps + 1) * config.horizon.dt
+    guess = initial_guess(road.path, envelope, t, road.s0, v0, 0.0, lim, start.ramp)
+    for array in guess:
+        array.setflags(write=False)
+    return envelope, guess
+
+
 def solve_speed(
     road: RoadContext,
     v0: float,
@@ -498,7 +525,7 @@ def solve_speed(
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
-        decel, jerk = -lim.min_accel, -lim.min_jerk
+        decel = -lim.min_accel
         start = tier_start(road, v0, config, tier.name)
         brake_full, brake = start.brake_full, start.brake
         # (The road's own limits: the stop is checked as a position, s_stop.)
@@ -534,8 +561,7 @@ def solve_speed(
             envelope = road.envelopes[decel]
             guess = start.guess
         else:
-            envelope = envelope_with_stop(road.envelopes[decel], path.s, stop_at, decel, jerk)
-            guess = initial_guess(path, envelope, t, s0, v0, a0, lim, start.ramp)
+            envelope, guess = stopping_start(road, v0, config, tier.name, stop_at)
         # Keeping the RSS distance usually keeps the ego behind the box too; not always (a car
         # that cuts in beside its front from a side road, its speed making the RSS distance
         # small): a plan that runs into the box is made again with the box as a hold.
@@ -806,9 +832,7 @@ def _satisfies(
         return False
     if constraints.stop_s:
         decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
-        envelope = envelope_with_stop(
-            road.envelopes[decel], road.path.s, min(constraints.stop_s), decel, jerk
-        )
+        envelope = stop_envelope(road, min(constraints.stop_s), decel, jerk)
         if (free.v > _bounds_at(envelope, road.path, free.s) + _BOUND_TOLERANCE).any():
             return False
     return True
@@ -1144,6 +1168,8 @@ def clear_ego_caches() -> None:
     routes or the OSQP objects: the next plan of any ego solves its empty scene again."""
     free_plan.cache_clear()
     tier_start.cache_clear()
+    stopping_start.cache_clear()
+    stop_envelope.cache_clear()
     hardest_stop.cache_clear()
     ego_timing.cache_clear()
 
