@@ -219,6 +219,15 @@ def limit_tiers(limits: LimitsConfig) -> tuple[Tier, ...]:
     )
 
 
+@functools.lru_cache(maxsize=16)
+def tier_named(limits: LimitsConfig, name: str) -> Tier:
+    """The tier of limit_tiers called `name` (raises KeyError for another name)."""
+    for tier in limit_tiers(limits):
+        if tier.name == name:
+            return tier
+    raise KeyError(f"no limit tier {name!r}")
+
+
 @functools.lru_cache(maxsize=4096)
 def road_context(
     map_name: str,
@@ -457,7 +466,7 @@ def hardest_stop(
 def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: str) -> TierStart:
     """The ego-only part of a tier (cached like the free plan: every counterfactual of an ego
     starts from the same)."""
-    tier = next(tr for tr in limit_tiers(config.limits) if tr.name == tier_name)
+    tier = tier_named(config.limits, tier_name)
     lim, n, dt = tier.limits, config.horizon.steps, config.horizon.dt
     t = np.arange(n + 1) * dt
     a0 = 0.0
@@ -487,7 +496,7 @@ def stopping_start(
     speed v0 [m/s] under it, as tier_start has them without the stop (read-only; cached per
     ego and stop)."""
     start = tier_start(road, v0, config, tier_name)
-    lim = next(tr for tr in limit_tiers(config.limits) if tr.name == tier_name).limits
+    lim = tier_named(config.limits, tier_name).limits
     envelope = stop_envelope(road, stop, -lim.min_accel, -lim.min_jerk)
     t = np.arange(config.horizon.steps + 1) * config.horizon.dt
     guess = initial_guess(road.path, envelope, t, road.s0, v0, 0.0, lim, start.ramp)
@@ -746,7 +755,7 @@ def timing_of(
     t_plan = np.arange(plan.s.size) * dt
     if not continued:
         return _timing(road, v0, plan.s, t_plan, config, length, width)
-    lim = limit_tiers(config.limits)[0].limits
+    lim = tier_named(config.limits, "comfortable").limits
     extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
     t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
     s_ext, _, _ = initial_guess(
@@ -778,7 +787,7 @@ def _timing(
     s_keep, t_keep = s[keep], t[keep]
     s_keep.setflags(write=False)
     t_keep.setflags(write=False)
-    stop = hardest_stop(road, v0, config, limit_tiers(config.limits)[1].limits)
+    stop = hardest_stop(road, v0, config, tier_named(config.limits, "hard").limits)
     return EgoTiming(s_keep, t_keep, length, width, stop.t, stop.s)
 
 

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
-from planner.config import HorizonConfig, SolverConfig
+from planner.config import HorizonConfig, LimitsConfig, SolverConfig
+from planner.planner import tier_named
 from planner.profiles import emergency_stop
 
 DT = 0.1
@@ -169,3 +170,13 @@ def test_an_unknown_qp_solver_falls_back_to_an_emergency_stop() -> None:
     assert "qp" in result.relaxed
     assert np.all(np.isfinite(tr.x)) and np.all(np.diff(tr.speed) <= 1e-9)
     assert np.all(tr.accel >= -2.5 - 1e-9)
+
+
+def test_tiers_are_found_by_name_with_the_configured_limits() -> None:
+    limits = LimitsConfig()
+    hard = tier_named(limits, "hard").limits
+    assert (hard.min_accel, hard.max_jerk) == (limits.hard_min_accel, limits.hard_max_jerk)
+    assert tier_named(limits, "comfortable").limits.min_accel == limits.min_accel
+    assert tier_named(limits, "hard_speed").raise_speed_bound
+    with pytest.raises(KeyError, match="no limit tier 'harder'"):
+        tier_named(limits, "harder")
