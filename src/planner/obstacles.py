@@ -656,7 +656,7 @@ def object_constraint(
             window = (float(t_an[k_in]), math.inf)
             return part(ObjectDecision(oid, Decision.PASS, entry, window, merging=True))
         span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
-        if span is not None and conflict_margins(lane_map, path, span[0], config)[2]:
+        if span is not None and conflict_margins(lane_map, path, span[0], config)[2] is not None:
             # Merging into the ego's exit from a foe lane while the ego's link is minor:
             # a conflict like a crossing, held at the stop line, then followed.
             gone = np.flatnonzero(valid & (occ.s_lo[i] >= span[1]))

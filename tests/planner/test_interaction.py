@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -25,6 +26,7 @@ from test_invariants import assert_invariants
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, ObstacleConfig
+from planner.lanemap import load_map
 from planner.obstacles import Decision
 from planner.predict import object_dict
 from planner.profiles import emergency_stop
@@ -243,6 +245,23 @@ def test_past_the_pass_judge_line_a_car_merging_into_the_minor_links_exit_is_fol
     # can (and is hit from the side anyway: unavoidable, and reported).
     sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
     met = plan(sc)
+    assert decision(met, "B") is Decision.YIELD
+    assert met.status is PlanStatus.FALLBACK and met.collisions == ("B",)
+    assert_invariants(sc, met)
+
+
+def test_an_ego_already_on_the_minor_link_brakes_for_a_merging_car_it_would_meet() -> None:
+    # The ego 1 m into the stem's left turn (its path starts where the turn's internal lane
+    # does: the stop line at s = 0) at 5 m/s; the car from the bottom at 10 m/s merges into
+    # its exit where the ego would be. As for a stop line ahead of the path's start, the ego
+    # brakes (it used to follow, and planned into the car's side with status ok: a stop line
+    # at s = 0 was taken for none).
+    turn = load_map("town01_t").lanes[":C_5_0"].shape
+    heading = math.atan2(turn[2][1] - turn[1][1], turn[2][0] - turn[1][0])
+    sc = scene(ego(*map(float, turn[1]), heading, 5.0, GOAL_TOP),
+               car("B", 2.0, -10.0, NORTH, 10.0, GOAL_TOP))  # fmt: skip
+    met = plan(sc)
+    assert met.path.lane_ids[0] == ":C_5_0" and met.path.lane_start_s[0] == 0.0
     assert decision(met, "B") is Decision.YIELD
     assert met.status is PlanStatus.FALLBACK and met.collisions == ("B",)
     assert_invariants(sc, met)
