@@ -1,4 +1,5 @@
-/* Compiled kernels of the planner's geometry: loops over a few hundred points or boxes whose
+/* Compiled kernels of the planner's geometry and object decisions: loops over a few hundred
+ * points or boxes, and the branches of one object's decision, whose
  * numpy form cost more in per-call overhead than in arithmetic (a 20-object plan made some
  * 200 numpy calls in them). Each kernel is the element-wise maths of the Python code it
  * replaced, in the same order of operations, so that plans and labels stay bit for bit what
@@ -1113,6 +1114,398 @@ done:
     return result;
 }
 
+/* ---------------------------------------------------------------- object decisions */
+
+/* min(a, b) as np.minimum computes it (NaN if either is NaN). */
+static double np_minimum(double a, double b) { return (a <= b || isnan(a)) ? a : b; }
+
+/* One object's occupancy of the corridor on the analysis grid, T steps. */
+typedef struct {
+    Py_ssize_t steps;
+    const uint8_t *inside, *aligned;
+    const double *s_lo, *s_hi, *speed, *t;
+} Occ;
+
+/* The ego's timing (planner.obstacles.EgoTiming): its first times t at positions s (m of
+ * them), the finite ones (f) for positions_at, and its hardest stop (k samples; 0: not
+ * known). */
+typedef struct {
+    Py_ssize_t m, f, k;
+    const double *s, *t, *pos_t, *pos_s, *stop_t, *stop_s;
+    double length;
+} Timing;
+
+/* The path's lanes (planner.obstacles._path_lanes): where each starts, whether it is in a
+ * junction and its link major, and the start and end of its junction passage. */
+typedef struct {
+    Py_ssize_t count;
+    const double *start, *passage_start, *passage_end;
+    const uint8_t *internal, *major;
+} Lanes;
+
+/* The ObstacleConfig values, in the order of planner.obstacles._decision_parameters. */
+enum {
+    P_BEHIND_TOLERANCE,
+    P_STOP_SPEED,
+    P_STOP_MARGIN,
+    P_SAFE_MARGIN,
+    P_OBJECT_DECEL2,
+    P_CONTACT_MARGIN,
+    P_YIELD_DISTANCE,
+    P_CROSSING_MARGIN,
+    P_PRIORITY_BEFORE,
+    P_PRIORITY_AFTER,
+    P_NO_PRIORITY_BEFORE,
+    P_NO_PRIORITY_AFTER,
+    P_COUNT
+};
+
+/* EgoTiming.time_at: the first time the ego centre reaches s [s] (inf if never). */
+static double time_at(const Timing *g, double s) {
+    const double *xs = g->s, *ts = g->t;
+    Py_ssize_t m = g->m;
+    if (s <= xs[0]) return 0.0;
+    if (s > xs[m - 1]) return INFINITY;
+    Py_ssize_t lo = 0, hi = m; /* bisect_right */
+    while (lo < hi) {
+        Py_ssize_t mid = (lo + hi) / 2;
+        if (s < xs[mid])
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    Py_ssize_t j = lo - 1;
+    if (j >= m - 1 || xs[j] == s) return ts[j];
+    double slope = (ts[j + 1] - ts[j]) / (xs[j + 1] - xs[j]);
+    double value = slope * (s - xs[j]) + ts[j];
+    if (isnan(value)) {
+        value = slope * (s - xs[j + 1]) + ts[j + 1];
+        if (isnan(value) && ts[j] == ts[j + 1]) value = ts[j];
+    }
+    return value;
+}
+
+/* EgoTiming.can_hold: whether the hardest stop stays at or before `hold` [m] until
+ * `release` [s]. */
+static int can_hold(const Timing *g, double hold, double release) {
+    if (g->k == 0) return 1;
+    Py_ssize_t j = 0;
+    return interp_search(release, g->stop_t, g->stop_s, g->k, &j) <= hold + 1.0e-6;
+}
+
+/* planner.obstacles: whether the ego, timed by g, overlaps the object's valid occupancy at a
+ * step up to time `until` [s]. */
+static int meets(const Occ *o, const uint8_t *valid, const Timing *g, double until) {
+    double half_len = 0.5 * g->length;
+    Py_ssize_t j = 0;
+    for (Py_ssize_t k = 0; k < o->steps; k++) {
+        double s_e = interp_search(o->t[k], g->pos_t, g->pos_s, g->f, &j);
+        if (valid[k] && o->s_lo[k] <= s_e + half_len && o->s_hi[k] >= s_e - half_len &&
+            o->t[k] <= until)
+            return 1;
+    }
+    return 0;
+}
+
+/* EgoTiming.stays_behind at the valid steps: the hardest stop keeps the ego's front at or
+ * behind the object's rear less the contact margin. */
+static int stays_behind(const Occ *o, const uint8_t *valid, const Timing *g,
+                        double contact_margin) {
+    if (g->k == 0) return 1;
+    Py_ssize_t j = 0;
+    for (Py_ssize_t k = 0; k < o->steps; k++) {
+        if (!valid[k]) continue;
+        double front = interp_search(o->t[k], g->stop_t, g->stop_s, g->k, &j) + 0.5 * g->length;
+        if (!(front <= (o->s_lo[k] - contact_margin) + 1.0e-6)) return 0;
+    }
+    return 1;
+}
+
+/* ReferencePath.lane_at: the route lane containing s (clamped to the route). */
+static Py_ssize_t lane_at(const Lanes *l, double s) {
+    Py_ssize_t lo = 0, hi = l->count; /* bisect_right */
+    while (lo < hi) {
+        Py_ssize_t mid = (lo + hi) / 2;
+        if (s < l->start[mid])
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    Py_ssize_t index = lo - 1;
+    if (index < 0) index = 0;
+    if (index > l->count - 1) index = l->count - 1;
+    return index;
+}
+
+/* planner.obstacles.conflict_margins: the time margins of a conflict at s_in and the stop line
+ * (NaN: none, the link is not minor). */
+static void margins(const Lanes *l, const double *p, double s_in, double *before, double *after,
+                    double *stop_line) {
+    Py_ssize_t idx = lane_at(l, s_in);
+    *stop_line = NAN;
+    if (!l->internal[idx]) {
+        *before = *after = p[P_CROSSING_MARGIN];
+    } else if (l->major[idx]) {
+        *before = p[P_PRIORITY_BEFORE];
+        *after = p[P_PRIORITY_AFTER];
+    } else {
+        *before = p[P_NO_PRIORITY_BEFORE];
+        *after = p[P_NO_PRIORITY_AFTER];
+        *stop_line = l->passage_start[idx];
+    }
+}
+
+/* Yield or pass a conflict zone [s_in, s_out] the object occupies during [t_in, t_out]: 0 when
+ * the ego passes (clears it `before` s ahead of the object or enters it `after` s behind it)
+ * and is not forced to yield; else 1 with the hold [m] (the stop line on a minor link) and the
+ * release time [s]. */
+static int yield_or_pass(const Lanes *l, const double *p, const Timing *g, double s_in,
+                         double s_out, double t_in, double t_out, int force, double *hold,
+                         double *release) {
+    double half_len = 0.5 * g->length, before, after, stop_line;
+    margins(l, p, s_in, &before, &after, &stop_line);
+    double ego_in = time_at(g, s_in - half_len);
+    double ego_out = time_at(g, s_out + half_len);
+    int passes = ego_out + before <= t_in || ego_in >= t_out + after;
+    if (passes && !force) return 0;
+    double h = s_in - p[P_YIELD_DISTANCE] - half_len;
+    if (!isnan(stop_line)) {
+        double at_line = stop_line - half_len;
+        if (at_line < h) h = at_line;
+    }
+    *hold = h;
+    *release = t_out + after;
+    return 1;
+}
+
+/* Past the pass judge line: the hardest stop cannot hold, and the ego's timing does not meet
+ * the object. */
+static int past_judge_line(const Occ *o, const uint8_t *valid, const Timing *g, double hold,
+                           double release) {
+    return !can_hold(g, hold, release) && !meets(o, valid, g, INFINITY);
+}
+
+/* A hold until `release` as bounds on the planner grid; a stop beyond it if the release is
+ * after the grid's end (appended to stops). */
+static void held_bound(const double *t_plan, Py_ssize_t n1, double hold, double release,
+                       double *bound, double *stops, int *n_stops) {
+    for (Py_ssize_t k = 0; k < n1; k++) bound[k] = t_plan[k] <= release ? hold : INFINITY;
+    if (release > t_plan[n1 - 1]) stops[(*n_stops)++] = hold;
+}
+
+enum { D_IGNORE, D_STOP, D_FOLLOW, D_YIELD, D_PASS };
+
+/* object_decision(inside, s_lo, s_hi, aligned, speed_along, t_an, t_plan, timing_s, timing_t,
+ *                 pos_t, pos_s, stop_t, stop_s, lane_start, lane_internal, lane_major,
+ *                 passage_start, passage_end, parameters, s0, s_end, ego_length, dt_an,
+ *                 force_yield, bounds_out)
+ * -> (decision, zone_in, zone_out, t_in, t_out, block_s, merging, set, stops):
+ * planner.obstacles.object_constraint for one object: its occupancy (T,) on the analysis grid
+ * t_an, the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
+ * parameters (planner.obstacles._decision_parameters). Writes the (3, N+1) bounds_out rows
+ * s_max, follow_base, contact where bit 0, 1, 2 of `set` says so. NaN zone, window or block_s:
+ * None. */
+static PyObject *object_decision(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 20 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double s0, s_end, ego_length, dt_an;
+    int force;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOddddpO", &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
+                          &o[14], &o[15], &o[16], &o[17], &o[18], &s0, &s_end, &ego_length,
+                          &dt_an, &force, &o[19]))
+        return NULL;
+    PyObject *result = NULL;
+    uint8_t *valid = NULL;
+    Py_ssize_t steps = item_count(o[0]), n1 = item_count(o[6]), m = item_count(o[7]);
+    Py_ssize_t f = item_count(o[9]), k = item_count(o[11]), lanes = item_count(o[13]);
+    if (steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0) return NULL;
+    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1) {
+        PyErr_SetString(PyExc_ValueError, "object_decision: empty grid, timing or route");
+        return NULL;
+    }
+    static const char *names[NB] = {
+        "inside",       "s_lo",          "s_hi",        "aligned",    "speed_along",
+        "t_an",         "t_plan",        "timing_s",    "timing_t",   "pos_t",
+        "pos_s",        "stop_t",        "stop_s",      "lane_start", "lane_internal",
+        "lane_major",   "passage_start", "passage_end", "parameters", "bounds_out"};
+    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'd', 'd', 'd', 'd', 'd',
+                            'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
+    const Py_ssize_t counts[NB] = {steps, steps, steps, steps, steps, steps, n1,
+                                   m,     m,     f,     f,     k,     k,     lanes,
+                                   lanes, lanes, lanes, lanes, P_COUNT, 3 * n1};
+    for (int i = 0; i < NB; i++)
+        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
+    Occ occ = {steps, b[0].buf, b[3].buf, b[1].buf, b[2].buf, b[4].buf, b[5].buf};
+    Timing g = {m, f, k, b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
+                ego_length};
+    Lanes lane = {lanes, b[13].buf, b[16].buf, b[17].buf, b[14].buf, b[15].buf};
+    const double *p = b[18].buf, *t_an = occ.t, *t_plan = b[6].buf, *s_lo = occ.s_lo;
+    double *s_max = b[19].buf, *follow_base = s_max + n1, *contact = s_max + 2 * n1;
+    double half_len = 0.5 * ego_length, front0 = s0 + half_len, rear0 = s0 - half_len;
+
+    /* _valid_occupancy, _ignored */
+    valid = malloc((size_t)steps);
+    if (valid == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    Py_ssize_t k_in = -1, k_last = -1;
+    for (Py_ssize_t j = 0; j < steps; j++) {
+        valid[j] = occ.inside[j] && occ.s_hi[j] > rear0 && s_lo[j] < s_end;
+        if (valid[j]) {
+            if (k_in < 0) k_in = j;
+            k_last = j;
+        }
+    }
+    int behind = occ.inside[0] && occ.s_hi[0] <= front0 + p[P_BEHIND_TOLERANCE];
+    int code = D_IGNORE, merging = 0, set = 0, n_stops = 0;
+    double zone_in = NAN, zone_out = NAN, w_in = NAN, w_out = NAN, block_s = NAN;
+    double stops[3];
+    if (k_in < 0 || behind) goto build;
+
+    int lead = valid[0] && occ.aligned[0];
+    int all_aligned = 1, valid_from_in = 1;
+    for (Py_ssize_t j = 0; j < steps; j++) {
+        if (valid[j] && !occ.aligned[j]) all_aligned = 0;
+        if (j >= k_in && !valid[j]) valid_from_in = 0;
+    }
+    merging = !lead && all_aligned && valid_from_in;
+    if (!(lead || merging)) {
+        /* Crossing: a conflict zone and an occupancy window. */
+        double lo = NAN, hi = NAN;
+        for (Py_ssize_t j = 0; j < steps; j++) {
+            if (!valid[j]) continue;
+            lo = isnan(lo) ? s_lo[j] : np_minimum(lo, s_lo[j]);
+            hi = isnan(hi) ? occ.s_hi[j] : np_maximum(hi, occ.s_hi[j]);
+        }
+        zone_in = lo;
+        zone_out = hi;
+        w_in = t_an[k_in];
+        w_out = k_last == steps - 1 ? INFINITY : t_an[k_last];
+        double hold, release;
+        int held = yield_or_pass(&lane, p, &g, zone_in, zone_out, w_in, w_out, force, &hold,
+                                 &release);
+        if (held && !force && past_judge_line(&occ, valid, &g, hold, release)) held = 0;
+        if (!held) {
+            code = D_PASS;
+        } else {
+            code = D_YIELD;
+            block_s = hold;
+            held_bound(t_plan, n1, hold, release, s_max, stops, &n_stops);
+            set = 1;
+        }
+        goto build;
+    }
+    code = D_FOLLOW;
+    if (merging) {
+        double entry_lo = s_lo[k_in], entry_hi = occ.s_hi[k_in];
+        int ahead = time_at(&g, entry_hi + half_len) <= t_an[k_in];
+        int let_in = ahead && meets(&occ, valid, &g, t_plan[n1 - 1]) &&
+                     stays_behind(&occ, valid, &g, p[P_CONTACT_MARGIN]);
+        if (!force && ahead && !let_in) {
+            /* Past the merge point before the object enters: the ego merges ahead of it. */
+            code = D_PASS;
+            zone_in = entry_lo;
+            zone_out = entry_hi;
+            w_in = t_an[k_in];
+            w_out = INFINITY;
+            goto build;
+        }
+        merging = 0;
+        Py_ssize_t idx = lane_at(&lane, entry_lo);
+        if (lane.internal[idx]) {
+            double span_start = lane.passage_start[idx], span_end = lane.passage_end[idx];
+            double before, after, stop_line;
+            margins(&lane, p, span_start, &before, &after, &stop_line);
+            if (!isnan(stop_line)) {
+                /* Merging into the ego's exit from a foe lane while the ego's link is minor:
+                 * held at the stop line until the object has left the passage, then
+                 * followed. */
+                double gone = INFINITY;
+                for (Py_ssize_t j = 0; j < steps; j++)
+                    if (valid[j] && s_lo[j] >= span_end) {
+                        gone = t_an[j];
+                        break;
+                    }
+                double hold, release;
+                int held = yield_or_pass(&lane, p, &g, entry_lo, span_end, t_an[k_in], gone,
+                                         force, &hold, &release);
+                if (held && (force || !past_judge_line(&occ, valid, &g, hold, release))) {
+                    held_bound(t_plan, n1, hold, release, s_max, stops, &n_stops);
+                    set = 1;
+                    code = D_YIELD;
+                    block_s = hold;
+                }
+            }
+        }
+    }
+    double v_max = NAN;
+    for (Py_ssize_t j = 0; j < steps; j++)
+        if (valid[j]) v_max = isnan(v_max) ? occ.speed[j] : np_maximum(v_max, occ.speed[j]);
+    double rear_last = s_lo[k_last];
+    if (v_max < p[P_STOP_SPEED]) {
+        /* Slow or stopped on the path: stop stop_margin behind it wherever it is predicted,
+         * and be able to stop behind its final position beyond the horizon. */
+        double final_block = rear_last - p[P_STOP_MARGIN] - half_len, first = INFINITY;
+        int any_finite = 0;
+        for (Py_ssize_t j = 0; j < n1; j++) {
+            Py_ssize_t at = (Py_ssize_t)rint(t_plan[j] / dt_an);
+            if (at > steps - 1) at = steps - 1;
+            double bound = valid[at] ? s_lo[at] - p[P_STOP_MARGIN] - half_len : INFINITY;
+            if (lead) bound = np_minimum(bound, final_block);
+            if (isnan(bound)) bound = INFINITY;
+            bound = np_minimum(set & 1 ? s_max[j] : INFINITY, bound);
+            s_max[j] = bound;
+            if (isfinite(bound)) any_finite = 1;
+            first = j == 0 ? bound : np_minimum(first, bound);
+        }
+        set = 1;
+        code = D_STOP;
+        block_s = any_finite ? first : final_block;
+        stops[n_stops++] = final_block;
+        goto build;
+    }
+    /* Follow it at the RSS distance, never into its box. */
+    for (Py_ssize_t j = 0; j < n1; j++) {
+        Py_ssize_t at = (Py_ssize_t)rint(t_plan[j] / dt_an);
+        if (at > steps - 1) at = steps - 1;
+        double base = INFINITY, box = INFINITY;
+        if (valid[at]) {
+            double v = occ.speed[at];
+            base = s_lo[at] - half_len - p[P_SAFE_MARGIN] + v * v / p[P_OBJECT_DECEL2];
+            if (isnan(base)) base = INFINITY;
+            box = s_lo[at] - half_len - p[P_CONTACT_MARGIN];
+        }
+        follow_base[j] = base;
+        contact[j] = box;
+    }
+    set |= 6;
+    if (occ.speed[k_last] < p[P_STOP_SPEED])
+        stops[n_stops++] = rear_last - p[P_STOP_MARGIN] - half_len;
+
+build:;
+    PyObject *stop_tuple = PyTuple_New(n_stops);
+    if (stop_tuple == NULL) goto done;
+    for (int i = 0; i < n_stops; i++) {
+        PyObject *value = PyFloat_FromDouble(stops[i]);
+        if (value == NULL) {
+            Py_DECREF(stop_tuple);
+            goto done;
+        }
+        PyTuple_SET_ITEM(stop_tuple, i, value);
+    }
+    result = Py_BuildValue("(idddddiiN)", code, zone_in, zone_out, w_in, w_out, block_s, merging,
+                           set, stop_tuple);
+done:
+    free(valid);
+    release_buffers(b, NB);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"overlapping_boxes", overlapping_boxes, METH_VARARGS,
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
@@ -1140,6 +1533,8 @@ static PyMethodDef methods[] = {
      "A speed profile along s sampled in time (planner.profiles)."},
     {"occupancy_rows", occupancy_rows, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
+    {"object_decision", object_decision, METH_VARARGS,
+     "One object's decision and constraint from its occupancy (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {

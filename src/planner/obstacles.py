@@ -1,5 +1,6 @@
 """From objects' predicted boxes to the speed QP's constraints (numpy; the per-box loop of step 1
-in the compiled planner._kernels).
+and each object's step 2 in the compiled planner._kernels, step 2 also in Python in
+tests/planner/reference_decisions.py, which the tests compare with it bit for bit).
 
 1. Occupancy: each object's predicted centre is projected onto the reference path at its
    predicted points only (Frenet (s, d)), interpolated in time to the analysis grid, and its box
@@ -186,6 +187,26 @@ class EgoTiming:
         return np.interp(t, self.t[finite], self.s[finite])
 
     @functools.cached_property
+    def kernel_arrays(
+        self,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """s, t, the finite (t, s) samples positions_at interpolates, and the hardest stop's
+        t and s (empty when not known), as contiguous float64 arrays for the compiled
+        decisions (planner._kernels.object_decision)."""
+        finite = np.isfinite(self.t)
+        no_stop = np.empty(0)
+        arrays = (
+            self.s,
+            self.t,
+            self.t[finite],
+            self.s[finite],
+            no_stop if self.stop_t is None else self.stop_t,
+            no_stop if self.stop_s is None else self.stop_s,
+        )
+        s, t, pos_t, pos_s, stop_t, stop_s = (np.ascontiguousarray(a, dtype=float) for a in arrays)
+        return s, t, pos_t, pos_s, stop_t, stop_s
+
+    @functools.cached_property
     def _lists(self) -> tuple[list[float], list[float]]:
         return self.s.tolist(), self.t.tolist()
 
@@ -295,6 +316,20 @@ def clip_boxes_to_band(
     return lo.reshape(shape), hi.reshape(shape), ok.reshape(shape)
 
 
+def _passage(lane_map: LaneMap, path: ReferencePath, idx: int) -> tuple[int, int] | None:
+    """(first, last) indices into path.lane_ids of the junction passage (consecutive internal
+    lanes) that contains route lane idx, or None when that lane is not internal."""
+    lanes, ids = lane_map.lanes, path.lane_ids
+    if not lanes[ids[idx]].is_internal:
+        return None
+    first = last = idx
+    while first > 0 and lanes[ids[first - 1]].is_internal:
+        first -= 1
+    while last + 1 < len(ids) and lanes[ids[last + 1]].is_internal:
+        last += 1
+    return first, last
+
+
 def conflict_margins(
     lane_map: LaneMap, path: ReferencePath, s_in: float, config: ObstacleConfig
 ) -> tuple[float, float, float | None]:
@@ -306,91 +341,31 @@ def conflict_margins(
     junctions: the crossing-obstacle margin of obstacle_cruise_planner, both ways.
     """
     idx = path.lane_at(s_in)
-    lane = lane_map.lanes[path.lane_ids[idx]]
-    if not lane.is_internal:
+    passage = _passage(lane_map, path, idx)
+    if passage is None:
         return config.crossing_time_margin, config.crossing_time_margin, None
-    if lane.link_state == "M":
+    if lane_map.lanes[path.lane_ids[idx]].link_state == "M":
         return config.priority_margin_before, config.priority_margin_after, None
     # The stop line: where the first internal lane of this junction passage starts.
-    first = idx
-    while first > 0 and lane_map.lanes[path.lane_ids[first - 1]].is_internal:
-        first -= 1
     return (
         config.no_priority_margin_before,
         config.no_priority_margin_after,
-        float(path.lane_start_s[first]),
+        float(path.lane_start_s[passage[0]]),
     )
+
+
+def _passage_span(path: ReferencePath, passage: tuple[int, int]) -> tuple[float, float]:
+    """(start, end) [m] along the path of a passage (first, last) of route lanes."""
+    first, last = passage
+    end = path.lane_start_s[last + 1] if last + 1 < len(path.lane_ids) else path.s[-1]
+    return float(path.lane_start_s[first]), float(end)
 
 
 def junction_span(lane_map: LaneMap, path: ReferencePath, s: float) -> tuple[float, float] | None:
     """(start, end) [m] along the path of the junction passage (consecutive internal lanes)
     containing s, or None when s is not in a junction."""
-    idx = path.lane_at(s)
-    if not lane_map.lanes[path.lane_ids[idx]].is_internal:
-        return None
-    first = last = idx
-    while first > 0 and lane_map.lanes[path.lane_ids[first - 1]].is_internal:
-        first -= 1
-    while last + 1 < len(path.lane_ids) and lane_map.lanes[path.lane_ids[last + 1]].is_internal:
-        last += 1
-    end = path.lane_start_s[last + 1] if last + 1 < len(path.lane_ids) else path.s[-1]
-    return float(path.lane_start_s[first]), float(end)
-
-
-@dataclass(frozen=True)
-class _Conflict:
-    """A conflict zone [s_in, s_out] [m] occupied by an object during [t_in, t_out] [s]."""
-
-    s_in: float
-    s_out: float
-    t_in: float
-    t_out: float
-
-
-def _yield_or_pass(
-    lane_map: LaneMap,
-    path: ReferencePath,
-    conflict: _Conflict,
-    ego: EgoTiming,
-    config: ObstacleConfig,
-    force: bool,
-) -> tuple[float, float] | None:
-    """None when the ego passes (clears the zone `before` s ahead of the object, or enters
-    `after` s behind it); else (hold, release): the ego centre stays at or before `hold` [m]
-    until `release` [s]. A minor link holds at the stop line."""
-    half_len = 0.5 * ego.length
-    before, after, stop_line = conflict_margins(lane_map, path, conflict.s_in, config)
-    ego_in = ego.time_at(conflict.s_in - half_len)
-    ego_out = ego.time_at(conflict.s_out + half_len)
-    passes = ego_out + before <= conflict.t_in or ego_in >= conflict.t_out + after
-    if passes and not force:
-        return None
-    hold = conflict.s_in - config.yield_distance - half_len
-    if stop_line is not None:
-        hold = min(hold, stop_line - half_len)
-    return float(hold), conflict.t_out + after
-
-
-def _past_judge_line(
-    ego: EgoTiming, held: tuple[float, float], occ: Occupancy, i: int, valid: np.ndarray
-) -> bool:
-    """Whether the ego goes on instead of holding at held = (hold [m], release [s]) for object
-    i of the occupancy (`valid` (T,) its occupancy that can matter): past the pass judge line
-    (Autoware's behaviour velocity modules, e.g. blind spot and no stopping area, judge no stop
-    past it, to avoid a rapid brake; here it is where the ego can no longer stop before the
-    stop position), unless its timing meets the object in the corridor at an analysis step."""
-    return not ego.can_hold(*held) and not _meets(ego, occ, i, valid)
-
-
-def _meets(
-    ego: EgoTiming, occ: Occupancy, i: int, valid: np.ndarray, until: float = math.inf
-) -> bool:
-    """Whether the ego, moving as `ego` times it, overlaps object i's occupancy of the corridor
-    at an analysis step where it can matter (`valid` (T,)), up to time `until` [s]."""
-    half_len = 0.5 * ego.length
-    s_e = ego.positions_at(occ.t)
-    meets = valid & (occ.s_lo[i] <= s_e + half_len) & (occ.s_hi[i] >= s_e - half_len)
-    return bool((meets & (occ.t <= until)).any())
+    passage = _passage(lane_map, path, path.lane_at(s))
+    return None if passage is None else _passage_span(path, passage)
 
 
 @dataclass(frozen=True)
@@ -520,7 +495,6 @@ def analyse(
             force_yield=oid in force_yield,
             nudged=oid in nudged,
             s_end=s_end,
-            valid=None if ignored[i] else valid[i],
         )
         for i, oid in enumerate(objects.ids)
     )
@@ -567,6 +541,54 @@ def _ignored(
     return np.asarray(~valid.any(axis=-1) | behind)
 
 
+@functools.lru_cache(maxsize=256)
+def _path_lanes(
+    lane_map: LaneMap, path: ReferencePath
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The path's lanes (L,) as the decision kernel reads them: where each starts [m], whether
+    it is internal (in a junction) and its link major ('M'), and the start and end [m] of its
+    junction passage (junction_span; NaN for normal lanes). Read-only; cached per path."""
+    count = len(path.lane_ids)
+    internal = np.array([lane_map.lanes[i].is_internal for i in path.lane_ids], dtype=bool)
+    major = np.array([lane_map.lanes[i].link_state == "M" for i in path.lane_ids], dtype=bool)
+    passage_start, passage_end = np.full(count, np.nan), np.full(count, np.nan)
+    for idx in range(count):
+        passage = _passage(lane_map, path, idx)
+        if passage is not None:
+            passage_start[idx], passage_end[idx] = _passage_span(path, passage)
+    start = np.ascontiguousarray(path.lane_start_s, dtype=float)
+    arrays = (start, internal, major, passage_start, passage_end)
+    for array in arrays:
+        array.setflags(write=False)
+    return arrays
+
+
+@functools.lru_cache(maxsize=16)
+def _decision_parameters(config: ObstacleConfig) -> np.ndarray:
+    """The ObstacleConfig values the decision kernel reads, in its order (read-only)."""
+    values = np.array(
+        [
+            config.behind_tolerance,
+            config.stop_speed_threshold,
+            config.stop_margin,
+            config.safe_distance_margin,
+            2.0 * abs(config.object_min_accel),
+            config.contact_margin,
+            config.yield_distance,
+            config.crossing_time_margin,
+            config.priority_margin_before,
+            config.priority_margin_after,
+            config.no_priority_margin_before,
+            config.no_priority_margin_after,
+        ]
+    )
+    values.setflags(write=False)
+    return values
+
+
+_DECISIONS = (Decision.IGNORE, Decision.STOP, Decision.FOLLOW, Decision.YIELD, Decision.PASS)
+
+
 def object_constraint(
     lane_map: LaneMap,
     path: ReferencePath,
@@ -580,124 +602,47 @@ def object_constraint(
     force_yield: bool = False,
     nudged: bool = False,
     s_end: float = math.inf,
-    valid: np.ndarray | None = None,
 ) -> ObjectConstraint:
-    """The decision and constraint for object i of the occupancy (see the module docstring).
-    `valid` (T,) is its occupancy that can matter (_valid_occupancy) when the caller has
-    computed it and found the object not ignored (as analyse does); else None."""
+    """The decision and constraint for object i of the occupancy (see the module docstring),
+    with the ego's timing `ego` from s0 [m] at t = 0, its front never beyond s_end [m], on the
+    planner grid t_plan (N+1,) [s]. The steps (which occupancy matters, lead, merge or
+    crossing, the conflict's margins and hold, the pass judge line, the stop, RSS and box
+    bounds) run in the compiled planner._kernels.object_decision;
+    tests/planner/reference_decisions.py is the same in Python, and the tests compare the two
+    bit for bit."""
     n1 = t_plan.size
-    t_an = occ.t
-    dt_an = config.analysis_dt
-    half_len = 0.5 * ego.length
-    front0, rear0 = s0 + half_len, s0 - half_len
-    none = _unbounded(n1)
-
-    def part(
-        decision: ObjectDecision,
-        s_max: np.ndarray = none,
-        follow_base: np.ndarray = none,
-        stops: tuple[float, ...] = (),
-        contact: np.ndarray = none,
-    ) -> ObjectConstraint:
-        return ObjectConstraint(decision, s_max, follow_base, contact, stops)
-
-    def held_bound(hold: float, release: float) -> tuple[np.ndarray, tuple[float, ...]]:
-        bound = np.where(t_plan <= release, hold, np.inf)
-        return bound, ((hold,) if release > t_plan[-1] else ())
-
     if nudged:
-        return part(ObjectDecision(oid, Decision.NUDGE))
-    if valid is None:
-        valid = _valid_occupancy(occ.inside[i], occ.s_lo[i], occ.s_hi[i], rear0, s_end)
-        if _ignored(valid, occ.inside[i], occ.s_hi[i], front0, config.behind_tolerance):
-            return _ignored_part(oid, n1)
-    k_in = int(valid.argmax())
-    ks = np.flatnonzero(valid)
-    lead = bool(valid[0] and occ.aligned[i, 0])
-    merging = not lead and bool(occ.aligned[i, ks].all()) and bool(valid[k_in:].all())
-    if not (lead or merging):
-        # Crossing: a conflict zone and an occupancy window.
-        k_out = int(ks[-1])
-        conflict = _Conflict(
-            s_in=float(occ.s_lo[i, ks].min()),
-            s_out=float(occ.s_hi[i, ks].max()),
-            t_in=float(t_an[k_in]),
-            t_out=math.inf if k_out == t_an.size - 1 else float(t_an[k_out]),
-        )
-        zone, window = (conflict.s_in, conflict.s_out), (conflict.t_in, conflict.t_out)
-        held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
-        if held is not None and not force_yield and _past_judge_line(ego, held, occ, i, valid):
-            held = None
-        if held is None:
-            return part(ObjectDecision(oid, Decision.PASS, zone, window))
-        bound, held_stops = held_bound(*held)
-        decided = ObjectDecision(oid, Decision.YIELD, zone, window, held[0])
-        return part(decided, bound, stops=held_stops)
-    rear = np.where(valid, occ.s_lo[i], np.nan)
-    v_obj = occ.speed_along[i]
-    decision = Decision.FOLLOW
-    hold: float | None = None
-    s_max = none
-    stops: tuple[float, ...] = ()
-    if merging:
-        entry = (float(occ.s_lo[i, k_in]), float(occ.s_hi[i, k_in]))
-        ahead = ego.time_at(entry[1] + half_len) <= t_an[k_in]
-        let_in = (
-            ahead
-            and _meets(ego, occ, i, valid, float(t_plan[-1]))
-            and ego.stays_behind(occ.t[valid], occ.s_lo[i, valid] - config.contact_margin)
-        )
-        if not force_yield and ahead and not let_in:
-            # The ego is past the merge point before the object enters: it merges behind.
-            # Unless, faster, it would run into the ego within the plan, and the ego can still
-            # let it in ahead (its hardest stop stays behind the object's box): then it does.
-            # (Beyond the plan the next plans will see; where even the hardest stop meets it,
-            # braking would not avoid it.)
-            window = (float(t_an[k_in]), math.inf)
-            return part(ObjectDecision(oid, Decision.PASS, entry, window, merging=True))
-        span = junction_span(lane_map, path, float(occ.s_lo[i, k_in]))
-        if span is not None and conflict_margins(lane_map, path, span[0], config)[2] is not None:
-            # Merging into the ego's exit from a foe lane while the ego's link is minor:
-            # a conflict like a crossing, held at the stop line, then followed.
-            gone = np.flatnonzero(valid & (occ.s_lo[i] >= span[1]))
-            conflict = _Conflict(
-                s_in=float(occ.s_lo[i, k_in]),
-                s_out=span[1],
-                t_in=float(t_an[k_in]),
-                t_out=float(t_an[gone[0]]) if gone.size else math.inf,
-            )
-            held = _yield_or_pass(lane_map, path, conflict, ego, config, force_yield)
-            if held is not None and (force_yield or not _past_judge_line(ego, held, occ, i, valid)):
-                # (Past the pass judge line, and not met there, it is followed, not waited for.)
-                s_max, stops = held_bound(*held)
-                decision, hold = Decision.YIELD, held[0]
-    if float(v_obj[ks].max()) < config.stop_speed_threshold:
-        # Slow or stopped on the path: stop stop_margin behind it, wherever it is
-        # predicted, and be able to stop behind its final position beyond the horizon.
-        block = rear - config.stop_margin - half_len
-        final_block = float(block[ks[-1]])
-        plan_idx = plan_index(t_plan, dt_an, t_an.size)
-        bound = np.where(valid[plan_idx], block[plan_idx], np.inf)
-        if lead:
-            bound = np.minimum(bound, final_block)
-        bound = np.minimum(s_max, np.where(np.isnan(bound), np.inf, bound))
-        first = float(bound.min()) if np.isfinite(bound).any() else final_block
-        return part(
-            ObjectDecision(oid, Decision.STOP, block_s=first), bound, stops=(*stops, final_block)
-        )
-    base = (
-        rear
-        - half_len
-        - config.safe_distance_margin
-        + v_obj**2 / (2.0 * abs(config.object_min_accel))
+        none = _unbounded(n1)
+        return ObjectConstraint(ObjectDecision(oid, Decision.NUDGE), none, none, none)
+    bounds = np.empty((3, n1))
+    code, zone_in, zone_out, t_in, t_out, block_s, merging, which, stops = _kernels.object_decision(
+        occ.inside[i],
+        occ.s_lo[i],
+        occ.s_hi[i],
+        occ.aligned[i],
+        occ.speed_along[i],
+        occ.t,
+        t_plan,
+        *ego.kernel_arrays,
+        *_path_lanes(lane_map, path),
+        _decision_parameters(config),
+        s0,
+        s_end,
+        ego.length,
+        config.analysis_dt,
+        force_yield,
+        bounds,
     )
-    plan_idx = plan_index(t_plan, dt_an, t_an.size)
-    at = valid[plan_idx]
-    base_plan = np.where(at, base[plan_idx], np.inf)
-    base_plan = np.where(np.isnan(base_plan), np.inf, base_plan)
-    # The ego's front kept contact_margin behind the box (the rear is finite where valid).
-    contact = np.where(at, rear[plan_idx] - half_len - config.contact_margin, np.inf)
-    # Beyond the prediction it holds its last position: be able to stop behind it.
-    if v_obj[ks[-1]] < config.stop_speed_threshold:
-        stops = (*stops, float(rear[ks[-1]]) - config.stop_margin - half_len)
-    return part(ObjectDecision(oid, decision, block_s=hold), s_max, base_plan, stops, contact)
+    if code == 0:
+        return _ignored_part(oid, n1)
+    none = _unbounded(n1)
+    decision = ObjectDecision(
+        oid,
+        _DECISIONS[code],
+        None if math.isnan(zone_in) else (zone_in, zone_out),
+        None if math.isnan(t_in) else (t_in, t_out),
+        None if math.isnan(block_s) else block_s,
+        bool(merging),
+    )
+    s_max, follow_base, contact = (bounds[row] if which & (1 << row) else none for row in range(3))
+    return ObjectConstraint(decision, s_max, follow_base, contact, stops)

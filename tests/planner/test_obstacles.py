@@ -1,21 +1,34 @@
 """Corridor occupancy of predicted boxes (planner.obstacles, its compiled loop in
 planner._kernels) with known answers, and the box clipping against shapely."""
 
+import collections
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
 import shapely
+from reference_decisions import reference_object_constraint
 
-from planner import _kernels
+from planner import Scenario, _kernels
 from planner.config import ObstacleConfig
 from planner.frenet import build_reference_path
 from planner.lanemap import LaneMap
-from planner.obstacles import Decision, EgoTiming, analyse, clip_boxes_to_band, occupancy
+from planner.obstacles import (
+    Decision,
+    EgoTiming,
+    Occupancy,
+    analyse,
+    clip_boxes_to_band,
+    object_constraint,
+    occupancy,
+)
+from planner.planner import prepare
 from planner.scenario import ObjectTracks
 
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 HALF_WIDTH = 1.55  # a corridor half width: 2.1 m ego / 2 + a 0.5 m margin [m]
 
 
@@ -186,3 +199,75 @@ def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town0
     behind = analyse(town01, path, _tracks([(-2.0, 280.0, -math.pi / 2, 5.0)]), timing, 50.0,
                      t_plan, config).parts[0]  # fmt: skip
     assert behind.decision.decision is Decision.IGNORE and np.isinf(behind.contact).all()
+
+
+def _decide_both(prepared, occ: Occupancy, i: int, timing: EgoTiming, force: bool):
+    """Object i decided by the compiled kernel (object_constraint) and by the Python reference,
+    on the prepared scene's path, grid and parameters."""
+    road, cfg = prepared.road, prepared.config.obstacles
+    args = (prepared.lane_map, road.path, occ, i, f"o{i}", timing, road.s0, prepared.t, cfg)
+    s_end = road.s_goal + 0.5 * prepared.scenario.ego.length
+    kw = {"force_yield": force, "s_end": s_end}
+    return object_constraint(*args, **kw), reference_object_constraint(*args, **kw)
+
+
+def _variant(occ: Occupancy, s0: float, rng: np.random.Generator) -> Occupancy:
+    """The occupancy moved along the path and in time, its speeds scaled, its alignment
+    flipped or kept, some cars merging into the path from s0 [m] on: other stops, follows,
+    merges and crossings on the same junction."""
+    shift = rng.uniform(-40.0, 40.0, (occ.inside.shape[0], 1))
+    roll = int(rng.integers(-30, 30))
+    inside = np.roll(occ.inside, roll, axis=1)
+    s_lo, s_hi = np.roll(occ.s_lo, roll, axis=1) + shift, np.roll(occ.s_hi, roll, axis=1) + shift
+    flip = rng.random((occ.inside.shape[0], 1)) < 0.3
+    aligned = np.where(flip, inside & ~np.roll(occ.aligned, roll, axis=1), occ.aligned)
+    aligned = np.roll(aligned, roll, axis=1) if not flip.all() else aligned
+    speed = np.roll(occ.speed_along, roll, axis=1) * rng.uniform(0.0, 1.5)
+    aligned &= inside
+    # Some rows replaced by a car that enters the path at step k0 and drives along it to the
+    # end of the grid (a merge), ahead of the ego or behind it.
+    for row in np.flatnonzero(rng.random(occ.inside.shape[0]) < 0.4):
+        k0, v = int(rng.integers(1, 60)), rng.uniform(0.0, 14.0)
+        enters = np.arange(occ.t.size) >= k0
+        rear = s0 + rng.uniform(-10.0, 120.0) + v * (occ.t - occ.t[k0])
+        inside[row], aligned[row], speed[row] = enters, enters, np.where(enters, v, 0.0)
+        s_lo[row], s_hi[row] = np.where(enters, rear, np.nan), np.where(enters, rear + 4.5, np.nan)
+    return Occupancy(occ.t, inside, s_lo, s_hi, aligned, speed)
+
+
+def test_the_compiled_decisions_are_the_python_reference_bit_for_bit() -> None:
+    """Every object of the examples, and of 100 moved variants of each example's occupancy,
+    decided with and without a forced yield, against the free plan's timing and a slower
+    one: the same decision, zone, window, hold, bounds and stops as the Python reference."""
+    rng = np.random.default_rng(7)
+    seen: collections.Counter[str] = collections.Counter()
+    compared = 0
+    for path in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(path))
+        if prepared.analysis is None:
+            continue
+        free = prepared.timing
+        assert free is not None
+        # The ego of a plan 30% slower than the free one, with the same hardest stop.
+        slower = EgoTiming(free.s, free.t * 1.3, free.length, free.width, free.stop_t, free.stop_s)
+        occupancies = [prepared.analysis.occupancy]
+        occupancies += [_variant(occupancies[0], prepared.road.s0, rng) for _ in range(100)]
+        for occ in occupancies:
+            for i in range(occ.inside.shape[0]):
+                for timing in (free, slower):
+                    for force in (False, True):
+                        got, want = _decide_both(prepared, occ, i, timing, force)
+                        assert got.decision == want.decision
+                        for name in ("s_max", "follow_base", "contact"):
+                            np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
+                        assert got.stop_s == want.stop_s
+                        kind = want.decision.decision.value
+                        seen[kind + (" merging" if want.decision.merging else "")] += 1
+                        if kind == "yield" and want.decision.zone is None:
+                            seen["yield at a merge from a foe lane"] += 1
+                        compared += 1
+    # Every branch of the decisions was compared.
+    for kind in ("ignore", "stop", "follow", "yield", "pass", "pass merging",
+                 "yield at a merge from a foe lane"):  # fmt: skip
+        assert seen[kind] > 0, (kind, seen)
+    assert compared > 4_000, compared
