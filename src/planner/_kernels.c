@@ -510,125 +510,198 @@ static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
     return interp_search(x, xp, fp, k, &j);
 }
 
-/* occupancy_rows(rows, knots, s_k, d_k, heading0, length, width, knot_dt, t, path_s,
- *                path_heading, path_ds, half_width, lead_threshold, inside, s_lo, s_hi, aligned,
- *                speed_along)
- *
- * For the objects at `rows` (R,) int64 of N, with K1 knots each (knots (N, K1, 2) [m], their
- * Frenet s_k, d_k (N, K1) [m], at times k knot_dt [s]), on the grid t (T,) [s]: each box's
- * centre interpolated in (s, d), its heading that of its predicted segment (a segment under
- * 1 cm keeps the one before, the first keeps heading0), relative to the path's (unwrapped)
- * heading (K,) at s, clipped to the band |d| <= half_width when its centre is within reach.
- * Written at those rows of the (N, T) outputs (the others are left as they are): inside, the
- * clipped [s_lo, s_hi] (NaN outside), aligned (|relative heading| < lead_threshold, where
- * inside; false elsewhere) and the
- * speed along the path ds/dt (central differences, one-sided at the ends, >= 0). */
-static PyObject *occupancy_rows(PyObject *self, PyObject *args) {
+/* One object's row of the occupancy (planner.obstacles.occupancy): its K1 knots (x, y
+ * interleaved) with their Frenet s_k, d_k, on the time grid t (T,); sc (T,) and head (K1 - 1,)
+ * are scratch. Writes the row's inside, s_lo, s_hi, aligned and speed (T,) each. */
+static void occupancy_row(const double *kn, const double *si, const double *di, Py_ssize_t k1,
+                          double heading0, double length, double width, double knot_dt,
+                          const double *t, Py_ssize_t nt, const double *path_s,
+                          const double *path_h, Py_ssize_t kp, double inv_ds, double half_width,
+                          double lead_threshold, uint8_t *inside, double *s_lo, double *s_hi,
+                          uint8_t *aligned, double *sp, double *sc, double *head) {
+    Py_ssize_t segments = k1 - 1;
+    double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
+    step_headings(kn, kn + 1, 2, segments, heading0, head);
+    double reach = half_width + 0.5 * hypot(length, width);
+    for (Py_ssize_t j = 0; j < nt; j++) {
+        double s_c, d_c, psi;
+        if (segments == 0) {
+            s_c = si[0];
+            d_c = di[0];
+            psi = heading0;
+        } else {
+            Py_ssize_t seg;
+            double w;
+            knot_segment(t[j], knot_dt, segments, &seg, &w);
+            s_c = si[seg] * (1.0 - w) + si[seg + 1] * w;
+            d_c = di[seg] * (1.0 - w) + di[seg + 1] * w;
+            psi = head[seg];
+        }
+        sc[j] = s_c;
+        double lo = NAN, hi = NAN;
+        int in = 0, along = 0;
+        if (fabs(d_c) <= reach) {
+            double at = clampd(s_c, path_s[0], path_s[kp - 1]);
+            double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, inv_ds)));
+            in = clip_box(s_c, d_c, phi, length, width, half_width, &lo, &hi);
+            if (in) along = fabs(phi) < lead_threshold;
+            else lo = hi = NAN;
+        }
+        inside[j] = (uint8_t)in;
+        aligned[j] = (uint8_t)along;
+        s_lo[j] = lo;
+        s_hi[j] = hi;
+    }
+    if (nt < 2) {
+        for (Py_ssize_t j = 0; j < nt; j++) sp[j] = 0.0;
+        return;
+    }
+    for (Py_ssize_t j = 1; j + 1 < nt; j++) sp[j] = (sc[j + 1] - sc[j - 1]) / (2.0 * dt_grid);
+    sp[0] = (sc[1] - sc[0]) / dt_grid;
+    sp[nt - 1] = (sc[nt - 1] - sc[nt - 2]) / dt_grid;
+    for (Py_ssize_t j = 0; j < nt; j++)
+        if (sp[j] < 0.0) sp[j] = 0.0;
+}
+
+/* object_occupancy(knots, heading0, length, width, knot_dt, t, x, y, chord_x, chord_y,
+ *                  chord_inv_sq, heading_unwrapped, turn, s, ds, grid, nx, ny, origin_x,
+ *                  origin_y, cell, grid_margin, half_width, prefilter_margin, lead_threshold,
+ *                  inside, s_lo, s_hi, aligned, speed_along):
+ * planner.obstacles.occupancy of N objects, K1 knots (N, K1, 2) each, with their headings,
+ * sizes and knot steps (N,), on the time grid t (T,), along the path (its Frenet arrays, K
+ * samples, and its lookup grid, as ReferencePath.to_frenet and may_be_within take them).
+ * Objects none of whose knots may lie within the largest reach (half the box diagonal, the
+ * corridor's half width and the prefilter margin) are not projected; objects whose projected
+ * knots all lie beyond their own reach are not clipped. Writes the (N, T) outputs of every
+ * row (outside: false, NaN, false, 0). */
+static PyObject *object_occupancy(PyObject *self, PyObject *args) {
     (void)self;
-    PyObject *o[15];
-    Py_buffer b[15];
-    double knot_dt, path_ds, half_width, lead_threshold;
+    enum { NB = 20 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double ds, cell_ox, cell_oy, cell, grid_margin, half_width, prefilter_margin, lead_threshold;
+    Py_ssize_t gnx, gny;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOdddOOOOO", &o[14], &o[0], &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &knot_dt, &o[6], &o[7], &o[8], &path_ds, &half_width,
-                          &lead_threshold, &o[9], &o[10], &o[11], &o[12], &o[13]))
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOdOnndddddddOOOOO", &o[0], &o[1], &o[2], &o[3],
+                          &o[4], &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12],
+                          &o[13], &ds, &o[14], &gnx, &gny, &cell_ox, &cell_oy, &cell,
+                          &grid_margin, &half_width, &prefilter_margin, &lead_threshold, &o[15],
+                          &o[16], &o[17], &o[18], &o[19]))
         return NULL;
     PyObject *result = NULL;
-    double *sc = NULL, *head = NULL;
-    Py_ssize_t r = item_count(o[3]), rk = item_count(o[1]), nt = item_count(o[6]),
-               kp = item_count(o[7]), nrows = item_count(o[14]);
-    if (r < 0 || rk < 0 || nt < 0 || kp < 0 || nrows < 0) return NULL;
-    if (r == 0 || nrows == 0) Py_RETURN_NONE;
-    Py_ssize_t k1 = rk / r;
-    if (k1 < 1 || kp < 2 || !(knot_dt > 0.0)) {
+    double *sk = NULL, *dk = NULL, *sc = NULL, *head = NULL;
+    Box *boxes = NULL;
+    Py_ssize_t n = item_count(o[1]), nk2 = item_count(o[0]), nt = item_count(o[5]),
+               kp = item_count(o[6]);
+    if (n < 0 || nk2 < 0 || nt < 0 || kp < 0) return NULL;
+    if (n == 0) Py_RETURN_NONE;
+    Py_ssize_t k1 = nk2 / (2 * n);
+    if (k1 < 1 || kp < 2 || nt < 1) {
         PyErr_SetString(PyExc_ValueError,
-                        "occupancy_rows: need >= 1 knot, >= 2 path samples, knot_dt > 0");
+                        "object_occupancy: need >= 1 knot, >= 2 path samples, >= 1 time");
         return NULL;
     }
+    Grid grid = {NULL, gnx, gny, cell_ox, cell_oy, cell};
+    if (get_grid(o[14], &b[14], &grid, "object_occupancy") < 0) goto done;
     {
-        static const char *names[15] = {"knots", "s_k", "d_k", "heading0", "length", "width",
-                                        "t", "path_s", "path_heading", "inside", "s_lo",
-                                        "s_hi", "aligned", "speed_along", "rows"};
-        Py_ssize_t counts[15] = {2 * r * k1, r * k1, r * k1, r, r, r, nt, kp, kp,
-                                 r * nt, r * nt, r * nt, r * nt, r * nt, nrows};
-        for (int i = 0; i < 15; i++) {
-            char kind = i == 14 ? 'i' : ((i == 9 || i == 12) ? '?' : 'd');
-            if (get_buffer(o[i], &b[i], kind, counts[i], i >= 9 && i < 14, names[i]) < 0)
-                goto done;
+        static const char *names[NB] = {
+            "knots",    "heading0", "length", "width", "knot_dt",      "t",       "x",
+            "y",        "chord_x",  "chord_y", "chord_inv_sq", "heading", "turn",  "s",
+            "grid",     "inside",   "s_lo",   "s_hi",  "aligned",      "speed_along"};
+        Py_ssize_t counts[NB] = {2 * n * k1, n, n,      n,      n,      nt,     kp,
+                                 kp,         kp - 1, kp - 1, kp - 1, kp,     kp - 1, kp,
+                                 0,          n * nt, n * nt, n * nt, n * nt, n * nt};
+        for (int i = 0; i < NB; i++) {
+            if (i == 14) continue;
+            char kind = (i == 15 || i == 18) ? '?' : 'd';
+            if (get_buffer(o[i], &b[i], kind, counts[i], i >= 15, names[i]) < 0) goto done;
         }
     }
-    const int64_t *rows = b[14].buf;
-    for (Py_ssize_t q = 0; q < nrows; q++) {
-        if (rows[q] < 0 || rows[q] >= r) {
-            PyErr_SetString(PyExc_ValueError, "occupancy_rows: row index out of range");
-            goto done;
-        }
-    }
-    const double *knots = b[0].buf, *s_k = b[1].buf, *d_k = b[2].buf, *heading0 = b[3].buf;
-    const double *len = b[4].buf, *wid = b[5].buf, *t = b[6].buf;
-    const double *path_s = b[7].buf, *path_h = b[8].buf;
-    uint8_t *inside = b[9].buf, *aligned = b[12].buf;
-    double *s_lo = b[10].buf, *s_hi = b[11].buf, *speed = b[13].buf;
-    sc = malloc(sizeof(double) * (size_t)(nt > 0 ? nt : 1));
+    const double *knots = b[0].buf, *heading0 = b[1].buf, *len = b[2].buf, *wid = b[3].buf;
+    const double *knot_dt = b[4].buf, *t = b[5].buf;
+    Path p = {b[6].buf, b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
+              b[13].buf, ds, kp - 2, NULL};
+    uint8_t *inside = b[15].buf, *aligned = b[18].buf;
+    double *s_lo = b[16].buf, *s_hi = b[17].buf, *speed = b[19].buf;
+    sk = malloc(sizeof(double) * (size_t)k1);
+    dk = malloc(sizeof(double) * (size_t)k1);
+    sc = malloc(sizeof(double) * (size_t)nt);
     head = malloc(sizeof(double) * (size_t)(k1 > 1 ? k1 - 1 : 1));
-    if (sc == NULL || head == NULL) {
+    if (sk == NULL || dk == NULL || sc == NULL || head == NULL) {
         PyErr_NoMemory();
         goto done;
     }
-    Py_ssize_t segments = k1 - 1;
-    double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
-    double inv_ds = 1.0 / path_ds;
-    for (Py_ssize_t q = 0; q < nrows; q++) {
-        Py_ssize_t i = (Py_ssize_t)rows[q];
-        const double *kn = knots + 2 * i * k1, *si = s_k + i * k1, *di = d_k + i * k1;
-        step_headings(kn, kn + 1, 2, segments, heading0[i], head);
-        double reach = half_width + 0.5 * hypot(len[i], wid[i]);
-        for (Py_ssize_t j = 0; j < nt; j++) {
-            double s_c, d_c, psi;
-            if (segments == 0) {
-                s_c = si[0];
-                d_c = di[0];
-                psi = heading0[i];
+    /* The prefilter (ReferencePath.may_be_within) at the largest reach. */
+    double reach_max = -INFINITY;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        double reach = 0.5 * hypot(len[i], wid[i]) + half_width + prefilter_margin;
+        if (reach > reach_max || i == 0) reach_max = reach;
+    }
+    double radius = reach_max + 2.0 * sqrt(2.0) * cell + 0.5 * ds;
+    int outside = radius >= grid_margin;
+    double r2 = radius * radius, inv_ds = 1.0 / ds;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        Py_ssize_t cell_at = i * nt;
+        const double *kn = knots + 2 * i * k1;
+        int candidate = 0;
+        for (Py_ssize_t j = 0; j < k1 && !candidate; j++) {
+            int64_t owner = grid_sample(&grid, kn[2 * j], kn[2 * j + 1]);
+            if (owner == -1) {
+                candidate = outside;
+            } else if (owner < 0 || owner >= kp) {
+                PyErr_SetString(PyExc_ValueError, "object_occupancy: grid sample out of range");
+                goto done;
             } else {
-                Py_ssize_t seg;
-                double w;
-                knot_segment(t[j], knot_dt, segments, &seg, &w);
-                s_c = si[seg] * (1.0 - w) + si[seg + 1] * w;
-                d_c = di[seg] * (1.0 - w) + di[seg + 1] * w;
-                psi = head[seg];
+                double dx = p.x[owner] - kn[2 * j], dy = p.y[owner] - kn[2 * j + 1];
+                candidate = dx * dx + dy * dy <= r2;
             }
-            sc[j] = s_c;
-            Py_ssize_t cell = i * nt + j;
-            double lo = NAN, hi = NAN;
-            int in = 0, along = 0;
-            if (fabs(d_c) <= reach) {
-                double at = clampd(s_c, path_s[0], path_s[kp - 1]);
-                double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, inv_ds)));
-                in = clip_box(s_c, d_c, phi, len[i], wid[i], half_width, &lo, &hi);
-                if (in) along = fabs(phi) < lead_threshold;
-                else lo = hi = NAN;
+        }
+        int near = 0;
+        if (candidate) {
+            double reach = 0.5 * hypot(len[i], wid[i]) + half_width + prefilter_margin;
+            double d_min = INFINITY;
+            for (Py_ssize_t j = 0; j < k1; j++) {
+                int64_t seg = grid_sample(&grid, kn[2 * j], kn[2 * j + 1]);
+                if (seg < 0 && p.boxes == NULL) {
+                    boxes = block_boxes(&p);
+                    if (boxes == NULL) {
+                        PyErr_NoMemory();
+                        goto done;
+                    }
+                    p.boxes = boxes;
+                }
+                project_point(&p, kn[2 * j], kn[2 * j + 1], &seg, &sk[j], &dk[j]);
+                double ad = fabs(dk[j]);
+                if (ad < d_min || isnan(ad)) d_min = ad;
             }
-            inside[cell] = (uint8_t)in;
-            aligned[cell] = (uint8_t)along;
-            s_lo[cell] = lo;
-            s_hi[cell] = hi;
+            near = d_min <= reach;
         }
-        double *sp = speed + i * nt;
-        if (nt < 2) {
-            for (Py_ssize_t j = 0; j < nt; j++) sp[j] = 0.0;
-            continue;
+        if (near && !(knot_dt[i] > 0.0)) {
+            PyErr_SetString(PyExc_ValueError, "object_occupancy: need knot_dt > 0");
+            goto done;
         }
-        for (Py_ssize_t j = 1; j + 1 < nt; j++) sp[j] = (sc[j + 1] - sc[j - 1]) / (2.0 * dt_grid);
-        sp[0] = (sc[1] - sc[0]) / dt_grid;
-        sp[nt - 1] = (sc[nt - 1] - sc[nt - 2]) / dt_grid;
-        for (Py_ssize_t j = 0; j < nt; j++)
-            if (sp[j] < 0.0) sp[j] = 0.0;
+        if (near) {
+            occupancy_row(kn, sk, dk, k1, heading0[i], len[i], wid[i], knot_dt[i], t, nt,
+                          p.s, p.hu, kp, inv_ds, half_width, lead_threshold, inside + cell_at,
+                          s_lo + cell_at, s_hi + cell_at, aligned + cell_at, speed + cell_at, sc,
+                          head);
+        } else {
+            for (Py_ssize_t j = 0; j < nt; j++) {
+                inside[cell_at + j] = 0;
+                aligned[cell_at + j] = 0;
+                s_lo[cell_at + j] = s_hi[cell_at + j] = NAN;
+                speed[cell_at + j] = 0.0;
+            }
+        }
     }
     result = Py_NewRef(Py_None);
 done:
+    free(sk);
+    free(dk);
     free(sc);
     free(head);
-    release_buffers(b, 15);
+    free(boxes);
+    release_buffers(b, NB);
     return result;
 }
 
@@ -1531,7 +1604,7 @@ static PyMethodDef methods[] = {
      "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
     {"time_parameterise", time_parameterise, METH_VARARGS,
      "A speed profile along s sampled in time (planner.profiles)."},
-    {"occupancy_rows", occupancy_rows, METH_VARARGS,
+    {"object_occupancy", object_occupancy, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {"object_decision", object_decision, METH_VARARGS,
      "One object's decision and constraint from its occupancy (planner.obstacles)."},

@@ -272,6 +272,29 @@ class ReferencePath:
         points = np.asarray(xy, dtype=float)
         return self._nearest.may_be_within(points.reshape(-1, 2), radius).reshape(points.shape[:-1])
 
+    def projection_arrays(
+        self,
+    ) -> tuple[
+        np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+        np.ndarray, float, np.ndarray, int, int, float, float, float, float,
+    ]:  # fmt: skip
+        """What the compiled projection reads (planner._kernels.object_occupancy): the samples'
+        x, y, chords, inverse squared chord lengths, unwrapped heading, turns and s, the step
+        ds, the lookup grid (NX, NY, origin, cell) and the grid's margin [m]."""
+        return (
+            self.x,
+            self.y,
+            self._chord_x,
+            self._chord_y,
+            self._chord_inv_sq,
+            self._heading_unwrapped,
+            self._turn,
+            self.s,
+            self.ds,
+            *self._nearest._grid_args(),
+            _GRID_MARGIN,
+        )
+
     def to_frenet(self, xy: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frenet coordinates of Cartesian points.
 

@@ -237,43 +237,25 @@ def occupancy(
     half_width: float,
     config: ObstacleConfig,
 ) -> Occupancy:
-    """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,)."""
+    """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,): the
+    compiled planner._kernels.object_occupancy (objects whose every knot is far from the path
+    are never projected)."""
     n, steps = len(objects), t.size
-    inside = np.zeros((n, steps), dtype=bool)
-    s_lo = np.full((n, steps), np.nan)
-    s_hi = np.full((n, steps), np.nan)
-    aligned = np.zeros((n, steps), dtype=bool)
-    speed_along = np.zeros((n, steps))
-    occ = Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
-    if n == 0:
-        return occ
-    knots = objects.knots
-    reach = 0.5 * np.hypot(objects.length, objects.width) + half_width + config.prefilter_margin
-    # Objects whose every knot is far from the path are never projected.
-    candidates = np.flatnonzero(path.may_be_within(knots, float(reach.max())).any(axis=1))
-    s_k = np.full(knots.shape[:2], np.nan)
-    d_k = np.full(knots.shape[:2], np.inf)
-    if candidates.size:
-        s_k[candidates], d_k[candidates] = path.to_frenet(knots[candidates])
-    near = np.abs(d_k).min(axis=1) <= reach
-    dts = objects.traj_dt[near]
-    # Usually one step for all: np.unique sorts.
-    for dt in dts[:1] if dts.size and (dts == dts[0]).all() else np.unique(dts):
-        rows = np.flatnonzero(near & (objects.traj_dt == dt)).astype(np.int64)
-        _kernels.occupancy_rows(
-            rows,
-            knots,
-            s_k,
-            d_k,
+    inside = np.empty((n, steps), dtype=bool)
+    s_lo, s_hi = np.empty((n, steps)), np.empty((n, steps))
+    aligned = np.empty((n, steps), dtype=bool)
+    speed_along = np.empty((n, steps))
+    if n:
+        _kernels.object_occupancy(
+            np.ascontiguousarray(objects.knots, dtype=float),
             np.ascontiguousarray(objects.heading, dtype=float),
             np.ascontiguousarray(objects.length, dtype=float),
             np.ascontiguousarray(objects.width, dtype=float),
-            float(dt),
+            np.ascontiguousarray(objects.traj_dt, dtype=float),
             np.ascontiguousarray(t, dtype=float),
-            path.s,
-            path.unwrapped_heading,
-            path.ds,
+            *path.projection_arrays(),
             float(half_width),
+            float(config.prefilter_margin),
             float(config.lead_heading_threshold),
             inside,
             s_lo,
@@ -281,7 +263,7 @@ def occupancy(
             aligned,
             speed_along,
         )
-    return occ
+    return Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
 
 
 def clip_boxes_to_band(
