@@ -1187,6 +1187,90 @@ done:
     return result;
 }
 
+/* speed_qp_vectors(v_ref, v_max, s_max, s_min, follow_coef, follow_max, s0, v0, a0, q_scale,
+ *                  row_norm, lower_template, upper_template, a_template, position_index,
+ *                  coef_index, q, lower, upper, a_data):
+ * the vectors of planner.speed_qp.build_speed_qp for one SpeedProblem (N+1,) each: the linear
+ * cost q (3 (N+1),) = q_scale v_ref_k on v_k, k >= 1; the bounds (M,) from the templates with
+ * the s and v boxes, the follow rows' upper bounds r_k f_k and the initial state; A's values
+ * from the template with the follow rows' r_k and r_k c_k at their indices,
+ * r_k = row_norm / sqrt(1 + c_k^2) (1 for row_norm 0: unscaled). Raises
+ * SpeedProblem.validate's ValueErrors. */
+static PyObject *speed_qp_vectors(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 15 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double s0, v0, a0, q_scale, norm;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOdddddOOOOOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &s0, &v0, &a0, &q_scale, &norm, &o[6], &o[7], &o[8], &o[9], &o[10],
+                          &o[11], &o[12], &o[13], &o[14]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n1 = item_count(o[0]), m = item_count(o[6]), nnz = item_count(o[8]);
+    if (n1 < 0 || m < 0 || nnz < 0) return NULL;
+    Py_ssize_t steps = n1 - 1;
+    if (n1 < 2 || m != 2 * steps + 3 * n1 + steps + n1) {
+        PyErr_SetString(PyExc_ValueError, "speed_qp_vectors: bounds do not fit the steps");
+        return NULL;
+    }
+    static const char *names[NB] = {
+        "v_ref",    "v_max",          "s_max",      "s_min", "follow_coef", "follow_max",
+        "lower_template", "upper_template", "a_template", "position_index", "coef_index",
+        "q",        "lower",          "upper",      "a_data"};
+    const Py_ssize_t counts[NB] = {n1, n1, n1, n1, n1, n1, m, m, nnz, n1, n1, 3 * n1, m, m, nnz};
+    for (int i = 0; i < NB; i++) {
+        char kind = (i == 9 || i == 10) ? 'i' : 'd';
+        if (get_buffer(o[i], &b[i], kind, counts[i], i >= 11, names[i]) < 0) goto done;
+    }
+    const double *v_ref = b[0].buf, *v_max = b[1].buf, *s_max = b[2].buf, *s_min = b[3].buf;
+    const double *coef = b[4].buf, *fmax = b[5].buf, *lo_t = b[6].buf, *up_t = b[7].buf;
+    const double *a_t = b[8].buf;
+    const int64_t *pos_i = b[9].buf, *coef_i = b[10].buf;
+    double *q = b[11].buf, *lower = b[12].buf, *upper = b[13].buf, *a_data = b[14].buf;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        if (!isfinite(v_ref[k]) || isnan(v_max[k])) {
+            PyErr_SetString(PyExc_ValueError,
+                            "SpeedProblem: v_ref must be finite and v_max not NaN");
+            goto done;
+        }
+    }
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        if (!(coef[k] > 0.0)) {
+            PyErr_SetString(PyExc_ValueError, "SpeedProblem: follow_coef must be > 0");
+            goto done;
+        }
+        if (pos_i[k] < 0 || pos_i[k] >= nnz || coef_i[k] < 0 || coef_i[k] >= nnz) {
+            PyErr_SetString(PyExc_ValueError, "speed_qp_vectors: index out of range");
+            goto done;
+        }
+    }
+    memcpy(a_data, a_t, sizeof(double) * (size_t)nnz);
+    memcpy(lower, lo_t, sizeof(double) * (size_t)m);
+    memcpy(upper, up_t, sizeof(double) * (size_t)m);
+    for (Py_ssize_t k = 0; k < 3 * n1; k++) q[k] = 0.0;
+    for (Py_ssize_t k = 1; k < n1; k++) q[n1 + k] = q_scale * v_ref[k];
+    /* Rows: dynamics (2N) | s box | v box | a box (N+1 each) | jerk (N) | follow (N+1). */
+    Py_ssize_t s_rows = 2 * steps, v_rows = s_rows + n1, a_rows = v_rows + n1, follow = m - n1;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        double scale = norm == 0.0 ? 1.0 : norm / sqrt(1.0 + coef[k] * coef[k]);
+        a_data[pos_i[k]] = scale;
+        a_data[coef_i[k]] = scale * coef[k];
+        lower[s_rows + k] = s_min[k];
+        upper[s_rows + k] = s_max[k];
+        upper[v_rows + k] = v_max[k];
+        upper[follow + k] = scale * fmax[k];
+    }
+    lower[s_rows] = upper[s_rows] = s0;
+    lower[v_rows] = upper[v_rows] = v0;
+    lower[a_rows] = upper[a_rows] = a0;
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, NB);
+    return result;
+}
+
 /* ---------------------------------------------------------------- object decisions */
 
 /* min(a, b) as np.minimum computes it (NaN if either is NaN). */
@@ -1606,6 +1690,8 @@ static PyMethodDef methods[] = {
      "A speed profile along s sampled in time (planner.profiles)."},
     {"object_occupancy", object_occupancy, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
+    {"speed_qp_vectors", speed_qp_vectors, METH_VARARGS,
+     "The speed QP's vectors and follow-row values for one problem (planner.speed_qp)."},
     {"object_decision", object_decision, METH_VARARGS,
      "One object's decision and constraint from its occupancy (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};

@@ -41,11 +41,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import sparse
 
+from planner import _kernels
 from planner.config import CostConfig
 from planner.qp import QuadraticProgram
 
 # Euclidean norm of every follow row in the QP (module docstring) [-].
-FOLLOW_ROW_NORM = 3.0
+# None leaves the rows unscaled, s_k + c_k v_k <= f_k (for comparison, as measured above).
+FOLLOW_ROW_NORM: float | None = 3.0
 
 
 @dataclass(frozen=True)
@@ -120,32 +122,32 @@ class SpeedLayout:
 
     steps: int
 
-    @property
+    @functools.cached_property
     def n1(self) -> int:
         """N + 1 samples."""
         return self.steps + 1
 
-    @property
+    @functools.cached_property
     def s(self) -> slice:
         """Positions."""
         return slice(0, self.n1)
 
-    @property
+    @functools.cached_property
     def v(self) -> slice:
         """Speeds."""
         return slice(self.n1, 2 * self.n1)
 
-    @property
+    @functools.cached_property
     def a(self) -> slice:
         """Accelerations."""
         return slice(2 * self.n1, 3 * self.n1)
 
-    @property
+    @functools.cached_property
     def size(self) -> int:
         """Number of variables."""
         return 3 * self.n1
 
-    @property
+    @functools.cached_property
     def num_constraints(self) -> int:
         """Dynamics (2N), boxes (3 (N+1)), jerk (N) and follow (N+1) rows."""
         return 2 * self.steps + 3 * self.n1 + self.steps + self.n1
@@ -202,15 +204,6 @@ def speed_tracking_hessian(layout: SpeedLayout, dt: float, weight: float) -> np.
     diag = np.zeros(layout.size)
     diag[layout.v.start + 1 : layout.v.stop] = 2.0 * dt * weight
     return diag
-
-
-def speed_tracking_gradient(
-    layout: SpeedLayout, dt: float, weight: float, v_ref: np.ndarray
-) -> np.ndarray:
-    """Linear term (n,) of dt w (v_k - v_ref_k)^2: -2 dt w v_ref_k on v_k, k = 1..N."""
-    q = np.zeros(layout.size)
-    q[layout.v.start + 1 : layout.v.stop] = -2.0 * dt * weight * v_ref[1:]
-    return q
 
 
 def accel_hessian(layout: SpeedLayout, dt: float, weight: float) -> np.ndarray:
@@ -287,12 +280,6 @@ def speed_qp_matrices(steps: int, dt: float, cost: CostConfig) -> SpeedMatrices:
     return SpeedMatrices(P, A, coef_index, position_index, key)
 
 
-def follow_row_scale(follow_coef: np.ndarray) -> np.ndarray:
-    """(N+1,) factors r_k that give the follow rows r_k (s_k + c_k v_k) <= r_k f_k the norm
-    FOLLOW_ROW_NORM (c_k: follow_coef (N+1,) [s])."""
-    return FOLLOW_ROW_NORM / np.sqrt(1.0 + follow_coef**2)
-
-
 @functools.lru_cache(maxsize=64)
 def _bound_templates(steps: int, limits: MotionLimits) -> tuple[np.ndarray, np.ndarray]:
     """(m,) lower and upper bounds with the rows that depend on (N, limits) alone filled in:
@@ -324,36 +311,63 @@ def _bound_templates(steps: int, limits: MotionLimits) -> tuple[np.ndarray, np.n
     return lower, upper
 
 
+@functools.lru_cache(maxsize=64)
+def speed_layout(steps: int) -> SpeedLayout:
+    """The layout of N steps (one shared instance per N: its slices are computed once)."""
+    return SpeedLayout(steps)
+
+
 def build_speed_qp(
     problem: SpeedProblem, limits: MotionLimits, cost: CostConfig
 ) -> tuple[QuadraticProgram, SpeedLayout]:
-    """Assembles the QP for `problem` (see the module docstring for the maths)."""
-    problem.validate()
-    layout = SpeedLayout(problem.steps)
+    """Assembles the QP for `problem` (see the module docstring for the maths): the cached
+    matrices and bound templates of (N, dt, cost, limits), and the vectors and the follow rows'
+    values of this problem, filled by the compiled planner._kernels.speed_qp_vectors (which
+    checks the problem as SpeedProblem.validate does; wrong shapes are a ValueError too)."""
+    layout = speed_layout(problem.steps)
     n, n1, dt = layout.steps, layout.n1, problem.dt
     mats = speed_qp_matrices(n, dt, cost)
-    scale = follow_row_scale(problem.follow_coef)
+    template_lower, template_upper = _bound_templates(n, limits)
     A = copy.copy(mats.A)
     # A shallow copy sharing the (read-only) pattern with new values: the constructor would
     # check the pattern again, 20 us a build.
-    A.data = mats.A.data.copy()
-    A.data[mats.position_index] = scale
-    A.data[mats.coef_index] = scale * problem.follow_coef
-    q = speed_tracking_gradient(layout, dt, cost.speed_weight, problem.v_ref)
-    template_lower, template_upper = _bound_templates(n, limits)
-    lower, upper = template_lower.copy(), template_upper.copy()
-    # Rows: dynamics (2N) | s box | v box | a box (N+1 each) | jerk (N) | follow (N+1).
-    s_rows = slice(2 * n, 2 * n + n1)
-    v_rows = slice(2 * n + n1, 2 * n + 2 * n1)
-    follow = slice(lower.size - n1, lower.size)
-    lower[s_rows], upper[s_rows] = problem.s_min, problem.s_max
-    upper[v_rows] = problem.v_max
-    upper[follow] = scale * problem.follow_max
-    # Initial state: the first sample of each box (l = u).
-    s_row, v_row, a_row = 2 * n, 2 * n + n1, 2 * n + 2 * n1
-    lower[s_row] = upper[s_row] = problem.s0
-    lower[v_row] = upper[v_row] = problem.v0
-    lower[a_row] = upper[a_row] = problem.a0
+    A.data = np.empty_like(mats.A.data)
+    q, lower, upper = (
+        np.empty(layout.size),
+        np.empty(layout.num_constraints),
+        np.empty(layout.num_constraints),
+    )
+    _kernels.speed_qp_vectors(
+        _float_vector(problem, "v_ref", n1),
+        _float_vector(problem, "v_max", n1),
+        _float_vector(problem, "s_max", n1),
+        _float_vector(problem, "s_min", n1),
+        _float_vector(problem, "follow_coef", n1),
+        _float_vector(problem, "follow_max", n1),
+        float(problem.s0),
+        float(problem.v0),
+        float(problem.a0),
+        -2.0 * dt * cost.speed_weight,
+        0.0 if FOLLOW_ROW_NORM is None else FOLLOW_ROW_NORM,
+        template_lower,
+        template_upper,
+        mats.A.data,
+        mats.position_index,
+        mats.coef_index,
+        q,
+        lower,
+        upper,
+        A.data,
+    )
     # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
     qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
     return qp, layout
+
+
+def _float_vector(problem: SpeedProblem, name: str, n1: int) -> np.ndarray:
+    """The problem's array `name` as a contiguous float64 (N+1,) vector (ValueError for
+    another shape, as SpeedProblem.validate)."""
+    value = getattr(problem, name)
+    if value.shape != (n1,):
+        raise ValueError(f"SpeedProblem.{name} must have shape ({n1},)")
+    return np.ascontiguousarray(value, dtype=float)

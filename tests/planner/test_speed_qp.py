@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -91,10 +93,8 @@ def test_a_binding_follow_row_slows_the_ego_and_holds() -> None:
 @pytest.mark.parametrize("norm", [None, 1.0])
 def test_the_scaling_leaves_the_solution_unchanged(monkeypatch, norm) -> None:
     reference = solved(lead_problem())
-    if norm is None:  # unscaled rows s_k + c_k v_k <= f_k
-        monkeypatch.setattr(speed_qp, "follow_row_scale", lambda c: np.ones_like(c))
-    else:
-        monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", norm)
+    # None: unscaled rows s_k + c_k v_k <= f_k.
+    monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", norm)
     s, v, a = solved(lead_problem())
     np.testing.assert_allclose(s, reference[0], atol=1.0e-5)
     np.testing.assert_allclose(v, reference[1], atol=1.0e-5)
@@ -108,5 +108,59 @@ def test_the_scaling_saves_iterations_at_the_default_tolerance(monkeypatch) -> N
         return solve_from_constant_speed(lead_problem(), SolverConfig()).iterations
 
     scaled = iterations()
-    monkeypatch.setattr(speed_qp, "follow_row_scale", lambda c: np.ones_like(c))
+    monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", None)
     assert scaled < iterations()
+
+
+def test_the_vectors_are_the_problem_in_the_rows_layout() -> None:
+    """q, l, u and the follow rows' values as the module docstring lays them out, bit for bit
+    the numpy forms (the compiled planner._kernels.speed_qp_vectors fills them)."""
+    rng = np.random.default_rng(3)
+    n1, n = STEPS + 1, STEPS
+    p = replace(
+        problem(10.0, rng.uniform(1.0, 15.0, n1), rng.uniform(50.0, 300.0, n1)),
+        v_ref=rng.uniform(0.0, 14.0, n1),
+        v_max=rng.uniform(5.0, 15.0, n1),
+        s_max=rng.uniform(10.0, 90.0, n1),
+        s_min=-rng.uniform(0.0, 5.0, n1),
+    )
+    cost = CostConfig()
+    qp, layout = build_speed_qp(p, HARD, cost)
+    q = np.zeros(3 * n1)
+    q[layout.v.start + 1 : layout.v.stop] = -2.0 * DT * cost.speed_weight * p.v_ref[1:]
+    np.testing.assert_array_equal(qp.q, q)
+    s_rows, v_rows = slice(2 * n, 2 * n + n1), slice(2 * n + n1, 2 * n + 2 * n1)
+    scale = FOLLOW_ROW_NORM / np.sqrt(1.0 + p.follow_coef**2)
+    np.testing.assert_array_equal(qp.l[s_rows][1:], p.s_min[1:])
+    np.testing.assert_array_equal(qp.u[s_rows][1:], p.s_max[1:])
+    np.testing.assert_array_equal(qp.u[v_rows][1:], p.v_max[1:])
+    assert (qp.l[v_rows][1:] == 0.0).all()
+    np.testing.assert_array_equal(qp.u[-n1:], scale * p.follow_max)
+    follow = qp.A.tocsr()[-n1:].toarray()
+    np.testing.assert_array_equal(follow[:, layout.s].diagonal(), scale)
+    np.testing.assert_array_equal(follow[:, layout.v].diagonal(), scale * p.follow_coef)
+    # The initial state, as equality rows; the acceleration and jerk limits.
+    a_rows = slice(2 * n + 2 * n1, 2 * n + 3 * n1)
+    for rows, value in ((s_rows, p.s0), (v_rows, p.v0), (a_rows, p.a0)):
+        assert qp.l[rows][0] == qp.u[rows][0] == value
+    assert (qp.l[a_rows][1:] == HARD.min_accel).all() and (qp.u[a_rows][1:] == HARD.max_accel).all()
+    jerk = slice(2 * n + 3 * n1, 3 * n + 3 * n1)
+    assert (qp.l[jerk] == HARD.min_jerk).all() and (qp.u[jerk] == HARD.max_jerk).all()
+    assert (qp.l[: 2 * n] == 0.0).all() and (qp.u[: 2 * n] == 0.0).all()
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"v_ref": np.full(STEPS + 1, np.nan)}, "v_ref must be finite and v_max not NaN"),
+        ({"v_max": np.full(STEPS + 1, np.nan)}, "v_ref must be finite and v_max not NaN"),
+        ({"follow_coef": np.zeros(STEPS + 1)}, "follow_coef must be > 0"),
+        ({"s_max": np.zeros(STEPS)}, r"SpeedProblem.s_max must have shape \(51,\)"),
+    ],
+)
+def test_an_invalid_problem_is_refused_with_a_clear_error(change: dict, message: str) -> None:
+    p = replace(problem(10.0, np.ones(STEPS + 1), np.full(STEPS + 1, np.inf)), **change)
+    with pytest.raises(ValueError, match=message):
+        p.validate()
+    with pytest.raises(ValueError, match=message):
+        build_speed_qp(p, HARD, CostConfig())
