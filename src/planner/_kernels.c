@@ -1394,8 +1394,11 @@ static Py_ssize_t lane_at(const Lanes *l, double s) {
     return index;
 }
 
-/* planner.obstacles.conflict_margins: the time margins of a conflict at s_in and the stop line
- * (NaN: none, the link is not minor). */
+/* The time margins (before, after) [s] of a conflict at s_in and the stop line [m] (NaN: none).
+ * In a junction (the route lane at s_in is internal): Autoware's intersection module margins,
+ * prioritised when the ego's link is major ('M'), else not prioritised, and then the stop line
+ * where the junction passage starts. Outside junctions: obstacle_cruise_planner's
+ * crossing-obstacle margin, both ways. */
 static void margins(const Lanes *l, const double *p, double s_in, double *before, double *after,
                     double *stop_line) {
     Py_ssize_t idx = lane_at(l, s_in);
@@ -1435,8 +1438,10 @@ static int yield_or_pass(const Lanes *l, const double *p, const Timing *g, doubl
     return 1;
 }
 
-/* Past the pass judge line: the hardest stop cannot hold, and the ego's timing does not meet
- * the object. */
+/* Whether the ego goes on instead of holding at `hold` until `release`: past the pass judge
+ * line (Autoware's behaviour velocity modules, e.g. blind spot and no stopping area, judge no
+ * stop past it, to avoid a rapid brake; here it is where even the hardest stop cannot hold),
+ * unless its timing meets the object in the corridor at an analysis step. */
 static int past_judge_line(const Occ *o, const uint8_t *valid, const Timing *g, double hold,
                            double release) {
     return !can_hold(g, hold, release) && !meets(o, valid, g, INFINITY);
@@ -1564,7 +1569,11 @@ static PyObject *object_decision(PyObject *self, PyObject *args) {
         int let_in = ahead && meets(&occ, valid, &g, t_plan[n1 - 1]) &&
                      stays_behind(&occ, valid, &g, p[P_CONTACT_MARGIN]);
         if (!force && ahead && !let_in) {
-            /* Past the merge point before the object enters: the ego merges ahead of it. */
+            /* The ego is past the merge point before the object enters: it merges ahead of
+             * it. Unless, faster, the object would run into the ego within the plan and the
+             * ego can still let it in ahead (its hardest stop stays behind the object's box):
+             * then it does. (Beyond the plan the next plans will see; where even the hardest
+             * stop meets it, braking would not avoid it.) */
             code = D_PASS;
             zone_in = entry_lo;
             zone_out = entry_hi;
@@ -1580,8 +1589,9 @@ static PyObject *object_decision(PyObject *self, PyObject *args) {
             margins(&lane, p, span_start, &before, &after, &stop_line);
             if (!isnan(stop_line)) {
                 /* Merging into the ego's exit from a foe lane while the ego's link is minor:
-                 * held at the stop line until the object has left the passage, then
-                 * followed. */
+                 * a conflict like a crossing, held at the stop line until the object has left
+                 * the passage, then followed. Past the pass judge line, and not met there, it
+                 * is followed, not waited for. */
                 double gone = INFINITY;
                 for (Py_ssize_t j = 0; j < steps; j++)
                     if (valid[j] && s_lo[j] >= span_end) {

@@ -312,42 +312,11 @@ def _passage(lane_map: LaneMap, path: ReferencePath, idx: int) -> tuple[int, int
     return first, last
 
 
-def conflict_margins(
-    lane_map: LaneMap, path: ReferencePath, s_in: float, config: ObstacleConfig
-) -> tuple[float, float, float | None]:
-    """Time margins (before, after) [s] of a conflict at s_in, and the stop line [m] if the ego's
-    link there is minor.
-
-    In a junction (the path's lane at s_in is internal): Autoware's intersection module margins,
-    prioritised when the ego's link state is major ('M'), else not prioritised. Outside
-    junctions: the crossing-obstacle margin of obstacle_cruise_planner, both ways.
-    """
-    idx = path.lane_at(s_in)
-    passage = _passage(lane_map, path, idx)
-    if passage is None:
-        return config.crossing_time_margin, config.crossing_time_margin, None
-    if lane_map.lanes[path.lane_ids[idx]].link_state == "M":
-        return config.priority_margin_before, config.priority_margin_after, None
-    # The stop line: where the first internal lane of this junction passage starts.
-    return (
-        config.no_priority_margin_before,
-        config.no_priority_margin_after,
-        float(path.lane_start_s[passage[0]]),
-    )
-
-
 def _passage_span(path: ReferencePath, passage: tuple[int, int]) -> tuple[float, float]:
     """(start, end) [m] along the path of a passage (first, last) of route lanes."""
     first, last = passage
     end = path.lane_start_s[last + 1] if last + 1 < len(path.lane_ids) else path.s[-1]
     return float(path.lane_start_s[first]), float(end)
-
-
-def junction_span(lane_map: LaneMap, path: ReferencePath, s: float) -> tuple[float, float] | None:
-    """(start, end) [m] along the path of the junction passage (consecutive internal lanes)
-    containing s, or None when s is not in a junction."""
-    passage = _passage(lane_map, path, path.lane_at(s))
-    return None if passage is None else _passage_span(path, passage)
 
 
 @dataclass(frozen=True)
@@ -529,7 +498,8 @@ def _path_lanes(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The path's lanes (L,) as the decision kernel reads them: where each starts [m], whether
     it is internal (in a junction) and its link major ('M'), and the start and end [m] of its
-    junction passage (junction_span; NaN for normal lanes). Read-only; cached per path."""
+    junction passage (consecutive internal lanes; NaN for normal lanes). Read-only; cached
+    per path."""
     count = len(path.lane_ids)
     internal = np.array([lane_map.lanes[i].is_internal for i in path.lane_ids], dtype=bool)
     major = np.array([lane_map.lanes[i].link_state == "M" for i in path.lane_ids], dtype=bool)

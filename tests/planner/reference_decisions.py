@@ -20,12 +20,43 @@ from planner.obstacles import (
     Occupancy,
     _ignored,
     _ignored_part,
+    _passage,
+    _passage_span,
     _unbounded,
     _valid_occupancy,
-    conflict_margins,
-    junction_span,
     plan_index,
 )
+
+
+def conflict_margins(
+    lane_map: LaneMap, path: ReferencePath, s_in: float, config: ObstacleConfig
+) -> tuple[float, float, float | None]:
+    """Time margins (before, after) [s] of a conflict at s_in, and the stop line [m] if the ego's
+    link there is minor.
+
+    In a junction (the path's lane at s_in is internal): Autoware's intersection module margins,
+    prioritised when the ego's link state is major ('M'), else not prioritised. Outside
+    junctions: the crossing-obstacle margin of obstacle_cruise_planner, both ways.
+    """
+    idx = path.lane_at(s_in)
+    passage = _passage(lane_map, path, idx)
+    if passage is None:
+        return config.crossing_time_margin, config.crossing_time_margin, None
+    if lane_map.lanes[path.lane_ids[idx]].link_state == "M":
+        return config.priority_margin_before, config.priority_margin_after, None
+    # The stop line: where the first internal lane of this junction passage starts.
+    return (
+        config.no_priority_margin_before,
+        config.no_priority_margin_after,
+        float(path.lane_start_s[passage[0]]),
+    )
+
+
+def junction_span(lane_map: LaneMap, path: ReferencePath, s: float) -> tuple[float, float] | None:
+    """(start, end) [m] along the path of the junction passage (consecutive internal lanes)
+    containing s, or None when s is not in a junction."""
+    passage = _passage(lane_map, path, path.lane_at(s))
+    return None if passage is None else _passage_span(path, passage)
 
 
 @dataclass(frozen=True)
