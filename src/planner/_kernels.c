@@ -368,51 +368,6 @@ done:
     return result;
 }
 
-/* grid_within(grid, nx, ny, origin_x, origin_y, cell, sample_x, sample_y, px, py, radius,
- *             outside, out): whether each point lies within `radius` [m] of the sample its grid
- * cell holds; `outside` for points outside the grid (planner.frenet._NearestSample). */
-static PyObject *grid_within(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[6];
-    Py_buffer b[6];
-    Grid grid;
-    double radius;
-    int outside;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OnndddOOOOdpO", &o[0], &grid.nx, &grid.ny, &grid.ox, &grid.oy,
-                          &grid.cell, &o[1], &o[2], &o[3], &o[4], &radius, &outside, &o[5]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t k = item_count(o[1]), n = item_count(o[3]);
-    if (k < 0 || n < 0) return NULL;
-    if (get_grid(o[0], &b[0], &grid, "grid_within") < 0) goto done;
-    if (get_buffer(o[1], &b[1], 'd', k, 0, "sample_x") < 0) goto done;
-    if (get_buffer(o[2], &b[2], 'd', k, 0, "sample_y") < 0) goto done;
-    if (get_buffer(o[3], &b[3], 'd', n, 0, "px") < 0) goto done;
-    if (get_buffer(o[4], &b[4], 'd', n, 0, "py") < 0) goto done;
-    if (get_buffer(o[5], &b[5], '?', n, 1, "out") < 0) goto done;
-    const double *sx = b[1].buf, *sy = b[2].buf, *px = b[3].buf, *py = b[4].buf;
-    uint8_t *out = b[5].buf;
-    double r2 = radius * radius;
-    for (Py_ssize_t i = 0; i < n; i++) {
-        int64_t owner = grid_sample(&grid, px[i], py[i]);
-        if (owner == -1) {
-            out[i] = (uint8_t)(outside != 0);
-            continue;
-        }
-        if (owner < 0 || owner >= k) {
-            PyErr_SetString(PyExc_ValueError, "grid_within: grid holds a sample out of range");
-            goto done;
-        }
-        double dx = sx[owner] - px[i], dy = sy[owner] - py[i];
-        out[i] = dx * dx + dy * dy <= r2;
-    }
-    result = Py_NewRef(Py_None);
-done:
-    release_buffers(b, 6);
-    return result;
-}
-
 /* ---------------------------------------------------------------- boxes and the corridor */
 
 /* The s-extent [lo, hi] of an oriented box (centre s, d; heading phi relative to the path)
@@ -563,13 +518,19 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
         if (sp[j] < 0.0) sp[j] = 0.0;
 }
 
+/* How far from the path [m] a box's centre can lie and still touch the corridor, with the
+ * prefilter's margin: half its diagonal, the corridor's half width and the margin. */
+static double object_reach(double length, double width, double half_width, double margin) {
+    return 0.5 * hypot(length, width) + half_width + margin;
+}
+
 /* object_occupancy(knots, heading0, length, width, knot_dt, t, x, y, chord_x, chord_y,
  *                  chord_inv_sq, heading_unwrapped, turn, s, ds, grid, nx, ny, origin_x,
  *                  origin_y, cell, grid_margin, half_width, prefilter_margin, lead_threshold,
  *                  inside, s_lo, s_hi, aligned, speed_along):
  * planner.obstacles.occupancy of N objects, K1 knots (N, K1, 2) each, with their headings,
  * sizes and knot steps (N,), on the time grid t (T,), along the path (its Frenet arrays, K
- * samples, and its lookup grid, as ReferencePath.to_frenet and may_be_within take them).
+ * samples, and its lookup grid: ReferencePath.projection_arrays).
  * Objects none of whose knots may lie within the largest reach (half the box diagonal, the
  * corridor's half width and the prefilter margin) are not projected; objects whose projected
  * knots all lie beyond their own reach are not clipped. Writes the (N, T) outputs of every
@@ -631,10 +592,12 @@ static PyObject *object_occupancy(PyObject *self, PyObject *args) {
         PyErr_NoMemory();
         goto done;
     }
-    /* The prefilter (ReferencePath.may_be_within) at the largest reach. */
+    /* The prefilter at the largest reach, from the grid alone: a cell's sample is the nearest
+     * one up to the two cells' diagonals, and a point on a chord lies within ds / 2 of a
+     * sample; points outside the grid pass when the radius reaches beyond its margin. */
     double reach_max = -INFINITY;
     for (Py_ssize_t i = 0; i < n; i++) {
-        double reach = 0.5 * hypot(len[i], wid[i]) + half_width + prefilter_margin;
+        double reach = object_reach(len[i], wid[i], half_width, prefilter_margin);
         if (reach > reach_max || i == 0) reach_max = reach;
     }
     double radius = reach_max + 2.0 * sqrt(2.0) * cell + 0.5 * ds;
@@ -658,7 +621,7 @@ static PyObject *object_occupancy(PyObject *self, PyObject *args) {
         }
         int near = 0;
         if (candidate) {
-            double reach = 0.5 * hypot(len[i], wid[i]) + half_width + prefilter_margin;
+            double reach = object_reach(len[i], wid[i], half_width, prefilter_margin);
             double d_min = INFINITY;
             for (Py_ssize_t j = 0; j < k1; j++) {
                 int64_t seg = grid_sample(&grid, kn[2 * j], kn[2 * j + 1]);
@@ -1317,21 +1280,26 @@ enum {
     P_COUNT
 };
 
+/* Python's bisect.bisect_right: the index after the last of the n non-decreasing xs <= x. */
+static Py_ssize_t bisect_right(const double *xs, Py_ssize_t n, double x) {
+    Py_ssize_t lo = 0, hi = n;
+    while (lo < hi) {
+        Py_ssize_t mid = (lo + hi) / 2;
+        if (x < xs[mid])
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
 /* EgoTiming.time_at: the first time the ego centre reaches s [s] (inf if never). */
 static double time_at(const Timing *g, double s) {
     const double *xs = g->s, *ts = g->t;
     Py_ssize_t m = g->m;
     if (s <= xs[0]) return 0.0;
     if (s > xs[m - 1]) return INFINITY;
-    Py_ssize_t lo = 0, hi = m; /* bisect_right */
-    while (lo < hi) {
-        Py_ssize_t mid = (lo + hi) / 2;
-        if (s < xs[mid])
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    Py_ssize_t j = lo - 1;
+    Py_ssize_t j = bisect_right(xs, m, s) - 1;
     if (j >= m - 1 || xs[j] == s) return ts[j];
     double slope = (ts[j + 1] - ts[j]) / (xs[j + 1] - xs[j]);
     double value = slope * (s - xs[j]) + ts[j];
@@ -1380,15 +1348,7 @@ static int stays_behind(const Occ *o, const uint8_t *valid, const Timing *g,
 
 /* ReferencePath.lane_at: the route lane containing s (clamped to the route). */
 static Py_ssize_t lane_at(const Lanes *l, double s) {
-    Py_ssize_t lo = 0, hi = l->count; /* bisect_right */
-    while (lo < hi) {
-        Py_ssize_t mid = (lo + hi) / 2;
-        if (s < l->start[mid])
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    Py_ssize_t index = lo - 1;
+    Py_ssize_t index = bisect_right(l->start, l->count, s) - 1;
     if (index < 0) index = 0;
     if (index > l->count - 1) index = l->count - 1;
     return index;
@@ -1678,8 +1638,6 @@ static PyMethodDef methods[] = {
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
     {"path_points", path_points, METH_VARARGS,
      "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
-    {"grid_within", grid_within, METH_VARARGS,
-     "Whether points lie within a radius of their grid cell's path sample (planner.frenet)."},
     {"reintegrate", reintegrate, METH_VARARGS,
      "A speed plan's accelerations clipped to the limits and integrated (planner.planner)."},
     {"grid_samples", grid_samples, METH_VARARGS,

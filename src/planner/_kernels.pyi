@@ -107,22 +107,6 @@ def reintegrate(
     acc: np.ndarray,
     /,
 ) -> None: ...
-def grid_within(
-    grid: np.ndarray,
-    nx: int,
-    ny: int,
-    origin_x: float,
-    origin_y: float,
-    cell: float,
-    sample_x: np.ndarray,
-    sample_y: np.ndarray,
-    px: np.ndarray,
-    py: np.ndarray,
-    radius: float,
-    outside: bool,
-    out: np.ndarray,
-    /,
-) -> None: ...
 def path_points(
     s_path: np.ndarray,
     x: np.ndarray,

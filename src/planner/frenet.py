@@ -55,8 +55,6 @@ class _NearestSample:
 
     def __init__(self, points: np.ndarray, ds: float) -> None:
         self._points = points  # (K, 2) [m]
-        self._x = np.ascontiguousarray(points[:, 0])
-        self._y = np.ascontiguousarray(points[:, 1])
         self._ds = ds
         self._grid: np.ndarray | None = None  # (NX, NY) int32 sample index per cell
         self._origin = np.zeros(2)  # [m] lower-left corner of the grid
@@ -89,26 +87,6 @@ class _NearestSample:
         contiguous float64 coordinates px, py (N,) [m]."""
         out = np.empty(px.size, dtype=np.int64)
         _kernels.grid_samples(*self._grid_args(), px, py, out)
-        return out
-
-    def may_be_within(self, p: np.ndarray, radius: float) -> np.ndarray:
-        """(N,) False where the (N, 2) points ``p`` [m] are certainly farther than ``radius``
-        [m] from the polyline through the samples (from the grid alone)."""
-        grid_args = self._grid_args()
-        # A cell's sample is the nearest one up to the two cells' diagonals; a point on a chord
-        # lies within ds / 2 of a sample.
-        reach = radius + 2.0 * math.sqrt(2.0) * self._cell + 0.5 * self._ds
-        out = np.empty(len(p), dtype=bool)
-        _kernels.grid_within(
-            *grid_args,
-            self._x,
-            self._y,
-            np.ascontiguousarray(p[:, 0]),
-            np.ascontiguousarray(p[:, 1]),
-            reach,
-            reach >= _GRID_MARGIN,
-            out,
-        )
         return out
 
 
@@ -258,29 +236,14 @@ class ReferencePath:
         )
         return x.reshape(shape), y.reshape(shape), heading.reshape(shape)
 
-    def may_be_within(self, xy: ArrayLike, radius: float) -> np.ndarray:
-        """A cheap prefilter: False where points are certainly farther than ``radius`` [m]
-        from the path (between its ends); True may still be farther.
-
-        Args:
-            xy: (..., 2) points [m].
-            radius: [m].
-
-        Returns:
-            (...) bool.
-        """
-        points = np.asarray(xy, dtype=float)
-        return self._nearest.may_be_within(points.reshape(-1, 2), radius).reshape(points.shape[:-1])
-
-    def projection_arrays(
+    def _frenet_arrays(
         self,
     ) -> tuple[
         np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-        np.ndarray, float, np.ndarray, int, int, float, float, float, float,
+        np.ndarray, float,
     ]:  # fmt: skip
-        """What the compiled projection reads (planner._kernels.object_occupancy): the samples'
-        x, y, chords, inverse squared chord lengths, unwrapped heading, turns and s, the step
-        ds, the lookup grid (NX, NY, origin, cell) and the grid's margin [m]."""
+        """What the compiled projection reads of the path: the samples' x, y, chords, inverse
+        squared chord lengths, unwrapped heading, turns and s, and the step ds."""
         return (
             self.x,
             self.y,
@@ -291,9 +254,17 @@ class ReferencePath:
             self._turn,
             self.s,
             self.ds,
-            *self._nearest._grid_args(),
-            _GRID_MARGIN,
         )
+
+    def projection_arrays(
+        self,
+    ) -> tuple[
+        np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+        np.ndarray, float, np.ndarray, int, int, float, float, float, float,
+    ]:  # fmt: skip
+        """What planner._kernels.object_occupancy reads of the path: the projection's arrays
+        (as to_frenet passes them), the lookup grid (NX, NY, origin, cell) and its margin [m]."""
+        return (*self._frenet_arrays(), *self._nearest._grid_args(), _GRID_MARGIN)
 
     def to_frenet(self, xy: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frenet coordinates of Cartesian points.
@@ -324,22 +295,7 @@ class ReferencePath:
         px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
         seg = self._nearest.samples(px, py)
         s, d = np.empty(len(p)), np.empty(len(p))
-        _kernels.frenet_refine(
-            self.x,
-            self.y,
-            self._chord_x,
-            self._chord_y,
-            self._chord_inv_sq,
-            self._heading_unwrapped,
-            self._turn,
-            self.s,
-            self.ds,
-            px,
-            py,
-            seg,
-            s,
-            d,
-        )
+        _kernels.frenet_refine(*self._frenet_arrays(), px, py, seg, s, d)
         return s.reshape(batch), d.reshape(batch)
 
     def sample(self, s: ArrayLike, field: str) -> np.ndarray:

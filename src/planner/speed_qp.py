@@ -104,8 +104,7 @@ class SpeedProblem:
         """Checks shapes and finiteness (raises ValueError)."""
         n1 = self.steps + 1
         for name in ("v_ref", "v_max", "s_max", "s_min", "follow_coef", "follow_max"):
-            if getattr(self, name).shape != (n1,):
-                raise ValueError(f"SpeedProblem.{name} must have shape ({n1},)")
+            _float_vector(self, name, n1)
         if not np.isfinite(self.v_ref).all() or np.isnan(self.v_max).any():
             raise ValueError("SpeedProblem: v_ref must be finite and v_max not NaN")
         if not (self.follow_coef > 0.0).all():
