@@ -438,12 +438,14 @@ done:
     return result;
 }
 
-/* np.interp(x, xp, fp) for non-decreasing xp (K >= 1) of any spacing: fp[0] at or before
- * xp[0], fp[K-1] at or after xp[K-1], else linear in the segment j with xp[j] <= x < xp[j+1]
- * (from the guess *j, moved as needed; the segment is left in *j for the next, larger x). */
+/* np.interp(x, xp, fp) as numpy computes it, for non-decreasing xp (K >= 1) of any spacing:
+ * fp[0] before xp[0], fp[K-1] at or after xp[K-1]; else in the segment j, the last with
+ * xp[j] <= x (so a run of equal xp is left from its last), fp[j] where xp[j] == x, else linear,
+ * with numpy's fallbacks where that is NaN (infinite fp). The search starts from the guess *j
+ * and leaves the segment there for the next, larger x. */
 static double interp_search(double x, const double *xp, const double *fp, Py_ssize_t k,
                             Py_ssize_t *j) {
-    if (x <= xp[0]) return fp[0];
+    if (x < xp[0]) return fp[0];
     if (x >= xp[k - 1]) return fp[k - 1];
     Py_ssize_t i = *j;
     if (i < 0) i = 0;
@@ -453,7 +455,12 @@ static double interp_search(double x, const double *xp, const double *fp, Py_ssi
     *j = i;
     if (xp[i] == x) return fp[i];
     double slope = (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i]);
-    return slope * (x - xp[i]) + fp[i];
+    double value = slope * (x - xp[i]) + fp[i];
+    if (isnan(value)) {
+        value = slope * (x - xp[i + 1]) + fp[i + 1];
+        if (isnan(value) && fp[i] == fp[i + 1]) value = fp[i];
+    }
+    return value;
 }
 
 /* np.interp(x, xp, fp) for increasing xp (K >= 2) of about uniform spacing: interp_search
@@ -913,6 +920,12 @@ done:
 
 /* ---------------------------------------------------------------- speed profiles */
 
+/* max(a, b) as np.maximum computes it (NaN if either is NaN). */
+static double np_maximum(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
+
+/* min(a, b) as np.minimum computes it (NaN if either is NaN). */
+static double np_minimum(double a, double b) { return (a <= b || isnan(a)) ? a : b; }
+
 /* The first `count` items of a sequence of floats (a list or tuple from Ruckig) into out;
  * else an error naming it. */
 static int float_items(PyObject *seq, Py_ssize_t count, double *out, const char *name) {
@@ -935,35 +948,32 @@ static int float_items(PyObject *seq, Py_ssize_t count, double *out, const char 
     return 0;
 }
 
-/* sample_phases(durations, p, v, a, j, t, s_out, v_out, a_out): a one-DoF Ruckig profile of
- * seven constant-jerk phases (durations (7,) [s]; the state p, v, a at each phase's start and
- * at the end (8,); the phases' jerks j (7,) [m/s^3]) sampled at the times t (T,) [s]
- * (planner.profiles.sample_trajectory); after its end the motion goes on at the final speed.
- * Writes s_out, v_out, a_out (T,). */
-static PyObject *sample_phases(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *seq[5], *o[4];
-    Py_buffer b[4];
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4], &o[0],
-                          &o[1], &o[2], &o[3]))
-        return NULL;
-    double dur[7], p[8], v[8], a[8], jerk[8], starts[8];
-    if (float_items(seq[0], 7, dur, "durations") < 0 || float_items(seq[1], 8, p, "p") < 0 ||
-        float_items(seq[2], 8, v, "v") < 0 || float_items(seq[3], 8, a, "a") < 0 ||
-        float_items(seq[4], 7, jerk, "j") < 0)
-        return NULL;
-    jerk[7] = 0.0;
-    starts[0] = 0.0;
-    for (int k = 0; k < 7; k++) starts[k + 1] = starts[k] + dur[k];
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[0]);
-    if (n < 0) return NULL;
-    static const char *names[4] = {"t", "s_out", "v_out", "a_out"};
-    for (int i = 0; i < 4; i++)
-        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
-    const double *t = b[0].buf;
-    double *s_out = b[1].buf, *v_out = b[2].buf, *a_out = b[3].buf;
+/* A one-DoF Ruckig profile of seven constant-jerk phases: their start times (8,: the eighth
+ * is the end) [s], the state p, v, a at each phase's start and at the end (8,), the jerks (8,:
+ * the eighth 0) [m/s^3]. */
+typedef struct {
+    double starts[8], p[8], v[8], a[8], jerk[8];
+} Phases;
+
+/* A profile's phases from Ruckig's lists (durations (7,), p, v, a (8,), j (7,)); else -1 with
+ * an error naming the list. */
+static int get_phases(PyObject *const seq[5], Phases *ph) {
+    double dur[7];
+    if (float_items(seq[0], 7, dur, "durations") < 0 || float_items(seq[1], 8, ph->p, "p") < 0 ||
+        float_items(seq[2], 8, ph->v, "v") < 0 || float_items(seq[3], 8, ph->a, "a") < 0 ||
+        float_items(seq[4], 7, ph->jerk, "j") < 0)
+        return -1;
+    ph->jerk[7] = 0.0;
+    ph->starts[0] = 0.0;
+    for (int k = 0; k < 7; k++) ph->starts[k + 1] = ph->starts[k] + dur[k];
+    return 0;
+}
+
+/* The profile sampled at the times t (n,) [s] (planner.profiles.sample_trajectory); after its
+ * end the motion goes on at the final speed. Writes s_out, v_out, a_out (n,). */
+static void sample_profile(const Phases *ph, const double *t, Py_ssize_t n, double *s_out,
+                           double *v_out, double *a_out) {
+    const double *starts = ph->starts, *p = ph->p, *v = ph->v, *a = ph->a, *jerk = ph->jerk;
     double end = starts[7];
     for (Py_ssize_t i = 0; i < n; i++) {
         /* The last phase that starts at or before t (searchsorted right, minus one), in 0..6. */
@@ -983,44 +993,41 @@ static PyObject *sample_phases(PyObject *self, PyObject *args) {
             a_out[i] = a[k] + jerk[k] * tau;
         }
     }
+}
+
+/* sample_phases(durations, p, v, a, j, t, s_out, v_out, a_out): a Ruckig profile's phases
+ * (Phases: durations (7,) [s], p, v, a (8,), j (7,)) sampled at the times t (T,) [s]
+ * (sample_profile). Writes s_out, v_out, a_out (T,). */
+static PyObject *sample_phases(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *seq[5], *o[4];
+    Py_buffer b[4];
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4], &o[0],
+                          &o[1], &o[2], &o[3]))
+        return NULL;
+    Phases ph;
+    if (get_phases(seq, &ph) < 0) return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[4] = {"t", "s_out", "v_out", "a_out"};
+    for (int i = 0; i < 4; i++)
+        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
+    sample_profile(&ph, b[0].buf, n, b[1].buf, b[2].buf, b[3].buf);
     result = Py_NewRef(Py_None);
 done:
     release_buffers(b, 4);
     return result;
 }
 
-/* time_parameterise(s, v, s0, t, s_out, v_out): the speed profile v(s) (K,) along s (K,)
- * [m/s, m] sampled in time from s0 at t = 0 (planner.profiles.time_parameterise): each
- * segment crossed in 2 ds / (v_i + v_i+1), the motion ending where the mean speed of a segment
- * is 1e-6 m/s or less. Writes s_out, v_out (T,) at the times t (T,) [s]. */
-static PyObject *time_parameterise(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[5];
-    Py_buffer b[5];
-    double s0;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOdOOO", &o[0], &o[1], &s0, &o[2], &o[3], &o[4])) return NULL;
-    PyObject *result = NULL;
-    double *ss = NULL, *vv = NULL, *ts = NULL;
-    Py_ssize_t k = item_count(o[0]), n = item_count(o[2]);
-    if (k < 0 || n < 0) return NULL;
-    if (k < 1) {
-        PyErr_SetString(PyExc_ValueError, "time_parameterise: need >= 1 sample");
-        return NULL;
-    }
-    static const char *names[5] = {"s", "v", "t", "s_out", "v_out"};
-    Py_ssize_t counts[5] = {k, k, n, n, n};
-    for (int i = 0; i < 5; i++)
-        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 3, names[i]) < 0) goto done;
-    const double *s = b[0].buf, *v = b[1].buf, *t = b[2].buf;
-    double *s_out = b[3].buf, *v_out = b[4].buf;
-    ss = malloc(sizeof(double) * (size_t)(k + 1));
-    vv = malloc(sizeof(double) * (size_t)(k + 1));
-    ts = malloc(sizeof(double) * (size_t)(k + 1));
-    if (ss == NULL || vv == NULL || ts == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
+/* The speed profile v(s) (k,) along s (k >= 1,) [m/s, m] sampled in time from s0 at t = 0
+ * (planner.profiles.time_parameterise): each segment crossed in 2 ds / (v_i + v_i+1), the
+ * motion ending where the mean speed of a segment is 1e-6 m/s or less. Writes s_out, v_out
+ * (n,) at the times t (n,) [s]; ss, vv, ts (k + 1,) are scratch. */
+static void time_parameterised(const double *s, const double *v, Py_ssize_t k, double s0,
+                               const double *t, Py_ssize_t n, double *s_out, double *v_out,
+                               double *ss, double *vv, double *ts) {
     Py_ssize_t guess = 0;
     ss[0] = s0;
     vv[0] = interp_search(s0, s, v, k, &guess);
@@ -1041,17 +1048,154 @@ static PyObject *time_parameterise(PyObject *self, PyObject *args) {
         s_out[i] = interp_search(t[i], ts, ss, m, &at);
         v_out[i] = interp_search(t[i], ts, vv, m, &j);
     }
+}
+
+/* time_parameterise(s, v, s0, t, s_out, v_out): time_parameterised, of v (K,) along s (K,),
+ * at the times t (T,); writes s_out, v_out (T,). */
+static PyObject *time_parameterise(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[5];
+    Py_buffer b[5];
+    double s0;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOdOOO", &o[0], &o[1], &s0, &o[2], &o[3], &o[4])) return NULL;
+    PyObject *result = NULL;
+    double *scratch = NULL;
+    Py_ssize_t k = item_count(o[0]), n = item_count(o[2]);
+    if (k < 0 || n < 0) return NULL;
+    if (k < 1) {
+        PyErr_SetString(PyExc_ValueError, "time_parameterise: need >= 1 sample");
+        return NULL;
+    }
+    static const char *names[5] = {"s", "v", "t", "s_out", "v_out"};
+    Py_ssize_t counts[5] = {k, k, n, n, n};
+    for (int i = 0; i < 5; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 3, names[i]) < 0) goto done;
+    scratch = malloc(sizeof(double) * (size_t)(3 * (k + 1)));
+    if (scratch == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    time_parameterised(b[0].buf, b[1].buf, k, s0, b[2].buf, n, b[3].buf, b[4].buf, scratch,
+                       scratch + (k + 1), scratch + 2 * (k + 1));
     result = Py_NewRef(Py_None);
 done:
-    free(ss);
-    free(vv);
-    free(ts);
+    free(scratch);
     release_buffers(b, 5);
     return result;
 }
 
-/* max(a, b) as np.maximum computes it (NaN if either is NaN). */
-static double np_maximum(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
+/* First index i of the increasing x (k,) with x[i] >= value (np.searchsorted, side left). */
+static Py_ssize_t search_left(const double *x, Py_ssize_t k, double value) {
+    Py_ssize_t lo = 0, hi = k;
+    while (lo < hi) {
+        Py_ssize_t mid = lo + (hi - lo) / 2;
+        if (x[mid] < value)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* continued_timing(durations, p, v, a, j, ramp_t, plan_s, dt, t_ext, path_s, envelope, ds,
+ *                  v_end, v_target, s_out, t_out) -> M:
+ * planner.planner.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
+ * continued by the initial guess (planner.planner.initial_guess) from its last state: the
+ * Ruckig ramp (its phases, from the plan's last state with v_end [m/s] its speed) sampled at
+ * ramp_t (T,) [s] towards v_target [m/s], as a speed along the path (K samples path_s, spacing ds [m]) on the stretch
+ * it reaches over ramp_t[T-1], capped by the envelope (K,) [m/s], in time at t_ext (T,) [s] and
+ * within the path. Writes the positions [m] and times [s] of the plan and of the continuation
+ * after its first sample (n + T - 1 at most), only where s rose by more than 1e-9 m
+ * (planner.planner._timing), to s_out and t_out; returns how many. */
+static PyObject *continued_timing(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 7 };
+    PyObject *seq[5], *o[NB];
+    Py_buffer b[NB];
+    double dt, ds, v_end, v_target;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOdddOO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4],
+                          &o[0], &o[1], &dt, &o[2], &o[3], &o[4], &ds, &v_end, &v_target, &o[5],
+                          &o[6]))
+        return NULL;
+    Phases ph;
+    if (get_phases(seq, &ph) < 0) return NULL;
+    PyObject *result = NULL;
+    double *work = NULL;
+    Py_ssize_t nt = item_count(o[0]), n = item_count(o[1]), kp = item_count(o[3]);
+    if (nt < 0 || n < 0 || kp < 0) return NULL;
+    if (nt < 1 || n < 1 || kp < 1) {
+        PyErr_SetString(PyExc_ValueError,
+                        "continued_timing: need >= 1 ramp time, plan sample and path sample");
+        return NULL;
+    }
+    {
+        static const char *names[NB] = {"ramp_t", "plan_s", "t_ext", "path_s",
+                                        "envelope", "s_out", "t_out"};
+        Py_ssize_t counts[NB] = {nt, n, nt, kp, kp, n + nt - 1, n + nt - 1};
+        for (int i = 0; i < NB; i++)
+            if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 5, names[i]) < 0) goto done;
+    }
+    const double *ramp_t = b[0].buf, *plan_s = b[1].buf, *t_ext = b[2].buf, *path_s = b[3].buf,
+                 *envelope = b[4].buf;
+    double *s_out = b[5].buf, *t_out = b[6].buf;
+    /* Scratch: the ramp's s, v, a (T each), the capped speed along the window (K), the
+     * continuation's s and v (T each) and time_parameterised's (3 (K + 1)). */
+    work = malloc(sizeof(double) * (size_t)(5 * nt + 4 * kp + 3));
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    double *rs = work, *rv = rs + nt, *ra = rv + nt, *cap = ra + nt, *gs = cap + kp,
+           *gv = gs + nt, *scratch = gv + nt;
+    sample_profile(&ph, ramp_t, nt, rs, rv, ra);
+    /* The ramp as a function of s: speeds at or above 0, positions never decreasing. */
+    for (Py_ssize_t i = 0; i < nt; i++) {
+        rv[i] = np_maximum(rv[i], 0.0);
+        if (i > 0) rs[i] = np_maximum(rs[i - 1], rs[i]);
+    }
+    double s_end = plan_s[n - 1];
+    /* guess_ramp's stretch: from the sample before s_end to one past the reach. */
+    double v_reach = v_target > v_end ? v_target : v_end;
+    double reach = s_end + v_reach * ramp_t[nt - 1] + 2.0 * ds;
+    Py_ssize_t lo = search_left(path_s, kp, s_end) - 1;
+    if (lo < 0) lo = 0;
+    Py_ssize_t hi = search_left(path_s, kp, reach) + 1;
+    if (hi > kp) hi = kp;
+    Py_ssize_t guess = 0;
+    for (Py_ssize_t i = lo; i < hi; i++) {
+        double along = interp_search(path_s[i], rs, rv, nt, &guess);
+        cap[i - lo] = np_minimum(envelope[i], along);
+    }
+    time_parameterised(path_s + lo, cap, hi - lo, s_end, t_ext, nt, gs, gv, scratch,
+                       scratch + (hi - lo + 1), scratch + 2 * (hi - lo + 1));
+    double path_end = path_s[kp - 1];
+    double t_last = (double)n * dt - dt;
+    Py_ssize_t m = 0;
+    double last = 0.0;
+    for (Py_ssize_t i = 0; i < n + nt - 1; i++) {
+        double s_i, t_i;
+        if (i < n) {
+            s_i = plan_s[i];
+            t_i = (double)i * dt;
+        } else {
+            s_i = np_minimum(gs[i - n + 1], path_end);
+            t_i = t_last + t_ext[i - n + 1];
+        }
+        if (i == 0 || s_i - last > 1.0e-9) {
+            s_out[m] = s_i;
+            t_out[m] = t_i;
+            m++;
+        }
+        last = s_i;
+    }
+    result = PyLong_FromSsize_t(m);
+done:
+    free(work);
+    release_buffers(b, NB);
+    return result;
+}
 
 /* follow_rows(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold, follow_time,
  *             rss_decel, interior, s0, coef, follow_max, v_max):
@@ -1235,9 +1379,6 @@ done:
 }
 
 /* ---------------------------------------------------------------- object decisions */
-
-/* min(a, b) as np.minimum computes it (NaN if either is NaN). */
-static double np_minimum(double a, double b) { return (a <= b || isnan(a)) ? a : b; }
 
 /* One object's occupancy of the corridor on the analysis grid, T steps. */
 typedef struct {
@@ -1656,6 +1797,8 @@ static PyMethodDef methods[] = {
      "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
     {"time_parameterise", time_parameterise, METH_VARARGS,
      "A speed profile along s sampled in time (planner.profiles)."},
+    {"continued_timing", continued_timing, METH_VARARGS,
+     "A speed plan's timing along s, continued by a Ruckig ramp (planner.planner)."},
     {"object_occupancy", object_occupancy, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {"speed_qp_vectors", speed_qp_vectors, METH_VARARGS,

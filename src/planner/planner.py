@@ -55,6 +55,7 @@ from planner.profiles import (
     envelope_with_stop,
     time_parameterise,
     velocity_profile,
+    velocity_trajectory,
 )
 from planner.qp import clear_qp_cache, constraint_violation, solve
 from planner.route import find_route
@@ -752,12 +753,54 @@ def timing_of(
     from there); with the ego's hardest stop. Not `continued`: the plan alone (the same times
     up to plan.s[-1], inf beyond)."""
     dt = config.horizon.dt
-    t_plan = np.arange(plan.s.size) * dt
     if not continued:
-        return _timing(road, v0, plan.s, t_plan, config, length, width)
+        return _timing(road, v0, plan.s, np.arange(plan.s.size) * dt, config, length, width)
     lim = tier_named(config.limits, "comfortable").limits
     extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
-    t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
+    t_ext = _step_times(int(np.ceil(extra / dt)) + 1, dt)
+    path, envelope = road.path, road.envelopes[-lim.min_accel]
+    s_end, v_end, a_end = float(plan.s[-1]), float(plan.v[-1]), float(plan.a[-1])
+    # The continuation is initial_guess from the plan's last state. Its usual case (a Ruckig
+    # profile of seven phases) runs in one compiled call; a profile with a braking pre-phase,
+    # or none, takes the numpy path, which gives the same bit for bit.
+    v_target = float(np.interp(s_end, path.s, path.speed_limit))
+    traj = velocity_trajectory(
+        s_end, v_end, a_end, v_target, lim.max_accel, lim.min_accel, lim.max_jerk
+    )
+    profile = None if traj is None else traj.profiles[0][0]
+    if profile is None or profile.brake.duration > 0.0:
+        s_all, t_all = continued_positions(road, plan, t_ext, lim, dt)
+        return _timing(road, v0, s_all, t_all, config, length, width)
+    size = plan.s.size + t_ext.size - 1
+    s_all, t_all = np.empty(size), np.empty(size)
+    kept = _kernels.continued_timing(
+        profile.t,
+        profile.p,
+        profile.v,
+        profile.a,
+        profile.j,
+        _ramp_times(float(t_ext[-1]) + _GUESS_EXTRA_TIME, t_ext.size),
+        np.ascontiguousarray(plan.s, dtype=float),
+        dt,
+        t_ext,
+        path.s,
+        envelope,
+        path.ds,
+        v_end,
+        v_target,
+        s_all,
+        t_all,
+    )
+    return _kept_timing(road, v0, s_all[:kept], t_all[:kept], config, length, width)
+
+
+def continued_positions(
+    road: RoadContext, plan: SpeedSolution, t_ext: np.ndarray, lim: MotionLimits, dt: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The positions [m] and times [s] of a speed plan (N+1 samples at k dt) continued by
+    initial_guess from its last state under the limits `lim` and the road's envelope of their
+    deceleration, at t_ext (T,) [s] after its end: each (N + T,) (the continuation's first
+    sample, the plan's last, once). timing_of computes the same in one compiled call."""
     s_ext, _, _ = initial_guess(
         road.path,
         road.envelopes[-lim.min_accel],
@@ -768,8 +811,17 @@ def timing_of(
         lim,
     )
     s_all = np.concatenate([plan.s, s_ext[1:]])
+    t_plan = np.arange(plan.s.size) * dt
     t_all = np.concatenate([t_plan, plan.s.size * dt - dt + t_ext[1:]])
-    return _timing(road, v0, s_all, t_all, config, length, width)
+    return s_all, t_all
+
+
+@functools.lru_cache(maxsize=16)
+def _step_times(count: int, dt: float) -> np.ndarray:
+    """(count,) times k dt [s], k = 0..count-1 (read-only)."""
+    times = np.arange(count) * dt
+    times.setflags(write=False)
+    return times
 
 
 def _timing(
@@ -784,11 +836,24 @@ def _timing(
     """The EgoTiming of positions s (M,) [m] at times t (M,) [s] (the first time at each
     position: samples where the ego stands are dropped), with the hard tier's stop."""
     keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
-    s_keep, t_keep = s[keep], t[keep]
-    s_keep.setflags(write=False)
-    t_keep.setflags(write=False)
+    return _kept_timing(road, v0, s[keep], t[keep], config, length, width)
+
+
+def _kept_timing(
+    road: RoadContext,
+    v0: float,
+    s: np.ndarray,
+    t: np.ndarray,
+    config: PlannerConfig,
+    length: float,
+    width: float,
+) -> EgoTiming:
+    """The EgoTiming of increasing positions s (M,) [m] at times t (M,) [s], with the hard
+    tier's stop (s and t are made read-only)."""
+    s.setflags(write=False)
+    t.setflags(write=False)
     stop = hardest_stop(road, v0, config, tier_named(config.limits, "hard").limits)
-    return EgoTiming(s_keep, t_keep, length, width, stop.t, stop.s)
+    return EgoTiming(s, t, length, width, stop.t, stop.s)
 
 
 def _reintegrate(

@@ -169,6 +169,25 @@ def velocity_profile(
         The sampled profile; Ruckig never raises for this velocity-interface problem with
         consistent limits, but if it does the result holds the initial speed.
     """
+    traj = velocity_trajectory(s0, v0, a0, v_target, max_accel, min_accel, max_jerk)
+    if traj is None:
+        n = t.size
+        return JerkLimitedProfile(t, s0 + v0 * t, np.full(n, v0), np.zeros(n))
+    s, v, a = sample_trajectory(traj, t)
+    return JerkLimitedProfile(t, s, np.maximum(v, 0.0), a)
+
+
+def velocity_trajectory(
+    s0: float,
+    v0: float,
+    a0: float,
+    v_target: float,
+    max_accel: float,
+    min_accel: float,
+    max_jerk: float,
+) -> ruckig.Trajectory | None:
+    """Ruckig's trajectory of velocity_profile (same arguments, without the times), None where
+    Ruckig raises."""
     inp = ruckig.InputParameter(1)
     inp.control_interface = ruckig.ControlInterface.Velocity
     inp.current_position = [s0]
@@ -184,10 +203,8 @@ def velocity_profile(
     try:
         ruckig.Ruckig(1).calculate(inp, traj)
     except ruckig.RuckigError:
-        n = t.size
-        return JerkLimitedProfile(t, s0 + v0 * t, np.full(n, v0), np.zeros(n))
-    s, v, a = sample_trajectory(traj, t)
-    return JerkLimitedProfile(t, s, np.maximum(v, 0.0), a)
+        return None
+    return traj
 
 
 def sample_trajectory(

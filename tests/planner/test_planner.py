@@ -9,8 +9,18 @@ import pytest
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, LimitsConfig, SolverConfig
-from planner.planner import tier_named
+from planner.obstacles import EgoTiming
+from planner.planner import (
+    RoadContext,
+    SpeedSolution,
+    continued_positions,
+    hardest_stop,
+    prepare,
+    tier_named,
+    timing_of,
+)
 from planner.profiles import emergency_stop
+from planner.scenario import EgoState
 
 DT = 0.1
 V_LIMIT = 13.89  # [m/s] every lane of town01_t
@@ -180,3 +190,68 @@ def test_tiers_are_found_by_name_with_the_configured_limits() -> None:
     assert tier_named(limits, "hard_speed").raise_speed_bound
     with pytest.raises(KeyError, match="no limit tier 'harder'"):
         tier_named(limits, "harder")
+
+
+def _timing_egos() -> list[Scenario]:
+    return [
+        scene(-2.0, 40.0, SOUTH, V_LIMIT, (-2.0, -250.0)),  # straight on through the junction
+        scene(-2.0, 250.0, SOUTH, 0.0, (-2.0, -250.0)),  # from rest
+        scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0)),  # the stem, turning left
+        scene(-2.0, -200.0, SOUTH, 8.0, (-2.0, -225.0)),  # a goal 25 m ahead
+    ]
+
+
+def test_the_compiled_timing_continuation_is_its_numpy_form_bit_for_bit() -> None:
+    """timing_of continues a plan in one compiled call; continued_positions is the numpy
+    form it replaced. Plans ending anywhere along the path, at any speed and acceleration
+    (standing, at the limit, braking hard, past the goal), give the same arrays bit for bit."""
+    cfg = PlannerConfig()
+    lim = tier_named(cfg.limits, "comfortable").limits
+    dt = cfg.horizon.dt
+    rng = np.random.default_rng(11)
+    compared = 0
+    for sc in _timing_egos():
+        prepared = prepare(sc, cfg)
+        road, ego = prepared.road, sc.ego
+        for _ in range(60):
+            n1 = int(rng.choice([cfg.horizon.steps + 1, 20, 2]))
+            s_end = float(rng.uniform(road.s0, road.path.s[-1] + 5.0))
+            v_end = float(rng.choice([0.0, V_LIMIT, rng.uniform(0.0, 16.0)]))
+            a_end = float(rng.choice([0.0, -2.5, rng.uniform(-3.0, 2.0)]))
+            s = np.linspace(road.s0, s_end, n1)
+            plan_end = SpeedSolution(
+                s, np.full(n1, v_end), np.full(n1, a_end), PlanStatus.OK, (), 0.0, 0
+            )
+            got = timing_of(road, ego.speed, plan_end, cfg, ego.length, ego.width)
+            extra = max(cfg.obstacles.analysis_horizon - n1 * dt, 0.0) + 2.0
+            t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
+            s_all, t_all = continued_positions(road, plan_end, t_ext, lim, dt)
+            expected = timing_of_positions(road, ego.speed, s_all, t_all, cfg, ego)
+            assert np.array_equal(got.s, expected.s) and np.array_equal(got.t, expected.t)
+            assert got.stop_t is expected.stop_t
+            compared += 1
+    assert compared == 240
+
+
+def timing_of_positions(
+    road: RoadContext, v0: float, s: np.ndarray, t: np.ndarray, cfg: PlannerConfig, ego: EgoState
+) -> EgoTiming:
+    """The EgoTiming of positions s at times t, as the numpy timing_of built it."""
+    keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
+    stop = hardest_stop(road, v0, cfg, tier_named(cfg.limits, "hard").limits)
+    return EgoTiming(s[keep], t[keep], ego.length, ego.width, stop.t, stop.s)
+
+
+def test_the_timing_of_a_plan_at_the_limit_goes_on_at_the_limit() -> None:
+    """A plan that ends cruising at the road's limit is continued at that speed: the ego
+    reaches each further metre 1 / 13.89 s later, up to the analysis horizon and 2 s more."""
+    cfg = PlannerConfig()
+    sc = _timing_egos()[0]
+    prepared = prepare(sc, cfg)
+    free, road = prepared.free, prepared.road
+    timing = timing_of(road, sc.ego.speed, free, cfg, sc.ego.length, sc.ego.width)
+    beyond = timing.s > free.s[-1]
+    assert beyond.sum() > 50
+    speed = np.diff(timing.s[beyond]) / np.diff(timing.t[beyond])
+    np.testing.assert_allclose(speed, V_LIMIT, atol=1e-3)
+    assert timing.t[-1] == pytest.approx(cfg.obstacles.analysis_horizon + 2.0, abs=0.11)
