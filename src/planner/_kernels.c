@@ -370,14 +370,14 @@ done:
 
 /* ---------------------------------------------------------------- boxes and the corridor */
 
-/* The s-extent [lo, hi] of an oriented box (centre s, d; heading phi relative to the path)
- * clipped to the band |d| <= half_width: its corners inside the band and its edges' crossings
- * of the band's borders. Returns whether any part lies in the band. */
-static int clip_box(double s, double d, double phi, double length, double width,
-                    double half_width, double *lo_out, double *hi_out) {
+/* The s-extent [lo, hi] of an oriented box (centre s, d; heading phi relative to the path,
+ * given by c = cos phi and sn = sin phi) clipped to the band |d| <= half_width: its corners
+ * inside the band and its edges' crossings of the band's borders. Returns whether any part
+ * lies in the band. */
+static int clip_box_cs(double s, double d, double c, double sn, double length, double width,
+                       double half_width, double *lo_out, double *hi_out) {
     static const double us[4] = {1.0, 1.0, -1.0, -1.0};
     static const double ws[4] = {1.0, -1.0, -1.0, 1.0};
-    double c = cos(phi), sn = sin(phi);
     double hl = 0.5 * length, hw = 0.5 * width;
     double cs[4], cd[4];
     for (int i = 0; i < 4; i++) {
@@ -408,6 +408,12 @@ static int clip_box(double s, double d, double phi, double length, double width,
     *lo_out = lo;
     *hi_out = hi;
     return isfinite(lo) && isfinite(hi);
+}
+
+/* clip_box_cs of a box with heading phi [rad] relative to the path. */
+static int clip_box(double s, double d, double phi, double length, double width,
+                    double half_width, double *lo_out, double *hi_out) {
+    return clip_box_cs(s, d, cos(phi), sin(phi), length, width, half_width, lo_out, hi_out);
 }
 
 /* clip_boxes(s, d, phi, length, width, half_width, lo, hi, ok): (N,) each. */
@@ -485,6 +491,10 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
     double dt_grid = nt >= 2 ? t[1] - t[0] : 0.0;
     step_headings(kn, kn + 1, 2, segments, heading0, head);
     double reach = half_width + 0.5 * hypot(length, width);
+    /* Along straight lanes the relative heading repeats from step to step: its cosine and
+     * sine are kept from the last step that computed them (for the same bits: sin keeps the
+     * sign of a zero). */
+    double last_phi = NAN, c = 1.0, sn = 0.0;
     for (Py_ssize_t j = 0; j < nt; j++) {
         double s_c, d_c, psi;
         if (segments == 0) {
@@ -505,7 +515,12 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
         if (fabs(d_c) <= reach) {
             double at = clampd(s_c, path_s[0], path_s[kp - 1]);
             double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, inv_ds)));
-            in = clip_box(s_c, d_c, phi, length, width, half_width, &lo, &hi);
+            if (!(phi == last_phi && signbit(phi) == signbit(last_phi))) {
+                c = cos(phi);
+                sn = sin(phi);
+                last_phi = phi;
+            }
+            in = clip_box_cs(s_c, d_c, c, sn, length, width, half_width, &lo, &hi);
             if (in) along = fabs(phi) < lead_threshold;
             else lo = hi = NAN;
         }

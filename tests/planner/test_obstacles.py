@@ -13,7 +13,7 @@ from reference_decisions import reference_object_constraint
 
 from planner import Scenario, _kernels
 from planner.config import ObstacleConfig
-from planner.frenet import build_reference_path
+from planner.frenet import ReferencePath, build_reference_path
 from planner.lanemap import LaneMap
 from planner.obstacles import (
     Decision,
@@ -25,7 +25,7 @@ from planner.obstacles import (
     occupancy,
 )
 from planner.planner import prepare
-from planner.scenario import ObjectTracks
+from planner.scenario import ObjectTracks, segment_headings
 
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -271,3 +271,103 @@ def test_the_compiled_decisions_are_the_python_reference_bit_for_bit() -> None:
                  "yield at a merge from a foe lane"):  # fmt: skip
         assert seen[kind] > 0, (kind, seen)
     assert compared > 4_000, compared
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _occupancy_numpy(
+    path: ReferencePath,
+    objects: ObjectTracks,
+    t: np.ndarray,
+    half_width: float,
+    cfg: ObstacleConfig,
+) -> Occupancy:
+    """occupancy as numpy computes it, object by object: the knots in the Frenet frame,
+    interpolated at t, the boxes with their segments' headings clipped to the corridor (the
+    kernel's steps, without its prefilter grid and its reuse of a repeated heading's cosine
+    and sine)."""
+    n, steps = len(objects), t.size
+    inside, aligned = np.zeros((n, steps), bool), np.zeros((n, steps), bool)
+    s_lo, s_hi = np.full((n, steps), np.nan), np.full((n, steps), np.nan)
+    speed = np.zeros((n, steps))
+    knots = objects.knots
+    heads = segment_headings(knots, objects.heading)
+    path_s, path_h = path.s, path.projection_arrays()[5]
+    for i in range(n):
+        s_k, d_k = path.to_frenet(knots[i])
+        diag = 0.5 * np.hypot(objects.length[i], objects.width[i])
+        if not np.abs(d_k).min() <= diag + half_width + cfg.prefilter_margin:
+            continue
+        segments = knots.shape[1] - 1
+        u = t / objects.traj_dt[i]
+        seg = np.minimum(np.floor(u), segments - 1).astype(int)
+        w = np.clip(u - seg, 0.0, 1.0)
+        s_c = s_k[seg] * (1.0 - w) + s_k[seg + 1] * w
+        d_c = d_k[seg] * (1.0 - w) + d_k[seg + 1] * w
+        at = np.clip(s_c, path_s[0], path_s[-1])
+        phi = _wrap(heads[i][seg] - _wrap(np.interp(at, path_s, path_h)))
+        lo, hi, ok = clip_boxes_to_band(
+            s_c, d_c, phi, objects.length[i], objects.width[i], half_width
+        )
+        inside[i] = ok & (np.abs(d_c) <= half_width + diag)
+        s_lo[i], s_hi[i] = np.where(inside[i], lo, np.nan), np.where(inside[i], hi, np.nan)
+        aligned[i] = inside[i] & (np.abs(phi) < cfg.lead_heading_threshold)
+        dt = t[1] - t[0]
+        sp = np.empty(steps)
+        sp[1:-1] = (s_c[2:] - s_c[:-2]) / (2.0 * dt)
+        sp[0], sp[-1] = (s_c[1] - s_c[0]) / dt, (s_c[-1] - s_c[-2]) / dt
+        speed[i] = np.maximum(sp, 0.0)
+    return Occupancy(t, inside, s_lo, s_hi, aligned, speed)
+
+
+def test_the_compiled_occupancy_is_its_numpy_form() -> None:
+    """The objects of every example, and 30 variants of each (moved, turned, standing), on
+    the ego's path (straight and turning): the occupancy of the numpy steps the kernel fused,
+    the same steps inside and aligned, the extents and speeds to 1e-9."""
+    rng = np.random.default_rng(5)
+    cfg = ObstacleConfig()
+    t = np.arange(101) * 0.1
+    compared, standing = 0, 0
+    for example in sorted(EXAMPLES.glob("*.json")):
+        scene = Scenario.load(example)
+        if not len(scene.objects):
+            continue
+        path = prepare(scene).road.path
+        half_width = 0.5 * scene.ego.width + cfg.lateral_margin
+        for k in range(31):
+            objects = scene.objects if k == 0 else _moved_tracks(scene.objects, rng)
+            got = occupancy(path, objects, t, half_width, cfg)
+            want = _occupancy_numpy(path, objects, t, half_width, cfg)
+            for name in ("inside", "aligned"):
+                np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
+            # The knots' Frenet coordinates come from the kernel's own projection there, from
+            # to_frenet here: they may differ in the last bit (1e-13 m).
+            for name in ("s_lo", "s_hi", "speed_along"):
+                np.testing.assert_allclose(
+                    getattr(got, name), getattr(want, name), rtol=0, atol=1e-9
+                )
+            compared += int(want.inside.any(axis=1).sum())
+            standing += int((want.inside.all(axis=1) & (want.speed_along.max(axis=1) == 0.0)).sum())
+    assert compared > 200 and standing > 40, (compared, standing)
+
+
+def _moved_tracks(objects: ObjectTracks, rng: np.random.Generator) -> ObjectTracks:
+    """The objects shifted by up to 3 m and turned by up to 0.3 rad about where they are, a
+    third of them standing there."""
+    shift = rng.uniform(-3.0, 3.0, (len(objects), 2))
+    turn = rng.uniform(-0.3, 0.3, len(objects))
+    start = np.stack([objects.x, objects.y], -1)[:, None, :]
+    rel = objects.traj - start
+    c, s = np.cos(turn)[:, None], np.sin(turn)[:, None]
+    rotated = np.stack([c * rel[..., 0] - s * rel[..., 1], s * rel[..., 0] + c * rel[..., 1]], -1)
+    stand = rng.random(len(objects)) < 1 / 3
+    traj = np.where(stand[:, None, None], start, start + rotated) + shift[:, None, :]
+    return replace(
+        objects,
+        traj=traj,
+        x=objects.x + shift[:, 0],
+        y=objects.y + shift[:, 1],
+        heading=objects.heading + turn,
+    )
