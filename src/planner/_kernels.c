@@ -1212,6 +1212,28 @@ done:
     return result;
 }
 
+/* follow_rows's rows (n,) each; see there. */
+static void fill_follow_rows(const uint8_t *following, const double *base, const double *v_hat,
+                             const double *v_bound, const double *brake_s, const double *brake_v,
+                             const double *s_hold, Py_ssize_t n, double follow_time,
+                             double rss_decel, double interior, double s0, double *coef_out,
+                             double *fmax_out, double *vmax_out) {
+    double two_decel = 2.0 * rss_decel;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double v = v_hat[k];
+        double c = following[k] ? follow_time + v / rss_decel : 1.0;
+        double rss = v * follow_time + v * v / two_decel;
+        double fmax = np_maximum(base[k] - rss + c * v, brake_s[k] + c * (brake_v[k] + interior));
+        double lift = brake_v[k] > v_bound[k] ? interior : 0.0;
+        double vmax = np_maximum(v_bound[k], brake_v[k] + lift);
+        if (s_hold[k] + c * vmax <= fmax) fmax = INFINITY;
+        int follows = isfinite(fmax);
+        coef_out[k] = follows ? c : 1.0;
+        fmax_out[k] = follows ? fmax - s0 : INFINITY;
+        vmax_out[k] = vmax;
+    }
+}
+
 /* follow_rows(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold, follow_time,
  *             rss_decel, interior, s0, coef, follow_max, v_max):
  * one solve's linearised RSS rows and speed bounds (planner.planner._solve_under_holds), each
@@ -1237,24 +1259,8 @@ static PyObject *follow_rows(PyObject *self, PyObject *args) {
                                     "brake_v", "s_hold", "coef", "follow_max", "v_max"};
     for (int i = 0; i < 10; i++)
         if (get_buffer(o[i], &b[i], i == 0 ? '?' : 'd', n, i >= 7, names[i]) < 0) goto done;
-    const uint8_t *following = b[0].buf;
-    const double *base = b[1].buf, *v_hat = b[2].buf, *v_bound = b[3].buf;
-    const double *brake_s = b[4].buf, *brake_v = b[5].buf, *s_hold = b[6].buf;
-    double *coef_out = b[7].buf, *fmax_out = b[8].buf, *vmax_out = b[9].buf;
-    double two_decel = 2.0 * rss_decel;
-    for (Py_ssize_t k = 0; k < n; k++) {
-        double v = v_hat[k];
-        double c = following[k] ? follow_time + v / rss_decel : 1.0;
-        double rss = v * follow_time + v * v / two_decel;
-        double fmax = np_maximum(base[k] - rss + c * v, brake_s[k] + c * (brake_v[k] + interior));
-        double lift = brake_v[k] > v_bound[k] ? interior : 0.0;
-        double vmax = np_maximum(v_bound[k], brake_v[k] + lift);
-        if (s_hold[k] + c * vmax <= fmax) fmax = INFINITY;
-        int follows = isfinite(fmax);
-        coef_out[k] = follows ? c : 1.0;
-        fmax_out[k] = follows ? fmax - s0 : INFINITY;
-        vmax_out[k] = vmax;
-    }
+    fill_follow_rows(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, b[6].buf, n,
+                     follow_time, rss_decel, interior, s0, b[7].buf, b[8].buf, b[9].buf);
     result = Py_NewRef(Py_None);
 done:
     release_buffers(b, 10);
@@ -1309,6 +1315,62 @@ done:
     return result;
 }
 
+/* What of the speed QP depends on (N, dt, cost, limits) alone: the bounds' templates (M,),
+ * A's values (nnz,) and the indices (N+1,) of the follow rows' position and speed entries. */
+typedef struct {
+    const double *lower, *upper, *a;
+    const int64_t *position_index, *coef_index;
+    Py_ssize_t m, nnz;
+} SpeedTemplates;
+
+/* speed_qp_vectors's vectors for one problem (its arrays (n1,) each); see there. Returns -1
+ * with SpeedProblem.validate's ValueError for an invalid problem. */
+static int fill_speed_qp(const double *v_ref, const double *v_max, const double *s_max,
+                         const double *s_min, const double *coef, const double *fmax,
+                         Py_ssize_t n1, double s0, double v0, double a0, double q_scale,
+                         double norm, const SpeedTemplates *tp, double *q, double *lower,
+                         double *upper, double *a_data) {
+    Py_ssize_t steps = n1 - 1, m = tp->m, nnz = tp->nnz;
+    const int64_t *pos_i = tp->position_index, *coef_i = tp->coef_index;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        if (!isfinite(v_ref[k]) || isnan(v_max[k])) {
+            PyErr_SetString(PyExc_ValueError,
+                            "SpeedProblem: v_ref must be finite and v_max not NaN");
+            return -1;
+        }
+    }
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        if (!(coef[k] > 0.0)) {
+            PyErr_SetString(PyExc_ValueError, "SpeedProblem: follow_coef must be > 0");
+            return -1;
+        }
+        if (pos_i[k] < 0 || pos_i[k] >= nnz || coef_i[k] < 0 || coef_i[k] >= nnz) {
+            PyErr_SetString(PyExc_ValueError, "speed_qp_vectors: index out of range");
+            return -1;
+        }
+    }
+    memcpy(a_data, tp->a, sizeof(double) * (size_t)nnz);
+    memcpy(lower, tp->lower, sizeof(double) * (size_t)m);
+    memcpy(upper, tp->upper, sizeof(double) * (size_t)m);
+    for (Py_ssize_t k = 0; k < 3 * n1; k++) q[k] = 0.0;
+    for (Py_ssize_t k = 1; k < n1; k++) q[n1 + k] = q_scale * v_ref[k];
+    /* Rows: dynamics (2N) | s box | v box | a box (N+1 each) | jerk (N) | follow (N+1). */
+    Py_ssize_t s_rows = 2 * steps, v_rows = s_rows + n1, a_rows = v_rows + n1, follow = m - n1;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        double scale = norm == 0.0 ? 1.0 : norm / sqrt(1.0 + coef[k] * coef[k]);
+        a_data[pos_i[k]] = scale;
+        a_data[coef_i[k]] = scale * coef[k];
+        lower[s_rows + k] = s_min[k];
+        upper[s_rows + k] = s_max[k];
+        upper[v_rows + k] = v_max[k];
+        upper[follow + k] = scale * fmax[k];
+    }
+    lower[s_rows] = upper[s_rows] = s0;
+    lower[v_rows] = upper[v_rows] = v0;
+    lower[a_rows] = upper[a_rows] = a0;
+    return 0;
+}
+
 /* speed_qp_vectors(v_ref, v_max, s_max, s_min, follow_coef, follow_max, s0, v0, a0, q_scale,
  *                  row_norm, lower_template, upper_template, a_template, position_index,
  *                  coef_index, q, lower, upper, a_data):
@@ -1346,49 +1408,78 @@ static PyObject *speed_qp_vectors(PyObject *self, PyObject *args) {
         char kind = (i == 9 || i == 10) ? 'i' : 'd';
         if (get_buffer(o[i], &b[i], kind, counts[i], i >= 11, names[i]) < 0) goto done;
     }
-    const double *v_ref = b[0].buf, *v_max = b[1].buf, *s_max = b[2].buf, *s_min = b[3].buf;
-    const double *coef = b[4].buf, *fmax = b[5].buf, *lo_t = b[6].buf, *up_t = b[7].buf;
-    const double *a_t = b[8].buf;
-    const int64_t *pos_i = b[9].buf, *coef_i = b[10].buf;
-    double *q = b[11].buf, *lower = b[12].buf, *upper = b[13].buf, *a_data = b[14].buf;
-    for (Py_ssize_t k = 0; k < n1; k++) {
-        if (!isfinite(v_ref[k]) || isnan(v_max[k])) {
-            PyErr_SetString(PyExc_ValueError,
-                            "SpeedProblem: v_ref must be finite and v_max not NaN");
-            goto done;
-        }
-    }
-    for (Py_ssize_t k = 0; k < n1; k++) {
-        if (!(coef[k] > 0.0)) {
-            PyErr_SetString(PyExc_ValueError, "SpeedProblem: follow_coef must be > 0");
-            goto done;
-        }
-        if (pos_i[k] < 0 || pos_i[k] >= nnz || coef_i[k] < 0 || coef_i[k] >= nnz) {
-            PyErr_SetString(PyExc_ValueError, "speed_qp_vectors: index out of range");
-            goto done;
-        }
-    }
-    memcpy(a_data, a_t, sizeof(double) * (size_t)nnz);
-    memcpy(lower, lo_t, sizeof(double) * (size_t)m);
-    memcpy(upper, up_t, sizeof(double) * (size_t)m);
-    for (Py_ssize_t k = 0; k < 3 * n1; k++) q[k] = 0.0;
-    for (Py_ssize_t k = 1; k < n1; k++) q[n1 + k] = q_scale * v_ref[k];
-    /* Rows: dynamics (2N) | s box | v box | a box (N+1 each) | jerk (N) | follow (N+1). */
-    Py_ssize_t s_rows = 2 * steps, v_rows = s_rows + n1, a_rows = v_rows + n1, follow = m - n1;
-    for (Py_ssize_t k = 0; k < n1; k++) {
-        double scale = norm == 0.0 ? 1.0 : norm / sqrt(1.0 + coef[k] * coef[k]);
-        a_data[pos_i[k]] = scale;
-        a_data[coef_i[k]] = scale * coef[k];
-        lower[s_rows + k] = s_min[k];
-        upper[s_rows + k] = s_max[k];
-        upper[v_rows + k] = v_max[k];
-        upper[follow + k] = scale * fmax[k];
-    }
-    lower[s_rows] = upper[s_rows] = s0;
-    lower[v_rows] = upper[v_rows] = v0;
-    lower[a_rows] = upper[a_rows] = a0;
+    SpeedTemplates tp = {b[6].buf, b[7].buf, b[8].buf, b[9].buf, b[10].buf, m, nnz};
+    if (fill_speed_qp(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, n1, s0, v0, a0,
+                      q_scale, norm, &tp, b[11].buf, b[12].buf, b[13].buf, b[14].buf) < 0)
+        goto done;
     result = Py_NewRef(Py_None);
 done:
+    release_buffers(b, NB);
+    return result;
+}
+
+/* follow_speed_qp(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold,
+ *                 follow_time, rss_decel, interior, s0, v0, a0, q_scale, row_norm,
+ *                 lower_template, upper_template, a_template, position_index, coef_index, q,
+ *                 lower, upper, a_data, follow_max):
+ * one solve of planner.planner._solve_under_holds in one call: follow_rows, then
+ * speed_qp_vectors of the SpeedProblem it builds from them (positions relative to s0: the
+ * reference speed v_bound, the rows' speed bound and follow rows, s_max = s_hold - s0, no
+ * s_min, the initial state (0, v0, a0)). Writes q, lower, upper and a_data as
+ * speed_qp_vectors does, and the rows' follow_max (N+1,). */
+static PyObject *follow_speed_qp(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 17 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double follow_time, rss_decel, interior, s0, v0, a0, q_scale, norm;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOddddddddOOOOOOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &follow_time, &rss_decel, &interior, &s0, &v0, &a0,
+                          &q_scale, &norm, &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
+                          &o[14], &o[15], &o[16]))
+        return NULL;
+    PyObject *result = NULL;
+    double *work = NULL;
+    Py_ssize_t n1 = item_count(o[1]), m = item_count(o[7]), nnz = item_count(o[9]);
+    if (n1 < 0 || m < 0 || nnz < 0) return NULL;
+    Py_ssize_t steps = n1 - 1;
+    if (n1 < 2 || m != 2 * steps + 3 * n1 + steps + n1) {
+        PyErr_SetString(PyExc_ValueError, "follow_speed_qp: bounds do not fit the steps");
+        return NULL;
+    }
+    static const char *names[NB] = {
+        "following",      "follow_base",    "v_hat",      "v_bound",        "brake_s",
+        "brake_v",        "s_hold",         "lower_template", "upper_template", "a_template",
+        "position_index", "coef_index",     "q",          "lower",          "upper",
+        "a_data",         "follow_max"};
+    const Py_ssize_t counts[NB] = {n1, n1, n1, n1, n1, n1,     n1, m, m,
+                                   nnz, n1, n1, 3 * n1, m, m, nnz, n1};
+    for (int i = 0; i < NB; i++) {
+        char kind = i == 0 ? '?' : ((i == 10 || i == 11) ? 'i' : 'd');
+        if (get_buffer(o[i], &b[i], kind, counts[i], i >= 12, names[i]) < 0) goto done;
+    }
+    work = malloc(sizeof(double) * (size_t)(4 * n1));
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
+    const double *s_hold = b[6].buf;
+    double *follow_max = b[16].buf;
+    fill_follow_rows(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, s_hold, n1,
+                     follow_time, rss_decel, interior, s0, coef, follow_max, v_max);
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        s_max[k] = s_hold[k] - s0;
+        s_min[k] = -INFINITY;
+    }
+    SpeedTemplates tp = {b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, m, nnz};
+    if (fill_speed_qp(b[3].buf, v_max, s_max, s_min, coef, follow_max, n1, 0.0, v0, a0, q_scale,
+                      norm, &tp, b[12].buf, b[13].buf, b[14].buf, b[15].buf) < 0)
+        goto done;
+    result = Py_NewRef(Py_None);
+done:
+    free(work);
     release_buffers(b, NB);
     return result;
 }
@@ -1818,6 +1909,8 @@ static PyMethodDef methods[] = {
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {"speed_qp_vectors", speed_qp_vectors, METH_VARARGS,
      "The speed QP's vectors and follow-row values for one problem (planner.speed_qp)."},
+    {"follow_speed_qp", follow_speed_qp, METH_VARARGS,
+     "One speed solve's follow rows and QP vectors (planner.planner)."},
     {"object_decision", object_decision, METH_VARARGS,
      "One object's decision and constraint from its occupancy (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};

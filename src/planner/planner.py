@@ -57,10 +57,10 @@ from planner.profiles import (
     velocity_profile,
     velocity_trajectory,
 )
-from planner.qp import clear_qp_cache, constraint_violation, solve
+from planner.qp import QuadraticProgram, clear_qp_cache, constraint_violation, solve
 from planner.route import find_route
 from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
-from planner.speed_qp import MotionLimits, SpeedProblem, build_speed_qp
+from planner.speed_qp import MotionLimits, follow_row_norm, speed_qp_buffers, speed_qp_parts
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
 # until they move by less than this [m/s].
@@ -353,21 +353,16 @@ def _head(profile: JerkLimitedProfile, count: int) -> JerkLimitedProfile:
     return JerkLimitedProfile(profile.t[k], profile.s[k], profile.v[k], profile.a[k])
 
 
-def _brake_feasible(
-    brake: JerkLimitedProfile,
-    road_limit: np.ndarray | None,
-    path: ReferencePath,
-    s_stop: float,
+def _keeps_road_limit(
+    brake: JerkLimitedProfile, road_limit: np.ndarray, path: ReferencePath
 ) -> bool:
-    """Whether a tier's hardest jerk-limited stop keeps to the road's speed limits (within
-    _RAMP_TOLERANCE; skipped when road_limit is None) and stops before s_stop. If even this
-    stop cannot, no trajectory with the tier's limits can; if it can, the QP is feasible, since
-    its speed bound is never below this stop's speed."""
-    if road_limit is not None:
-        over = brake.v - np.interp(brake.s, path.s, road_limit)
-        if (over > _RAMP_TOLERANCE).any():
-            return False
-    return bool(brake.s[-1] <= s_stop + 1.0e-6)
+    """Whether a tier's hardest jerk-limited stop keeps to the road's speed limits (K,) [m/s]
+    along the path (within _RAMP_TOLERANCE). With a stop before the position the plan must
+    stop at, this is what makes a tier feasible: if even this stop breaks them, no trajectory
+    with the tier's limits keeps them; if it keeps them, the QP is feasible, since its speed
+    bound is never below this stop's speed."""
+    over = brake.v - np.interp(brake.s, path.s, road_limit)
+    return not bool((over > _RAMP_TOLERANCE).any())
 
 
 def _bounds_at(envelope: np.ndarray, path: ReferencePath, s: np.ndarray) -> np.ndarray:
@@ -438,12 +433,18 @@ class TierStart:
         brake: Its first N+1 samples.
         guess: The initial guess (s, v, a), each (N+1,), under the road's own envelope.
         ramp: Its Ruckig ramp along s (for guesses under other envelopes).
+        keeps_road_limit: Whether brake_full keeps to the road's speed limits
+            (_keeps_road_limit).
+        brake_rss: (N+1,) brake's positions plus the ego's part of the RSS distance at its
+            speeds [m]: the follow bases no plan of the tier can keep below.
     """
 
     brake_full: JerkLimitedProfile
     brake: JerkLimitedProfile
     guess: tuple[np.ndarray, np.ndarray, np.ndarray]
     ramp: GuessRamp
+    keeps_road_limit: bool
+    brake_rss: np.ndarray
 
 
 @functools.lru_cache(maxsize=4096)
@@ -476,7 +477,12 @@ def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: s
     guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim, ramp)
     for array in guess:
         array.setflags(write=False)
-    return TierStart(brake_full, _head(brake_full, n + 1), guess, ramp)
+    brake = _head(brake_full, n + 1)
+    rss = config.obstacles
+    brake_rss = brake.s + _rss(brake.v, rss.idle_time, -rss.ego_min_accel)
+    brake_rss.setflags(write=False)
+    keeps = _keeps_road_limit(brake_full, road.road_limit, road.path)
+    return TierStart(brake_full, brake, guess, ramp, keeps, brake_rss)
 
 
 @functools.lru_cache(maxsize=4096)
@@ -517,8 +523,6 @@ def solve_speed(
     n = config.horizon.steps
     t = np.arange(n + 1) * config.horizon.dt
     a0 = 0.0
-    follow_time = config.obstacles.idle_time
-    rss_decel = -config.obstacles.ego_min_accel
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
     contact: np.ndarray | None = None
@@ -538,9 +542,11 @@ def solve_speed(
         decel = -lim.min_accel
         start = tier_start(road, v0, config, tier.name)
         brake_full, brake = start.brake_full, start.brake
-        # (The road's own limits: the stop is checked as a position, s_stop.)
-        road_limit = None if tier.raise_speed_bound else road.road_limit
-        if not _brake_feasible(brake_full, road_limit, path, s_stop):
+        # The tier's hardest stop must keep to the road's own limits (unless the tier raises
+        # the speed bound) and stop before s_stop.
+        if not (tier.raise_speed_bound or start.keeps_road_limit):
+            continue
+        if not brake_full.s[-1] <= s_stop + 1.0e-6:
             continue
         # Position bounds must hold even for the hardest stop, or the tier cannot work.
         if (brake.s > s_max + 1.0e-6).any():
@@ -559,8 +565,7 @@ def solve_speed(
             if contact is None
             else np.minimum(s_max, np.maximum(contact, brake.s + _CONTACT_MARGIN))
         )
-        brake_rss = brake.s + _rss(brake.v, follow_time, rss_decel)
-        if (brake_rss > follow_base + 1.0e-6).any():
+        if (start.brake_rss > follow_base + 1.0e-6).any():
             if tier.name == "comfortable":
                 continue
             relaxed = (*relaxed, "rss")
@@ -642,7 +647,8 @@ def _solve_under_holds(
     solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     y0: np.ndarray | None = None
     following = np.isfinite(follow_base)
-    s_max_rel, s_min_rel = s_hold - s0, np.full(s_hold.size, -np.inf)
+    parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
+    layout, mats = parts.layout, parts.matrices
     solve_time, iterations = 0.0, 0
     for _ in range(_MAX_BOUND_ITERATIONS):
         # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
@@ -652,10 +658,13 @@ def _solve_under_holds(
         # Never tighter than what the hardest stop achieves (that keeps the QP feasible); the
         # speed bound never below that stop's speed (plus _INTERIOR_MARGIN where it would be).
         # A follow row that the position and speed bounds already imply is dropped: it cannot
-        # bind, and left in it would still nudge ADMM's iterates. (The element-wise maths runs
-        # in the compiled planner._kernels.)
-        coef, follow_max, v_max = (np.empty(s_hold.size) for _ in range(3))
-        _kernels.follow_rows(
+        # bind, and left in it would still nudge ADMM's iterates. The rows and the QP's
+        # vectors are filled in one compiled call, planner._kernels.follow_speed_qp: its
+        # follow_rows, then the SpeedProblem build_speed_qp would assemble from them (v_ref
+        # v_bound, s_max s_hold, positions relative to s0; tests/planner/test_kernels.py).
+        q, lower, upper, A = speed_qp_buffers(parts)
+        follow_max = np.empty(s_hold.size)
+        _kernels.follow_speed_qp(
             following,
             follow_base,
             v_hat,
@@ -667,23 +676,22 @@ def _solve_under_holds(
             rss_decel,
             _INTERIOR_MARGIN,
             s0,
-            coef,
+            v0,
+            a0,
+            parts.q_scale,
+            follow_row_norm(),
+            parts.lower,
+            parts.upper,
+            mats.A.data,
+            mats.position_index,
+            mats.coef_index,
+            q,
+            lower,
+            upper,
+            A.data,
             follow_max,
-            v_max,
         )
-        problem = SpeedProblem(
-            dt=config.horizon.dt,
-            s0=0.0,
-            v0=v0,
-            a0=a0,
-            v_ref=v_bound,
-            v_max=v_max,
-            s_max=s_max_rel,
-            s_min=s_min_rel,
-            follow_coef=coef,
-            follow_max=follow_max,
-        )
-        qp, layout = build_speed_qp(problem, lim, config.cost)
+        qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
         result = solve(qp, x0, config.solver, y0)
         solve_time += result.solve_time_s
         iterations += result.iterations

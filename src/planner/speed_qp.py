@@ -316,6 +316,58 @@ def speed_layout(steps: int) -> SpeedLayout:
     return SpeedLayout(steps)
 
 
+@dataclass(frozen=True, eq=False)
+class SpeedQPParts:
+    """What the speed QP of (N, dt, cost, limits) shares with every problem (cached: one
+    instance per tuple; arrays read-only).
+
+    Attributes:
+        layout: The variables' and rows' layout.
+        matrices: P, A (its values with unit follow rows) and where the follow entries sit.
+        lower: (M,) the bounds' template: the rows that depend on (N, limits) alone filled in.
+        upper: (M,) likewise.
+        q_scale: The linear cost's factor on v_ref, -2 dt w_v.
+    """
+
+    layout: SpeedLayout
+    matrices: SpeedMatrices
+    lower: np.ndarray
+    upper: np.ndarray
+    q_scale: float
+
+
+@functools.lru_cache(maxsize=64)
+def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits) -> SpeedQPParts:
+    """The shared part of every speed QP of (N, dt, cost, limits) (cached)."""
+    lower, upper = _bound_templates(steps, limits)
+    return SpeedQPParts(
+        layout=speed_layout(steps),
+        matrices=speed_qp_matrices(steps, dt, cost),
+        lower=lower,
+        upper=upper,
+        q_scale=-2.0 * dt * cost.speed_weight,
+    )
+
+
+def follow_row_norm() -> float:
+    """FOLLOW_ROW_NORM as the kernels read it: 0 for unscaled rows (read at each build)."""
+    return 0.0 if FOLLOW_ROW_NORM is None else FOLLOW_ROW_NORM
+
+
+def speed_qp_buffers(
+    parts: SpeedQPParts,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, sparse.csc_matrix]:
+    """New q (n,), l (M,), u (M,) and A (a shallow copy of the matrices' A, sharing its
+    read-only pattern, with its own values) for one problem, to be filled by a kernel."""
+    layout, template = parts.layout, parts.matrices.A
+    # A shallow copy sharing the pattern with new values: the constructor would check the
+    # pattern again, 20 us a build.
+    A = copy.copy(template)
+    A.data = np.empty_like(template.data)
+    q = np.empty(layout.size)
+    return q, np.empty(layout.num_constraints), np.empty(layout.num_constraints), A
+
+
 def build_speed_qp(
     problem: SpeedProblem, limits: MotionLimits, cost: CostConfig
 ) -> tuple[QuadraticProgram, SpeedLayout]:
@@ -323,19 +375,9 @@ def build_speed_qp(
     matrices and bound templates of (N, dt, cost, limits), and the vectors and the follow rows'
     values of this problem, filled by the compiled planner._kernels.speed_qp_vectors (which
     checks the problem as SpeedProblem.validate does; wrong shapes are a ValueError too)."""
-    layout = speed_layout(problem.steps)
-    n, n1, dt = layout.steps, layout.n1, problem.dt
-    mats = speed_qp_matrices(n, dt, cost)
-    template_lower, template_upper = _bound_templates(n, limits)
-    A = copy.copy(mats.A)
-    # A shallow copy sharing the (read-only) pattern with new values: the constructor would
-    # check the pattern again, 20 us a build.
-    A.data = np.empty_like(mats.A.data)
-    q, lower, upper = (
-        np.empty(layout.size),
-        np.empty(layout.num_constraints),
-        np.empty(layout.num_constraints),
-    )
+    parts = speed_qp_parts(problem.steps, problem.dt, cost, limits)
+    n1, mats = parts.layout.n1, parts.matrices
+    q, lower, upper, A = speed_qp_buffers(parts)
     _kernels.speed_qp_vectors(
         _float_vector(problem, "v_ref", n1),
         _float_vector(problem, "v_max", n1),
@@ -346,10 +388,10 @@ def build_speed_qp(
         float(problem.s0),
         float(problem.v0),
         float(problem.a0),
-        -2.0 * dt * cost.speed_weight,
-        0.0 if FOLLOW_ROW_NORM is None else FOLLOW_ROW_NORM,
-        template_lower,
-        template_upper,
+        parts.q_scale,
+        follow_row_norm(),
+        parts.lower,
+        parts.upper,
         mats.A.data,
         mats.position_index,
         mats.coef_index,
@@ -360,7 +402,7 @@ def build_speed_qp(
     )
     # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
     qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
-    return qp, layout
+    return qp, parts.layout
 
 
 def _float_vector(problem: SpeedProblem, name: str, n1: int) -> np.ndarray:

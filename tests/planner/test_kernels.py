@@ -8,6 +8,15 @@ import numpy as np
 import pytest
 
 from planner import _kernels
+from planner.config import CostConfig
+from planner.speed_qp import (
+    MotionLimits,
+    SpeedProblem,
+    build_speed_qp,
+    follow_row_norm,
+    speed_qp_buffers,
+    speed_qp_parts,
+)
 
 FOLLOW_TIME, RSS_DECEL, INTERIOR, TOLERANCE = 2.0, 1.0, 0.3, 0.1
 
@@ -136,3 +145,63 @@ def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
     x["v_hat"] = x["v_hat"][:-1]
     with pytest.raises(ValueError, match="v_hat: expected 51 items, got 50"):
         _follow_rows(x)
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_the_fused_follow_qp_is_follow_rows_then_build_speed_qp_bit_for_bit(seed: int) -> None:
+    """follow_speed_qp, which the planner calls once a solve, gives the QP that follow_rows
+    and build_speed_qp of the SpeedProblem made from its rows give (relative to s0)."""
+    x = _inputs(np.random.default_rng(seed))
+    limits = MotionLimits(-1.0, 1.0, -1.0, 1.0)
+    cost, dt, v0, a0 = CostConfig(), 0.1, float(x["v_hat"][0]), 0.3
+    coef, follow_max, v_max = _follow_rows(x)
+    n1 = coef.size
+    problem = SpeedProblem(
+        dt=dt,
+        s0=0.0,
+        v0=v0,
+        a0=a0,
+        v_ref=x["v_bound"],
+        v_max=v_max,
+        s_max=x["s_hold"] - x["s0"],
+        s_min=np.full(n1, -np.inf),
+        follow_coef=coef,
+        follow_max=follow_max,
+    )
+    expected, _ = build_speed_qp(problem, limits, cost)
+    parts = speed_qp_parts(n1 - 1, dt, cost, limits)
+    q, lower, upper, A = speed_qp_buffers(parts)
+    got_max = np.empty(n1)
+    mats = parts.matrices
+    _kernels.follow_speed_qp(
+        np.isfinite(x["follow_base"]),
+        x["follow_base"],
+        x["v_hat"],
+        x["v_bound"],
+        x["brake_s"],
+        x["brake_v"],
+        x["s_hold"],
+        FOLLOW_TIME,
+        RSS_DECEL,
+        INTERIOR,
+        x["s0"],
+        v0,
+        a0,
+        parts.q_scale,
+        follow_row_norm(),
+        parts.lower,
+        parts.upper,
+        mats.A.data,
+        mats.position_index,
+        mats.coef_index,
+        q,
+        lower,
+        upper,
+        A.data,
+        got_max,
+    )
+    np.testing.assert_array_equal(got_max, follow_max)
+    for got, want in ((q, expected.q), (lower, expected.l), (upper, expected.u)):
+        np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(A.data, expected.A.data)
+    assert A.indices is expected.A.indices and A.indptr is expected.A.indptr
