@@ -1212,7 +1212,13 @@ done:
     return result;
 }
 
-/* follow_rows's rows (n,) each; see there. */
+/* One solve's linearised RSS rows and speed bounds (planner.planner._solve_under_holds), each
+ * (N+1,): the tangent coefficient c = t_idle + v_hat / |a_e| where `following` (else 1), the
+ * right-hand side max(base - f(v_hat) + c v_hat, s_brake + c (v_brake + interior)) with
+ * f(v) = v t_idle + v^2 / (2 |a_e|), the speed bound max(v_bound, v_brake (+ interior where it
+ * exceeds v_bound)); a row the position and speed bounds imply (s_hold + c v_max <= rhs) is
+ * dropped. Writes coef (1 where dropped), follow_max relative to s0 (inf where dropped) and
+ * v_max. */
 static void fill_follow_rows(const uint8_t *following, const double *base, const double *v_hat,
                              const double *v_bound, const double *brake_s, const double *brake_v,
                              const double *s_hold, Py_ssize_t n, double follow_time,
@@ -1232,39 +1238,6 @@ static void fill_follow_rows(const uint8_t *following, const double *base, const
         fmax_out[k] = follows ? fmax - s0 : INFINITY;
         vmax_out[k] = vmax;
     }
-}
-
-/* follow_rows(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold, follow_time,
- *             rss_decel, interior, s0, coef, follow_max, v_max):
- * one solve's linearised RSS rows and speed bounds (planner.planner._solve_under_holds), each
- * (N+1,): the tangent coefficient c = t_idle + v_hat / |a_e| where `following` (else 1), the
- * right-hand side max(base - f(v_hat) + c v_hat, s_brake + c (v_brake + interior)) with
- * f(v) = v t_idle + v^2 / (2 |a_e|), the speed bound max(v_bound, v_brake (+ interior where it
- * exceeds v_bound)); a row the position and speed bounds imply (s_hold + c v_max <= rhs) is
- * dropped. Writes coef (1 where dropped), follow_max relative to s0 (inf where dropped) and
- * v_max. */
-static PyObject *follow_rows(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[10];
-    Py_buffer b[10];
-    double follow_time, rss_decel, interior, s0;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOddddOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
-                          &o[6], &follow_time, &rss_decel, &interior, &s0, &o[7], &o[8], &o[9]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[1]);
-    if (n < 0) return NULL;
-    static const char *names[10] = {"following", "follow_base", "v_hat", "v_bound", "brake_s",
-                                    "brake_v", "s_hold", "coef", "follow_max", "v_max"};
-    for (int i = 0; i < 10; i++)
-        if (get_buffer(o[i], &b[i], i == 0 ? '?' : 'd', n, i >= 7, names[i]) < 0) goto done;
-    fill_follow_rows(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, b[6].buf, n,
-                     follow_time, rss_decel, interior, s0, b[7].buf, b[8].buf, b[9].buf);
-    result = Py_NewRef(Py_None);
-done:
-    release_buffers(b, 10);
-    return result;
 }
 
 /* replace_speed_bounds(s, v, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
@@ -1422,7 +1395,7 @@ done:
  *                 follow_time, rss_decel, interior, s0, v0, a0, q_scale, row_norm,
  *                 lower_template, upper_template, a_template, position_index, coef_index, q,
  *                 lower, upper, a_data, follow_max):
- * one solve of planner.planner._solve_under_holds in one call: follow_rows, then
+ * one solve of planner.planner._solve_under_holds in one call: fill_follow_rows, then
  * speed_qp_vectors of the SpeedProblem it builds from them (positions relative to s0: the
  * reference speed v_bound, the rows' speed bound and follow rows, s_max = s_hold - s0, no
  * s_min, the initial state (0, v0, a0)). Writes q, lower, upper and a_data as
@@ -1895,8 +1868,6 @@ static PyMethodDef methods[] = {
      "s-extent of oriented boxes clipped to the band |d| <= half_width (planner.obstacles)."},
     {"box_collisions", box_collisions, METH_VARARGS,
      "Objects whose predicted box overlaps the ego's planned box (planner.planner)."},
-    {"follow_rows", follow_rows, METH_VARARGS,
-     "One speed solve's linearised RSS rows and speed bounds (planner.planner)."},
     {"replace_speed_bounds", replace_speed_bounds, METH_VARARGS,
      "The speed bounds re-placed at a speed solution's positions (planner.planner)."},
     {"sample_phases", sample_phases, METH_VARARGS,

@@ -205,23 +205,6 @@ def follow_speed_qp(
     follow_max: np.ndarray,
     /,
 ) -> None: ...
-def follow_rows(
-    following: np.ndarray,
-    follow_base: np.ndarray,
-    v_hat: np.ndarray,
-    v_bound: np.ndarray,
-    brake_s: np.ndarray,
-    brake_v: np.ndarray,
-    s_hold: np.ndarray,
-    follow_time: float,
-    rss_decel: float,
-    interior: float,
-    s0: float,
-    coef: np.ndarray,
-    follow_max: np.ndarray,
-    v_max: np.ndarray,
-    /,
-) -> None: ...
 def replace_speed_bounds(
     s: np.ndarray,
     v: np.ndarray,

@@ -660,7 +660,7 @@ def _solve_under_holds(
         # A follow row that the position and speed bounds already imply is dropped: it cannot
         # bind, and left in it would still nudge ADMM's iterates. The rows and the QP's
         # vectors are filled in one compiled call, planner._kernels.follow_speed_qp: its
-        # follow_rows, then the SpeedProblem build_speed_qp would assemble from them (v_ref
+        # follow rows, then the SpeedProblem build_speed_qp would assemble from them (v_ref
         # v_bound, s_max s_hold, positions relative to s0; tests/planner/test_kernels.py).
         q, lower, upper, A = speed_qp_buffers(parts)
         follow_max = np.empty(s_hold.size)

@@ -9,6 +9,7 @@ import pytest
 
 from planner import _kernels
 from planner.config import CostConfig
+from planner.qp import QuadraticProgram
 from planner.speed_qp import (
     MotionLimits,
     SpeedProblem,
@@ -54,124 +55,15 @@ def _follow_rows_numpy(x: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.where(follows, coef, 1.0), np.where(follows, follow_max - x["s0"], np.inf), v_max
 
 
-def _follow_rows(x: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    n = x["follow_base"].size
-    coef, follow_max, v_max = np.empty(n), np.empty(n), np.empty(n)
-    _kernels.follow_rows(
-        np.isfinite(x["follow_base"]),
-        x["follow_base"],
-        x["v_hat"],
-        x["v_bound"],
-        x["brake_s"],
-        x["brake_v"],
-        x["s_hold"],
-        FOLLOW_TIME,
-        RSS_DECEL,
-        INTERIOR,
-        x["s0"],
-        coef,
-        follow_max,
-        v_max,
-    )
-    return coef, follow_max, v_max
+LIMITS, DT = MotionLimits(-1.0, 1.0, -1.0, 1.0), 0.1
 
 
-@pytest.mark.parametrize("seed", range(20))
-def test_follow_rows_are_bit_for_bit_their_numpy_form(seed: int) -> None:
-    x = _inputs(np.random.default_rng(seed))
-    for got, expected in zip(_follow_rows(x), _follow_rows_numpy(x), strict=True):
-        np.testing.assert_array_equal(got, expected)
-
-
-def test_a_follow_row_the_position_bound_implies_is_dropped() -> None:
-    n = 3
-    x = {
-        "s0": 0.0,
-        "follow_base": np.array([100.0, 100.0, np.inf]),
-        "v_hat": np.full(n, 5.0),
-        "v_bound": np.full(n, 10.0),
-        "brake_s": np.zeros(n),
-        "brake_v": np.zeros(n),
-        "s_hold": np.array([10.0, np.inf, np.inf]),
-    }
-    coef, follow_max, v_max = _follow_rows(x)
-    # Row 0: s <= 10 and v <= 10 give s + 7 v <= 80, within 100 - 22.5 + 35 = 112.5.
-    assert coef[0] == 1.0 and follow_max[0] == np.inf
-    assert coef[1] == 7.0 and follow_max[1] == 112.5
-    assert follow_max[2] == np.inf and (v_max == 10.0).all()
-
-
-def _replace_numpy(x: dict, s: np.ndarray, v: np.ndarray, path_s, envelope, follow_max):
-    own = np.interp(s, path_s, envelope)
-    violated = v > np.maximum(own, x["brake_v"]) + TOLERANCE
-    tight = (v >= x["v_bound"] - TOLERANCE) & (own > x["v_bound"] + TOLERANCE)
-    moved = violated | tight
-    follows = np.isfinite(follow_max)
-    changed = bool(moved.any() or (np.abs(v - x["v_hat"])[follows] > TOLERANCE).any())
-    return np.where(moved, own, x["v_bound"]), changed
-
-
-@pytest.mark.parametrize("seed", range(20))
-def test_replaced_speed_bounds_are_bit_for_bit_their_numpy_form(seed: int) -> None:
-    rng = np.random.default_rng(100 + seed)
-    x = _inputs(rng)
-    path_s = x["s0"] - 20.0 + np.arange(800) * 0.5
-    envelope = np.minimum(rng.uniform(0.0, 15.0, path_s.size), 13.9)
-    s = np.sort(x["s0"] + rng.uniform(-1.0, 420.0, 51))  # some beyond the path's end
-    s[0] = x["s0"]
-    v = np.where(rng.random(51) < 0.5, x["v_bound"], rng.uniform(0.0, 15.0, 51))
-    _, follow_max, _ = _follow_rows(x)
-    out = np.empty(51)
-    changed = _kernels.replace_speed_bounds(
-        s,
-        v,
-        x["v_hat"],
-        x["v_bound"],
-        x["brake_v"],
-        follow_max,
-        path_s,
-        envelope,
-        0.5,
-        TOLERANCE,
-        out,
-    )
-    expected, expected_changed = _replace_numpy(x, s, v, path_s, envelope, follow_max)
-    np.testing.assert_array_equal(out, expected)
-    assert changed is expected_changed
-
-
-def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
-    x = _inputs(np.random.default_rng(0))
-    x["v_hat"] = x["v_hat"][:-1]
-    with pytest.raises(ValueError, match="v_hat: expected 51 items, got 50"):
-        _follow_rows(x)
-
-
-@pytest.mark.parametrize("seed", range(20))
-def test_the_fused_follow_qp_is_follow_rows_then_build_speed_qp_bit_for_bit(seed: int) -> None:
-    """follow_speed_qp, which the planner calls once a solve, gives the QP that follow_rows
-    and build_speed_qp of the SpeedProblem made from its rows give (relative to s0)."""
-    x = _inputs(np.random.default_rng(seed))
-    limits = MotionLimits(-1.0, 1.0, -1.0, 1.0)
-    cost, dt, v0, a0 = CostConfig(), 0.1, float(x["v_hat"][0]), 0.3
-    coef, follow_max, v_max = _follow_rows(x)
-    n1 = coef.size
-    problem = SpeedProblem(
-        dt=dt,
-        s0=0.0,
-        v0=v0,
-        a0=a0,
-        v_ref=x["v_bound"],
-        v_max=v_max,
-        s_max=x["s_hold"] - x["s0"],
-        s_min=np.full(n1, -np.inf),
-        follow_coef=coef,
-        follow_max=follow_max,
-    )
-    expected, _ = build_speed_qp(problem, limits, cost)
-    parts = speed_qp_parts(n1 - 1, dt, cost, limits)
+def _follow_qp(x: dict, v0: float = 5.0, a0: float = 0.3) -> tuple[QuadraticProgram, np.ndarray]:
+    """follow_speed_qp's QP and follow_max (relative to s0) for the inputs x."""
+    n1 = x["follow_base"].size
+    parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
     q, lower, upper, A = speed_qp_buffers(parts)
-    got_max = np.empty(n1)
+    follow_max = np.empty(n1)
     mats = parts.matrices
     _kernels.follow_speed_qp(
         np.isfinite(x["follow_base"]),
@@ -198,10 +90,109 @@ def test_the_fused_follow_qp_is_follow_rows_then_build_speed_qp_bit_for_bit(seed
         lower,
         upper,
         A.data,
-        got_max,
+        follow_max,
     )
+    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
+    return qp, follow_max
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_the_follow_qp_is_its_rows_numpy_form_in_build_speed_qp_bit_for_bit(seed: int) -> None:
+    """follow_speed_qp, which the planner calls once a solve, gives the follow rows of their
+    numpy form and the QP build_speed_qp makes of the SpeedProblem with them (positions
+    relative to s0)."""
+    x = _inputs(np.random.default_rng(seed))
+    v0, a0 = float(x["v_hat"][0]), 0.3
+    coef, follow_max, v_max = _follow_rows_numpy(x)
+    n1 = coef.size
+    problem = SpeedProblem(
+        dt=DT,
+        s0=0.0,
+        v0=v0,
+        a0=a0,
+        v_ref=x["v_bound"],
+        v_max=v_max,
+        s_max=x["s_hold"] - x["s0"],
+        s_min=np.full(n1, -np.inf),
+        follow_coef=coef,
+        follow_max=follow_max,
+    )
+    expected, _ = build_speed_qp(problem, LIMITS, CostConfig())
+    got, got_max = _follow_qp(x, v0, a0)
     np.testing.assert_array_equal(got_max, follow_max)
-    for got, want in ((q, expected.q), (lower, expected.l), (upper, expected.u)):
-        np.testing.assert_array_equal(got, want)
-    np.testing.assert_array_equal(A.data, expected.A.data)
-    assert A.indices is expected.A.indices and A.indptr is expected.A.indptr
+    for name in ("q", "l", "u"):
+        np.testing.assert_array_equal(getattr(got, name), getattr(expected, name))
+    np.testing.assert_array_equal(got.A.data, expected.A.data)
+    assert got.A.indices is expected.A.indices and got.A.indptr is expected.A.indptr
+
+
+def test_a_follow_row_the_position_bound_implies_is_dropped() -> None:
+    n = 3
+    x = {
+        "s0": 0.0,
+        "follow_base": np.array([100.0, 100.0, np.inf]),
+        "v_hat": np.full(n, 5.0),
+        "v_bound": np.full(n, 10.0),
+        "brake_s": np.zeros(n),
+        "brake_v": np.zeros(n),
+        "s_hold": np.array([10.0, np.inf, np.inf]),
+    }
+    qp, follow_max = _follow_qp(x)
+    layout = speed_qp_parts(n - 1, DT, CostConfig(), LIMITS).layout
+    rows = qp.A.tocsr()[-n:].toarray()
+    # Row 0: s <= 10 and v <= 10 give s + 7 v <= 80, within 100 - 22.5 + 35 = 112.5: dropped
+    # (unbounded, coefficient 1). Row 1 keeps c = 2 + 5 / 1 = 7; row 2 follows nothing.
+    assert follow_max[0] == np.inf and qp.u[-n] == np.inf
+    assert rows[0][layout.v][0] == rows[0][layout.s][0]
+    assert follow_max[1] == 112.5
+    assert rows[1][layout.v][1] / rows[1][layout.s][1] == pytest.approx(7.0, rel=1e-12)
+    assert follow_max[2] == np.inf
+    # The speed bound is v_bound (10) where the hardest stop is slower (after the start).
+    v_rows = slice(2 * (n - 1) + n, 2 * (n - 1) + 2 * n)
+    assert (qp.u[v_rows][1:] == 10.0).all()
+
+
+def _replace_numpy(x: dict, s: np.ndarray, v: np.ndarray, path_s, envelope, follow_max):
+    own = np.interp(s, path_s, envelope)
+    violated = v > np.maximum(own, x["brake_v"]) + TOLERANCE
+    tight = (v >= x["v_bound"] - TOLERANCE) & (own > x["v_bound"] + TOLERANCE)
+    moved = violated | tight
+    follows = np.isfinite(follow_max)
+    changed = bool(moved.any() or (np.abs(v - x["v_hat"])[follows] > TOLERANCE).any())
+    return np.where(moved, own, x["v_bound"]), changed
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_replaced_speed_bounds_are_bit_for_bit_their_numpy_form(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    x = _inputs(rng)
+    path_s = x["s0"] - 20.0 + np.arange(800) * 0.5
+    envelope = np.minimum(rng.uniform(0.0, 15.0, path_s.size), 13.9)
+    s = np.sort(x["s0"] + rng.uniform(-1.0, 420.0, 51))  # some beyond the path's end
+    s[0] = x["s0"]
+    v = np.where(rng.random(51) < 0.5, x["v_bound"], rng.uniform(0.0, 15.0, 51))
+    _, follow_max, _ = _follow_rows_numpy(x)
+    out = np.empty(51)
+    changed = _kernels.replace_speed_bounds(
+        s,
+        v,
+        x["v_hat"],
+        x["v_bound"],
+        x["brake_v"],
+        follow_max,
+        path_s,
+        envelope,
+        0.5,
+        TOLERANCE,
+        out,
+    )
+    expected, expected_changed = _replace_numpy(x, s, v, path_s, envelope, follow_max)
+    np.testing.assert_array_equal(out, expected)
+    assert changed is expected_changed
+
+
+def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
+    x = _inputs(np.random.default_rng(0))
+    x["v_hat"] = x["v_hat"][:-1]
+    with pytest.raises(ValueError, match="v_hat: expected 51 items, got 50"):
+        _follow_qp(x)
