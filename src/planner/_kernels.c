@@ -804,10 +804,19 @@ static PyObject *box_collisions(PyObject *self, PyObject *args) {
             px[j] = kn[2 * seg] * (1.0 - w) + kn[2 * (seg + 1)] * w;
             py[j] = kn[2 * seg + 1] * (1.0 - w) + kn[2 * (seg + 1) + 1] * w;
         }
-        step_headings(px, py, 1, nt, heading0[i], hd);
         double reach = 0.5 * (ego_diag + hypot(len[i], wid[i]));
+        /* The squared distance skips most steps before hypot, by a margin that keeps every
+         * step hypot would keep; the headings are computed for objects that come near. */
+        double loose = reach * (1.0 + 1.0e-9) + 1.0e-9;
+        int headed = 0;
         for (Py_ssize_t j = 1; j <= nt; j++) {
-            if (hypot(px[j] - ex[j - 1], py[j] - ey[j - 1]) > reach) continue;
+            double dx = px[j] - ex[j - 1], dy = py[j] - ey[j - 1];
+            if (dx * dx + dy * dy > loose * loose) continue;
+            if (hypot(dx, dy) > reach) continue;
+            if (!headed) {
+                step_headings(px, py, 1, nt, heading0[i], hd);
+                headed = 1;
+            }
             double heading = hd[j < nt ? j : nt - 1];
             if (boxes_overlap(ex[j - 1], ey[j - 1], eh[j - 1], ego_length, ego_width, px[j], py[j],
                               heading, len[i], wid[i])) {
