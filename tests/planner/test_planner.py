@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +15,7 @@ from planner.obstacles import EgoTiming
 from planner.planner import (
     RoadContext,
     SpeedSolution,
+    _box_collisions,
     continued_positions,
     hardest_stop,
     prepare,
@@ -20,12 +23,13 @@ from planner.planner import (
     timing_of,
 )
 from planner.profiles import emergency_stop
-from planner.scenario import EgoState
+from planner.scenario import EgoState, boxes_overlap
 
 DT = 0.1
 V_LIMIT = 13.89  # [m/s] every lane of town01_t
 TOL_A = 0.02  # [m/s^2] solver tolerance on acceleration limits
 TOL_J = 0.1  # [m/s^3] on jerk limits (differences of accelerations over 0.1 s)
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def scene(x: float, y: float, heading: float, speed: float, goal: tuple[float, float]) -> Scenario:
@@ -255,3 +259,42 @@ def test_the_timing_of_a_plan_at_the_limit_goes_on_at_the_limit() -> None:
     speed = np.diff(timing.s[beyond]) / np.diff(timing.t[beyond])
     np.testing.assert_allclose(speed, V_LIMIT, atol=1e-3)
     assert timing.t[-1] == pytest.approx(cfg.obstacles.analysis_horizon + 2.0, abs=0.11)
+
+
+def test_the_collision_check_is_boxes_overlap_at_the_objects_predicted_poses() -> None:
+    """_box_collisions (compiled, with its distance prefilter) hits the objects whose box
+    boxes_overlap finds on the ego's at some planned step, the objects placed and turned as
+    positions_at and headings_at give them: the examples' plans moved sideways and along
+    their path by up to 6 m, so that some run into the objects and some pass them."""
+    rng = np.random.default_rng(3)
+    hits = misses = 0
+    for example in sorted(EXAMPLES.glob("*.json")):
+        sc = Scenario.load(example)
+        if not len(sc.objects):
+            continue
+        result = plan(sc)
+        objs = sc.objects
+        for _ in range(25):
+            tr = result.trajectory
+            moved = replace(
+                tr,
+                x=tr.x + rng.uniform(-6.0, 6.0),
+                y=tr.y + rng.uniform(-6.0, 6.0),
+                heading=tr.heading + rng.uniform(-0.5, 0.5),
+            )
+            got = _box_collisions(moved, sc.ego, objs)
+            pos = objs.positions_at(moved.t)
+            heading = objs.headings_at(objs.positions_at(np.concatenate([[0.0], moved.t])))[:, 1:]
+            ego = (moved.x, moved.y, moved.heading, sc.ego.length, sc.ego.width)
+            want = tuple(
+                oid
+                for i, oid in enumerate(objs.ids)
+                if boxes_overlap(
+                    ego,
+                    (pos[i, :, 0], pos[i, :, 1], heading[i], objs.length[i], objs.width[i]),
+                ).any()
+            )
+            assert got == want, example.name
+            hits += len(want)
+            misses += len(objs) - len(want)
+    assert hits > 20 and misses > 20, (hits, misses)
