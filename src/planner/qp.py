@@ -105,12 +105,12 @@ _OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
 @dataclass
 class _CachedSolver:
     """An OSQP object, its extension object (None when the wrapper does not expose what this
-    layer calls), the values of A it was last given, and whether its last solve changed rho
-    (adaptive rho): only then is rho reset before the next."""
+    layer calls), the bytes of the values of A it was last given, and whether its last solve
+    changed rho (adaptive rho): only then is rho reset before the next."""
 
     solver: Any
     ext: Any | None
-    a_data: np.ndarray
+    a_bytes: bytes
     rho_changed: bool = False
 
 
@@ -166,43 +166,54 @@ def _extension(solver: Any) -> Any | None:
     return ext
 
 
-def _update_osqp(entry: _CachedSolver, problem: QuadraticProgram, rho: float) -> None:
-    """New vectors for a cached solver, and rho back to its initial value if the last solve
-    changed it (setting the same rho again would refactorise the same matrix)."""
+def _update_osqp(entry: _CachedSolver, problem: QuadraticProgram, rho: float) -> float:
+    """A cached solver given the problem: the values of A where they changed (bit for bit), the
+    vectors, and rho back to its initial value if the last solve changed it (setting the same
+    rho again would refactorise the same matrix). Returns the time OSQP's calls took [s]."""
     solver, ext = entry.solver, entry.ext
+    a_bytes = problem.A.data.tobytes()
+    a_changed = a_bytes != entry.a_bytes
     if ext is None:
+        start = time.perf_counter()
+        if a_changed:
+            solver.update(Ax=problem.A.data)
         solver.update(q=problem.q, l=problem.l, u=problem.u)
         if entry.rho_changed:
             solver.update_settings(rho=rho)
-        return
-    infinity = _OSQP_INFINITY
-    ext.update_data_vec(
-        q=problem.q, l=np.maximum(problem.l, -infinity), u=np.minimum(problem.u, infinity)
-    )
-    if entry.rho_changed:
-        ext.update_rho(rho)
+    else:
+        infinity = _OSQP_INFINITY
+        lower, upper = np.maximum(problem.l, -infinity), np.minimum(problem.u, infinity)
+        start = time.perf_counter()
+        if a_changed:
+            ext.update_data_mat(P_x=None, P_i=None, A_x=problem.A.data, A_i=None)
+        ext.update_data_vec(q=problem.q, l=lower, u=upper)
+        if entry.rho_changed:
+            ext.update_rho(rho)
+    spent = time.perf_counter() - start
+    if a_changed:
+        entry.a_bytes = a_bytes
+    return spent
 
 
-def _update_constraint_values(entry: _CachedSolver, a_data: np.ndarray) -> None:
-    """New values of A (same pattern) for a cached solver."""
-    if entry.ext is None:
-        entry.solver.update(Ax=a_data)
-        return
-    entry.ext.update_data_mat(P_x=None, P_i=None, A_x=a_data, A_i=None)
-
-
-def _run_osqp(entry: _CachedSolver) -> tuple[str, int, Any, Any]:
-    """Solves; (status, iterations, x, y) with OSQP's own status text."""
+def _run_osqp(
+    entry: _CachedSolver, x0: np.ndarray, y0: np.ndarray
+) -> tuple[str, int, Any, Any, float]:
+    """Warm-starts and solves; (status, iterations, x, y) with OSQP's own status text, and the
+    time the warm start and the solve took [s]."""
+    start = time.perf_counter()
+    entry.solver.warm_start(x=x0, y=y0)
     if entry.ext is None:
         result = entry.solver.solve(raise_error=False)
+        spent = time.perf_counter() - start
         info, x, y = result.info, result.x, result.y
     else:
         entry.ext.solve()
+        spent = time.perf_counter() - start
         info, solution = entry.ext.info, entry.ext.solution
         x, y = solution.x, solution.y
     # Without the count, assume rho changed: resetting it is then merely redundant.
     entry.rho_changed = int(getattr(info, "rho_updates", 1)) > 0
-    return str(info.status), int(info.iter), x, y
+    return str(info.status), int(info.iter), x, y, spent
 
 
 def _osqp_status(text: str) -> str:
@@ -216,11 +227,13 @@ def solve_osqp(
     y0: np.ndarray | None = None,
 ) -> QPSolution:
     """Solves with a cached OSQP object, warm-started from x0 and y0 (zeros when None), with
-    rho reset first."""
+    rho reset first. solve_time_s is the time of OSQP's own calls: its set-up or updates, the
+    warm start and the solve."""
     key = _problem_key(problem, settings)
-    start = time.perf_counter()
+    y_start = np.zeros(problem.num_constraints) if y0 is None else y0
     entry = _osqp_cache.get(key)
     if entry is None:
+        start = time.perf_counter()
         solver = osqp.OSQP()
         solver.setup(
             problem.P,
@@ -240,20 +253,16 @@ def solve_osqp(
             check_termination=settings.check_termination,
             scaling=0,
         )
-        entry = _CachedSolver(solver, _extension(solver), problem.A.data.copy())
+        spent = time.perf_counter() - start
+        entry = _CachedSolver(solver, _extension(solver), problem.A.data.tobytes())
         _osqp_cache[key] = entry
         if len(_osqp_cache) > _OSQP_CACHE_SIZE:
             _osqp_cache.popitem(last=False)
     else:
         _osqp_cache.move_to_end(key)
-        if not np.array_equal(entry.a_data, problem.A.data):
-            _update_constraint_values(entry, problem.A.data)
-            entry.a_data = problem.A.data.copy()
-        _update_osqp(entry, problem, settings.rho)
-    y_start = np.zeros(problem.num_constraints) if y0 is None else y0
-    entry.solver.warm_start(x=x0, y=y_start)
-    text, iterations, x_out, y_out = _run_osqp(entry)
-    elapsed = time.perf_counter() - start
+        spent = _update_osqp(entry, problem, settings.rho)
+    text, iterations, x_out, y_out, solving = _run_osqp(entry, x0, y_start)
+    elapsed = spent + solving
     status = _osqp_status(text)
     x = np.asarray(x_out, dtype=float) if x_out is not None else None
     y = np.asarray(y_out, dtype=float) if y_out is not None else None
