@@ -66,7 +66,8 @@ class QPSolution:
         y: (m,) dual solution (zeros when the backend does not give one).
         status: "solved", "infeasible", "max_iter" or "error".
         iterations: Solver iterations (0 when the backend does not say).
-        solve_time_s: Wall time of the solver call [s].
+        solve_time_s: Wall time of the solver's own calls [s] (OSQP: its set-up or updates,
+            the warm start and the solve; not this layer's checks around them).
 
     How far x breaks the constraints is constraint_violation(problem, x), computed where a
     caller needs it (an iterate that hit the iteration limit).
