@@ -1122,6 +1122,137 @@ static Py_ssize_t search_left(const double *x, Py_ssize_t k, double value) {
     return lo;
 }
 
+/* planner.planner.guess_ramp's stretch of the path (its K samples path_s, spacing ds [m]) for
+ * a ramp from s0 [m] at speed v0 towards v_target [m/s] over `horizon` [s]: from the sample
+ * before s0 to one past the reach s0 + max(v0, v_target) horizon + 2 ds (lo, hi: a slice). */
+static void ramp_stretch(const double *path_s, Py_ssize_t kp, double ds, double s0, double v0,
+                         double v_target, double horizon, Py_ssize_t *lo, Py_ssize_t *hi) {
+    double v_reach = v_target > v0 ? v_target : v0;
+    double reach = s0 + v_reach * horizon + 2.0 * ds;
+    *lo = search_left(path_s, kp, s0) - 1;
+    if (*lo < 0) *lo = 0;
+    *hi = search_left(path_s, kp, reach) + 1;
+    if (*hi > kp) *hi = kp;
+}
+
+/* guess_ramp's speeds along the path: the ramp (its phases) sampled at ramp_t (nt,) [s], its
+ * speeds at or above 0 and its positions never decreasing, as a speed at path_s[lo..hi-1]
+ * (np.interp). Writes v_along (hi - lo,); rs, rv, ra (nt,) are scratch. */
+static void ramp_along(const Phases *ph, const double *ramp_t, Py_ssize_t nt,
+                       const double *path_s, Py_ssize_t lo, Py_ssize_t hi, double *v_along,
+                       double *rs, double *rv, double *ra) {
+    sample_profile(ph, ramp_t, nt, rs, rv, ra);
+    for (Py_ssize_t i = 0; i < nt; i++) {
+        rv[i] = np_maximum(rv[i], 0.0);
+        if (i > 0) rs[i] = np_maximum(rs[i - 1], rs[i]);
+    }
+    Py_ssize_t guess = 0;
+    for (Py_ssize_t i = lo; i < hi; i++) v_along[i - lo] = interp_search(path_s[i], rs, rv, nt, &guess);
+}
+
+/* initial_guess's positions and speeds: v_along (hi - lo,) capped by the envelope at
+ * path_s[lo..hi-1], in time from s0 [m] at t (nt,) [s], the positions within the path (its kp
+ * samples). Writes gs, gv (nt,); cap (hi - lo,) and scratch (3 (hi - lo + 1)) are scratch. */
+static void guess_along(const double *v_along, const double *envelope, const double *path_s,
+                        Py_ssize_t kp, Py_ssize_t lo, Py_ssize_t hi, double s0, const double *t,
+                        Py_ssize_t nt, double *gs, double *gv, double *cap, double *scratch) {
+    Py_ssize_t k = hi - lo;
+    /* (cap may be v_along itself.) */
+    for (Py_ssize_t i = 0; i < k; i++) cap[i] = np_minimum(envelope[lo + i], v_along[i]);
+    time_parameterised(path_s + lo, cap, k, s0, t, nt, gs, gv, scratch, scratch + (k + 1),
+                       scratch + 2 * (k + 1));
+    double path_end = path_s[kp - 1];
+    for (Py_ssize_t i = 0; i < nt; i++) gs[i] = np_minimum(gs[i], path_end);
+}
+
+/* ramp_speeds(durations, p, v, a, j, ramp_t, path_s, ds, s0, v0, v_target, v_along) -> (lo, hi):
+ * planner.planner.guess_ramp of a Ruckig ramp (its phases) from s0 [m] at speed v0 towards
+ * v_target [m/s], sampled at ramp_t (T,) [s]: its stretch of the path (K samples path_s,
+ * spacing ds [m]) over ramp_t[T-1] and its speeds there. Writes v_along (K,: the first
+ * hi - lo are the stretch's); returns lo, hi. */
+static PyObject *ramp_speeds(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *seq[5], *o[3];
+    Py_buffer b[3];
+    double ds, s0, v0, v_target;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOddddO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4],
+                          &o[0], &o[1], &ds, &s0, &v0, &v_target, &o[2]))
+        return NULL;
+    Phases ph;
+    if (get_phases(seq, &ph) < 0) return NULL;
+    PyObject *result = NULL;
+    double *work = NULL;
+    Py_ssize_t nt = item_count(o[0]), kp = item_count(o[1]);
+    if (nt < 0 || kp < 0) return NULL;
+    if (nt < 1 || kp < 1) {
+        PyErr_SetString(PyExc_ValueError, "ramp_speeds: need >= 1 ramp time and path sample");
+        return NULL;
+    }
+    static const char *names[3] = {"ramp_t", "path_s", "v_along"};
+    const Py_ssize_t counts[3] = {nt, kp, kp};
+    for (int i = 0; i < 3; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i == 2, names[i]) < 0) goto done;
+    work = malloc(sizeof(double) * (size_t)(3 * nt));
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    const double *ramp_t = b[0].buf, *path_s = b[1].buf;
+    Py_ssize_t lo, hi;
+    ramp_stretch(path_s, kp, ds, s0, v0, v_target, ramp_t[nt - 1], &lo, &hi);
+    ramp_along(&ph, ramp_t, nt, path_s, lo, hi, b[2].buf, work, work + nt, work + 2 * nt);
+    result = Py_BuildValue("nn", lo, hi);
+done:
+    free(work);
+    release_buffers(b, 3);
+    return result;
+}
+
+/* guess_profile(v_along, envelope, path_s, lo, s0, a0, t, s_out, v_out, a_out):
+ * planner.planner.initial_guess from a ramp's speeds v_along (L,) at path_s[lo..lo+L-1]:
+ * capped by the envelope (K,) [m/s], in time from s0 [m] at t (T,) [s], the positions within
+ * the path; the accelerations the speeds' differences over t's, a0 [m/s^2] first. Writes
+ * s_out, v_out, a_out (T,). */
+static PyObject *guess_profile(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[7];
+    Py_buffer b[7];
+    Py_ssize_t lo;
+    double s0, a0;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOnddOOOO", &o[0], &o[1], &o[2], &lo, &s0, &a0, &o[3], &o[4],
+                          &o[5], &o[6]))
+        return NULL;
+    PyObject *result = NULL;
+    double *work = NULL;
+    Py_ssize_t k = item_count(o[0]), kp = item_count(o[2]), nt = item_count(o[3]);
+    if (k < 0 || kp < 0 || nt < 0) return NULL;
+    if (k < 1 || lo < 0 || lo + k > kp) {
+        PyErr_SetString(PyExc_ValueError, "guess_profile: v_along must be a stretch of the path");
+        return NULL;
+    }
+    static const char *names[7] = {"v_along", "envelope", "path_s", "t", "s_out", "v_out", "a_out"};
+    const Py_ssize_t counts[7] = {k, kp, kp, nt, nt, nt, nt};
+    for (int i = 0; i < 7; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 4, names[i]) < 0) goto done;
+    work = malloc(sizeof(double) * (size_t)(4 * k + 3));
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    const double *t = b[3].buf;
+    double *gs = b[4].buf, *gv = b[5].buf, *ga = b[6].buf;
+    guess_along(b[0].buf, b[1].buf, b[2].buf, kp, lo, lo + k, s0, t, nt, gs, gv, work, work + k);
+    if (nt > 0) ga[0] = a0;
+    for (Py_ssize_t i = 1; i < nt; i++) ga[i] = (gv[i] - gv[i - 1]) / (t[i] - t[i - 1]);
+    result = Py_NewRef(Py_None);
+done:
+    free(work);
+    release_buffers(b, 7);
+    return result;
+}
+
 /* continued_timing(durations, p, v, a, j, ramp_t, plan_s, dt, t_ext, path_s, envelope, ds,
  *                  v_end, v_target, s_out, t_out) -> M:
  * planner.planner.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
@@ -1173,28 +1304,12 @@ static PyObject *continued_timing(PyObject *self, PyObject *args) {
     }
     double *rs = work, *rv = rs + nt, *ra = rv + nt, *cap = ra + nt, *gs = cap + kp,
            *gv = gs + nt, *scratch = gv + nt;
-    sample_profile(&ph, ramp_t, nt, rs, rv, ra);
-    /* The ramp as a function of s: speeds at or above 0, positions never decreasing. */
-    for (Py_ssize_t i = 0; i < nt; i++) {
-        rv[i] = np_maximum(rv[i], 0.0);
-        if (i > 0) rs[i] = np_maximum(rs[i - 1], rs[i]);
-    }
     double s_end = plan_s[n - 1];
-    /* guess_ramp's stretch: from the sample before s_end to one past the reach. */
-    double v_reach = v_target > v_end ? v_target : v_end;
-    double reach = s_end + v_reach * ramp_t[nt - 1] + 2.0 * ds;
-    Py_ssize_t lo = search_left(path_s, kp, s_end) - 1;
-    if (lo < 0) lo = 0;
-    Py_ssize_t hi = search_left(path_s, kp, reach) + 1;
-    if (hi > kp) hi = kp;
-    Py_ssize_t guess = 0;
-    for (Py_ssize_t i = lo; i < hi; i++) {
-        double along = interp_search(path_s[i], rs, rv, nt, &guess);
-        cap[i - lo] = np_minimum(envelope[i], along);
-    }
-    time_parameterised(path_s + lo, cap, hi - lo, s_end, t_ext, nt, gs, gv, scratch,
-                       scratch + (hi - lo + 1), scratch + 2 * (hi - lo + 1));
-    double path_end = path_s[kp - 1];
+    Py_ssize_t lo, hi;
+    ramp_stretch(path_s, kp, ds, s_end, v_end, v_target, ramp_t[nt - 1], &lo, &hi);
+    /* The ramp's speeds along the stretch, capped in place by the envelope. */
+    ramp_along(&ph, ramp_t, nt, path_s, lo, hi, cap, rs, rv, ra);
+    guess_along(cap, envelope, path_s, kp, lo, hi, s_end, t_ext, nt, gs, gv, cap, scratch);
     double t_last = (double)n * dt - dt;
     Py_ssize_t m = 0;
     double last = 0.0;
@@ -1204,7 +1319,7 @@ static PyObject *continued_timing(PyObject *self, PyObject *args) {
             s_i = plan_s[i];
             t_i = (double)i * dt;
         } else {
-            s_i = np_minimum(gs[i - n + 1], path_end);
+            s_i = gs[i - n + 1];
             t_i = t_last + t_ext[i - n + 1];
         }
         if (i == 0 || s_i - last > 1.0e-9) {
@@ -1883,6 +1998,10 @@ static PyMethodDef methods[] = {
      "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
     {"time_parameterise", time_parameterise, METH_VARARGS,
      "A speed profile along s sampled in time (planner.profiles)."},
+    {"ramp_speeds", ramp_speeds, METH_VARARGS,
+     "An initial guess's Ruckig ramp as speeds along the path (planner.planner)."},
+    {"guess_profile", guess_profile, METH_VARARGS,
+     "An initial guess from its ramp's speeds along the path (planner.planner)."},
     {"continued_timing", continued_timing, METH_VARARGS,
      "A speed plan's timing along s, continued by a Ruckig ramp (planner.planner)."},
     {"object_occupancy", object_occupancy, METH_VARARGS,

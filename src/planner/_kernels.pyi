@@ -158,6 +158,34 @@ def time_parameterise(
     v_out: np.ndarray,
     /,
 ) -> None: ...
+def ramp_speeds(
+    durations: Sequence[float],
+    p: Sequence[float],
+    v: Sequence[float],
+    a: Sequence[float],
+    j: Sequence[float],
+    ramp_t: np.ndarray,
+    path_s: np.ndarray,
+    ds: float,
+    s0: float,
+    v0: float,
+    v_target: float,
+    v_along: np.ndarray,
+    /,
+) -> tuple[int, int]: ...
+def guess_profile(
+    v_along: np.ndarray,
+    envelope: np.ndarray,
+    path_s: np.ndarray,
+    lo: int,
+    s0: float,
+    a0: float,
+    t: np.ndarray,
+    s_out: np.ndarray,
+    v_out: np.ndarray,
+    a_out: np.ndarray,
+    /,
+) -> None: ...
 def continued_timing(
     durations: Sequence[float],
     p: Sequence[float],

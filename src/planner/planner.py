@@ -53,7 +53,6 @@ from planner.profiles import (
     curve_speed_limit,
     emergency_stop,
     envelope_with_stop,
-    time_parameterise,
     velocity_profile,
     velocity_trajectory,
 )
@@ -282,17 +281,24 @@ def initial_guess(
 
     Ruckig changes the speed from (v0, a0) towards the road's limit at s0 (`ramp`, computed
     when not given); the result, as a function of s, is capped by the envelope and
-    parameterised in time again.
+    parameterised in time again, within the path; the accelerations are the speeds'
+    differences, a0 first (in the compiled planner._kernels.guess_profile).
     """
     if ramp is None:
         ramp = guess_ramp(path, t, s0, v0, a0, lim)
-    window = slice(ramp.lo, ramp.hi)
-    v_along = np.minimum(envelope[window], ramp.v_along)
-    s_guess, v_guess = time_parameterise(path.s[window], v_along, s0, t)
-    s_guess = np.minimum(s_guess, path.s[-1])
-    a_guess = np.empty_like(v_guess)
-    a_guess[1:] = np.diff(v_guess) / np.diff(t)
-    a_guess[0] = a0
+    s_guess, v_guess, a_guess = np.empty(t.size), np.empty(t.size), np.empty(t.size)
+    _kernels.guess_profile(
+        ramp.v_along,
+        np.ascontiguousarray(envelope, dtype=float),
+        path.s,
+        ramp.lo,
+        float(s0),
+        float(a0),
+        np.ascontiguousarray(t, dtype=float),
+        s_guess,
+        v_guess,
+        a_guess,
+    )
     return s_guess, v_guess, a_guess
 
 
@@ -316,7 +322,39 @@ def guess_ramp(
     path: ReferencePath, t: np.ndarray, s0: float, v0: float, a0: float, lim: MotionLimits
 ) -> GuessRamp:
     """Ruckig's jerk-limited change from (v0, a0) towards the road's limit at s0, over the
-    horizon plus _GUESS_EXTRA_TIME, sampled along the path it reaches."""
+    horizon plus _GUESS_EXTRA_TIME, sampled along the path it reaches (in the compiled
+    planner._kernels.ramp_speeds; a profile with a braking pre-phase, or none, by
+    guess_ramp_numpy, the same bit for bit)."""
+    v_target = float(np.interp(s0, path.s, path.speed_limit))
+    ramp_t = _ramp_times(float(t[-1]) + _GUESS_EXTRA_TIME, t.size)
+    traj = velocity_trajectory(s0, v0, a0, v_target, lim.max_accel, lim.min_accel, lim.max_jerk)
+    profile = None if traj is None else traj.profiles[0][0]
+    if profile is None or profile.brake.duration > 0.0:
+        return guess_ramp_numpy(path, t, s0, v0, a0, lim)
+    v_along = np.empty(path.s.size)
+    lo, hi = _kernels.ramp_speeds(
+        profile.t,
+        profile.p,
+        profile.v,
+        profile.a,
+        profile.j,
+        ramp_t,
+        path.s,
+        path.ds,
+        float(s0),
+        float(v0),
+        v_target,
+        v_along,
+    )
+    along = v_along[: hi - lo]
+    along.setflags(write=False)
+    return GuessRamp(lo, hi, along)
+
+
+def guess_ramp_numpy(
+    path: ReferencePath, t: np.ndarray, s0: float, v0: float, a0: float, lim: MotionLimits
+) -> GuessRamp:
+    """guess_ramp in numpy, for any Ruckig profile."""
     v_target = float(np.interp(s0, path.s, path.speed_limit))
     horizon = t[-1] + _GUESS_EXTRA_TIME
     ramp_t = _ramp_times(horizon, t.size)
@@ -326,7 +364,7 @@ def guess_ramp(
     # Only the stretch of path the guess can reach matters.
     reach = s0 + max(v0, v_target) * horizon + 2.0 * path.ds
     lo = max(int(np.searchsorted(path.s, s0)) - 1, 0)
-    hi = int(np.searchsorted(path.s, reach)) + 1
+    hi = min(int(np.searchsorted(path.s, reach)) + 1, path.s.size)
     s_ramp = np.maximum.accumulate(ramp.s)
     v_along = np.interp(path.s[lo:hi], s_ramp, ramp.v)
     v_along.setflags(write=False)

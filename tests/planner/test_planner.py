@@ -11,18 +11,24 @@ import pytest
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, LimitsConfig, SolverConfig
+from planner.frenet import ReferencePath
 from planner.obstacles import EgoTiming
 from planner.planner import (
+    GuessRamp,
     RoadContext,
     SpeedSolution,
     _box_collisions,
     continued_positions,
+    guess_ramp,
+    guess_ramp_numpy,
     hardest_stop,
+    initial_guess,
     prepare,
+    stop_envelope,
     tier_named,
     timing_of,
 )
-from planner.profiles import emergency_stop
+from planner.profiles import emergency_stop, time_parameterise
 from planner.scenario import EgoState, boxes_overlap
 
 DT = 0.1
@@ -298,3 +304,56 @@ def test_the_collision_check_is_boxes_overlap_at_the_objects_predicted_poses() -
             hits += len(want)
             misses += len(objs) - len(want)
     assert hits > 20 and misses > 20, (hits, misses)
+
+
+def _initial_guess_numpy(
+    path: ReferencePath,
+    envelope: np.ndarray,
+    t: np.ndarray,
+    s0: float,
+    a0: float,
+    ramp: GuessRamp,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """initial_guess as numpy computed it (the compiled guess_profile replaced this code)."""
+    window = slice(ramp.lo, ramp.hi)
+    v_along = np.minimum(envelope[window], ramp.v_along)
+    s_guess, v_guess = time_parameterise(path.s[window], v_along, s0, t)
+    s_guess = np.minimum(s_guess, path.s[-1])
+    a_guess = np.empty_like(v_guess)
+    a_guess[1:] = np.diff(v_guess) / np.diff(t)
+    a_guess[0] = a0
+    return s_guess, v_guess, a_guess
+
+
+def test_the_compiled_initial_guess_is_its_numpy_form_bit_for_bit() -> None:
+    """guess_ramp and initial_guess run in compiled kernels; guess_ramp_numpy and the numpy
+    initial guess give the same arrays bit for bit: egos anywhere along their paths, at any
+    speed and acceleration (standing, at the limit, braking), under the road's envelope and
+    under one with a stop 10-80 m ahead."""
+    cfg = PlannerConfig()
+    t = np.arange(cfg.horizon.steps + 1) * cfg.horizon.dt
+    rng = np.random.default_rng(13)
+    compared = 0
+    for sc in _timing_egos():
+        road = prepare(sc, cfg).road
+        for tier in ("comfortable", "hard"):
+            lim = tier_named(cfg.limits, tier).limits
+            for _ in range(30):
+                s0 = float(rng.uniform(road.path.s[0], road.path.s[-1] - 1.0))
+                v0 = float(rng.choice([0.0, V_LIMIT, rng.uniform(0.0, 16.0)]))
+                a0 = float(rng.choice([0.0, lim.min_accel, rng.uniform(-3.0, 2.0)]))
+                got, want = (
+                    guess_ramp(road.path, t, s0, v0, a0, lim),
+                    guess_ramp_numpy(road.path, t, s0, v0, a0, lim),
+                )
+                assert (got.lo, got.hi) == (want.lo, want.hi)
+                np.testing.assert_array_equal(got.v_along, want.v_along)
+                decel = -lim.min_accel
+                stop = stop_envelope(road, s0 + float(rng.uniform(10.0, 80.0)), decel, 1.0)
+                for envelope in (road.envelopes[decel], stop):
+                    guess = initial_guess(road.path, envelope, t, s0, v0, a0, lim, got)
+                    expected = _initial_guess_numpy(road.path, envelope, t, s0, a0, want)
+                    for g, e in zip(guess, expected, strict=True):
+                        np.testing.assert_array_equal(g, e)
+                    compared += 1
+    assert compared == 480
