@@ -596,5 +596,7 @@ def object_constraint(
         None if math.isnan(block_s) else block_s,
         bool(merging),
     )
-    s_max, follow_base, contact = (bounds[row] if which & (1 << row) else none for row in range(3))
+    s_max = bounds[0] if which & 1 else none
+    follow_base = bounds[1] if which & 2 else none
+    contact = bounds[2] if which & 4 else none
     return ObjectConstraint(decision, s_max, follow_base, contact, stops)
