@@ -395,10 +395,10 @@ def _keeps_road_limit(
     brake: JerkLimitedProfile, road_limit: np.ndarray, path: ReferencePath
 ) -> bool:
     """Whether a tier's hardest jerk-limited stop keeps to the road's speed limits (K,) [m/s]
-    along the path (within _RAMP_TOLERANCE). With a stop before the position the plan must
-    stop at, this is what makes a tier feasible: if even this stop breaks them, no trajectory
-    with the tier's limits keeps them; if it keeps them, the QP is feasible, since its speed
-    bound is never below this stop's speed."""
+    along the path (within _RAMP_TOLERANCE). With that stop ending before the plan's stop point
+    (solve_speed checks it), this decides whether the tier can work: if even this stop breaks
+    the limits, no trajectory with the tier's limits keeps them; if it keeps them, the QP is
+    feasible, since its speed bound is never below this stop's speed."""
     over = brake.v - np.interp(brake.s, path.s, road_limit)
     return not bool((over > _RAMP_TOLERANCE).any())
 
