@@ -12,6 +12,8 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -23,10 +25,56 @@ static const double PI = 3.14159265358979323846; /* np.pi: the double nearest pi
 #define JUMPS 3        /* chord-projection jumps from the initial guess */
 #define SHIFTS 3       /* single-segment moves after Newton */
 
+/* Whether a numpy array's items are of kind 'd' (float64), 'i' (int64), 'I' (int32) or '?'
+ * (bool or uint8), as get_buffer's formats are. */
+static int array_kind_ok(PyArrayObject *a, char kind) {
+    if (!PyArray_ISNOTSWAPPED(a) || !PyArray_ISALIGNED(a)) return 0; /* native and aligned */
+    int type = PyArray_TYPE(a);
+    npy_intp size = PyArray_ITEMSIZE(a);
+    if (kind == 'd') return type == NPY_DOUBLE;
+    if (kind == 'i') return PyArray_ISSIGNED(a) && size == 8;
+    if (kind == 'I') return PyArray_ISSIGNED(a) && size == 4;
+    return type == NPY_BOOL || type == NPY_UBYTE;
+}
+
+/* get_buffer of a numpy array, from its header (the buffer protocol's format string and shape
+ * cost some 600 instructions a call, on some 500 arguments a plan): the same checks and
+ * messages. b->obj stays NULL (the caller's argument keeps the array alive). */
+static int get_array(PyArrayObject *a, Py_buffer *b, char kind, Py_ssize_t count, int writable,
+                     const char *name) {
+    static const char *expected[4] = {"a float64", "an int64", "an int32", "a bool"};
+    int which = kind == 'd' ? 0 : (kind == 'i' ? 1 : (kind == 'I' ? 2 : 3));
+    if (!PyArray_IS_C_CONTIGUOUS(a)) {
+        PyErr_Format(PyExc_ValueError, "%s: ndarray is not C-contiguous", name);
+        return -1;
+    }
+    if (writable && !PyArray_ISWRITEABLE(a)) {
+        PyErr_Format(PyExc_ValueError, "%s: buffer source array is read-only", name);
+        return -1;
+    }
+    if (!array_kind_ok(a, kind)) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %s array, got format '%c'", name,
+                     expected[which], PyArray_DESCR(a)->type);
+        return -1;
+    }
+    Py_ssize_t items = (Py_ssize_t)PyArray_SIZE(a);
+    if (items != count) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd items, got %zd", name, count, items);
+        return -1;
+    }
+    b->buf = PyArray_DATA(a);
+    b->obj = NULL;
+    b->len = items * (Py_ssize_t)PyArray_ITEMSIZE(a);
+    b->itemsize = (Py_ssize_t)PyArray_ITEMSIZE(a);
+    return 0;
+}
+
 /* A C-contiguous buffer of `count` items of kind 'd' (float64), 'i' (int64), 'I' (int32) or '?'
- * (bool), writable if asked; else a ValueError naming the argument. */
+ * (bool), writable if asked; else a ValueError naming the argument. A numpy array is read
+ * from its header; another object through the buffer protocol. */
 static int get_buffer(PyObject *obj, Py_buffer *b, char kind, Py_ssize_t count, int writable,
                       const char *name) {
+    if (PyArray_Check(obj)) return get_array((PyArrayObject *)obj, b, kind, count, writable, name);
     int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
     if (PyObject_GetBuffer(obj, b, flags) < 0) return -1;
     const char *f = b->format ? b->format : "B";
@@ -73,6 +121,7 @@ static void release_buffers(Py_buffer *b, int n) {
 
 /* The item count of a buffer (its length along all axes), or -1 with an error set. */
 static Py_ssize_t item_count(PyObject *obj) {
+    if (PyArray_Check(obj)) return (Py_ssize_t)PyArray_SIZE((PyArrayObject *)obj);
     Py_buffer b;
     if (PyObject_GetBuffer(obj, &b, PyBUF_ND) < 0) return -1;
     Py_ssize_t n = b.itemsize ? b.len / b.itemsize : 0;
@@ -2018,4 +2067,7 @@ static struct PyModuleDef module = {
     PyModuleDef_HEAD_INIT, "_kernels", "Compiled geometry kernels of the planner.", -1, methods,
     NULL, NULL, NULL, NULL};
 
-PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__kernels(void) {
+    import_array();
+    return PyModule_Create(&module);
+}

@@ -687,6 +687,11 @@ def _solve_under_holds(
     following = np.isfinite(follow_base)
     parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
     layout, mats = parts.layout, parts.matrices
+    # One QP whose vectors and follow coefficients each solve fills anew (nothing keeps it
+    # beyond the solve: the OSQP layer copies what it is given).
+    q, lower, upper, A = speed_qp_buffers(parts)
+    follow_max = np.empty(s_hold.size)
+    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
     solve_time, iterations = 0.0, 0
     for _ in range(_MAX_BOUND_ITERATIONS):
         # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
@@ -700,8 +705,6 @@ def _solve_under_holds(
         # vectors are filled in one compiled call, planner._kernels.follow_speed_qp: its
         # follow rows, then the SpeedProblem build_speed_qp would assemble from them (v_ref
         # v_bound, s_max s_hold, positions relative to s0; tests/planner/test_kernels.py).
-        q, lower, upper, A = speed_qp_buffers(parts)
-        follow_max = np.empty(s_hold.size)
         _kernels.follow_speed_qp(
             following,
             follow_base,
@@ -729,7 +732,6 @@ def _solve_under_holds(
             A.data,
             follow_max,
         )
-        qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
         result = solve(qp, x0, config.solver, y0)
         solve_time += result.solve_time_s
         iterations += result.iterations
