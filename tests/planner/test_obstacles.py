@@ -152,6 +152,14 @@ def test_kernels_refuse_buffers_of_the_wrong_size_type_or_layout() -> None:
         clip(np.zeros(4, dtype=np.float32))
     with pytest.raises(ValueError, match="contiguous"):
         clip(np.zeros((4, 2))[:, 0])
+    with pytest.raises(ValueError, match="width: expected a float64 array"):
+        clip(np.zeros(4, dtype=">f8"))  # not in the machine's byte order
+    out = np.zeros(4)
+    out.setflags(write=False)
+    with pytest.raises(ValueError, match="lo: buffer source array is read-only"):
+        _kernels.clip_boxes(
+            *[np.zeros(4) for _ in range(5)], 1.0, out, np.zeros(4), np.zeros(4, bool)
+        )
 
 
 def test_ego_timing_interpolates_between_its_samples() -> None:
