@@ -20,11 +20,37 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+_T = typing.TypeVar("_T")
+
+
+def _hashed_once(cls: type[_T]) -> type[_T]:
+    """A frozen dataclass whose hash is computed once, on first use, and kept: configs are
+    hashed by every cached planner call (functools.lru_cache keys), some 10 a plan, and
+    PlannerConfig's 60 fields took 1.2 us a hash. The value is the dataclass's own (the hash of
+    the fields' tuple). It is not pickled: a str's hash differs from process to process."""
+
+    def __hash__(self: Any) -> int:
+        cached = self.__dict__.get("_hash")
+        if cached is None:
+            cached = hash(tuple(getattr(self, f.name) for f in dataclasses.fields(self)))
+            object.__setattr__(self, "_hash", cached)
+        return typing.cast(int, cached)
+
+    def __getstate__(self: Any) -> dict[str, Any]:
+        state = dict(self.__dict__)
+        state.pop("_hash", None)
+        return state
+
+    cls.__hash__ = __hash__  # type: ignore[method-assign]
+    cls.__getstate__ = __getstate__  # type: ignore[method-assign]
+    return cls
+
 
 class ConfigError(ValueError):
     """An invalid planner configuration (unknown key, wrong type, inconsistent limits)."""
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class HorizonConfig:
     """Time grid of the planned trajectory.
@@ -45,6 +71,7 @@ class HorizonConfig:
         return self.dt * self.steps
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class LimitsConfig:
     """Motion limits of the ego. Signs: decelerations and negative jerks are < 0.
@@ -92,6 +119,7 @@ class LimitsConfig:
             raise ConfigError("limits: need max_lateral_accel > 0 and min_curve_speed >= 0")
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class CostConfig:
     """Weights of the speed QP's running cost, each term integrated over time (times dt).
@@ -116,6 +144,7 @@ class CostConfig:
             raise ConfigError("cost: need speed_weight > 0, accel_weight >= 0, jerk_weight >= 0")
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class ObstacleConfig:
     """How the planner reacts to objects (see planner.obstacles).
@@ -189,6 +218,7 @@ class ObstacleConfig:
             )
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class NudgeConfig:
     """Passing a static object that blocks only part of the lane (planner.nudge).
@@ -223,6 +253,7 @@ class NudgeConfig:
     jerk_weight: float = 1.0e5
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class SolverConfig:
     """QP solver settings.
@@ -265,6 +296,7 @@ class SolverConfig:
     check_termination: int = 5
 
 
+@_hashed_once
 @dataclass(frozen=True)
 class PlannerConfig:
     """The whole planner configuration.

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
+import pickle
 from pathlib import Path
 
 import pytest
 
-from planner.config import ConfigError, PlannerConfig
+from planner.config import ConfigError, LimitsConfig, PlannerConfig
 
 
 def test_defaults_are_autowares_normal_and_hard_limits() -> None:
@@ -54,3 +56,17 @@ def test_the_defaults_print_as_toml_that_reads_back(tmp_path: Path) -> None:
     assert PlannerConfig.from_toml(path) == PlannerConfig()
     changed = PlannerConfig.from_toml(path).solver
     assert changed.name == "osqp"
+
+
+def test_a_config_is_hashed_once_as_a_dataclass_and_pickled_without_its_hash() -> None:
+    """Configs key the planner's caches: equal configs hash equal, by the dataclass's own rule
+    (the fields' tuple), the hash kept after the first; a pickled config (sent to a worker
+    process, where str hashes differ) carries no hash and computes its own."""
+    config = PlannerConfig()
+    expected = hash(tuple(getattr(config, f.name) for f in dataclasses.fields(config)))
+    assert hash(config) == expected and hash(config) == hash(PlannerConfig())
+    again = pickle.loads(pickle.dumps(config))
+    assert "_hash" not in again.__dict__ and again == config and hash(again) == expected
+    other = dataclasses.replace(config, limits=LimitsConfig(max_accel=0.9))
+    assert other != config and hash(other) != hash(config)
+    assert {config: 1}[PlannerConfig()] == 1
