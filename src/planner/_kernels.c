@@ -1810,64 +1810,30 @@ static void held_bound(const double *t_plan, Py_ssize_t n1, double hold, double 
 
 enum { D_IGNORE, D_STOP, D_FOLLOW, D_YIELD, D_PASS };
 
-/* object_decision(inside, s_lo, s_hi, aligned, speed_along, t_an, t_plan, timing_s, timing_t,
- *                 pos_t, pos_s, stop_t, stop_s, lane_start, lane_internal, lane_major,
- *                 passage_start, passage_end, parameters, s0, s_end, ego_length, dt_an,
- *                 force_yield, bounds_out)
- * -> (decision, zone_in, zone_out, t_in, t_out, block_s, merging, set, stops):
- * planner.obstacles.object_constraint for one object: its occupancy (T,) on the analysis grid
- * t_an, the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
- * parameters (planner.obstacles._decision_parameters). Writes the (3, N+1) bounds_out rows
- * s_max, follow_base, contact where bit 0, 1, 2 of `set` says so. NaN zone, window or block_s:
- * None. */
-static PyObject *object_decision(PyObject *self, PyObject *args) {
-    (void)self;
-    enum { NB = 20 };
-    PyObject *o[NB];
-    Py_buffer b[NB];
-    double s0, s_end, ego_length, dt_an;
-    int force;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOddddpO", &o[0], &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
-                          &o[14], &o[15], &o[16], &o[17], &o[18], &s0, &s_end, &ego_length,
-                          &dt_an, &force, &o[19]))
-        return NULL;
-    PyObject *result = NULL;
-    uint8_t *valid = NULL;
-    Py_ssize_t steps = item_count(o[0]), n1 = item_count(o[6]), m = item_count(o[7]);
-    Py_ssize_t f = item_count(o[9]), k = item_count(o[11]), lanes = item_count(o[13]);
-    if (steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0) return NULL;
-    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1) {
-        PyErr_SetString(PyExc_ValueError, "object_decision: empty grid, timing or route");
-        return NULL;
-    }
-    static const char *names[NB] = {
-        "inside",       "s_lo",          "s_hi",        "aligned",    "speed_along",
-        "t_an",         "t_plan",        "timing_s",    "timing_t",   "pos_t",
-        "pos_s",        "stop_t",        "stop_s",      "lane_start", "lane_internal",
-        "lane_major",   "passage_start", "passage_end", "parameters", "bounds_out"};
-    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'd', 'd', 'd', 'd', 'd',
-                            'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
-    const Py_ssize_t counts[NB] = {steps, steps, steps, steps, steps, steps, n1,
-                                   m,     m,     f,     f,     k,     k,     lanes,
-                                   lanes, lanes, lanes, lanes, P_COUNT, 3 * n1};
-    for (int i = 0; i < NB; i++)
-        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
-    Occ occ = {steps, b[0].buf, b[3].buf, b[1].buf, b[2].buf, b[4].buf, b[5].buf};
-    Timing g = {m, f, k, b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
-                ego_length};
-    Lanes lane = {lanes, b[13].buf, b[16].buf, b[17].buf, b[14].buf, b[15].buf};
-    const double *p = b[18].buf, *t_an = occ.t, *t_plan = b[6].buf, *s_lo = occ.s_lo;
-    double *s_max = b[19].buf, *follow_base = s_max + n1, *contact = s_max + 2 * n1;
+/* What object_decision returns for one object. */
+typedef struct {
+    int code, merging, set, n_stops;
+    double zone_in, zone_out, w_in, w_out, block_s;
+    double stops[3];
+} Decided;
+
+/* One object's decision (object_decision): its occupancy, the ego's timing, the path's lanes,
+ * the parameters, the planner grid t_plan (n1,); writes the bounds (3 n1: s_max, follow_base,
+ * contact, where the decision's `set` says so) and *d; valid (the occupancy's steps) is
+ * scratch. */
+static void decide(const Occ *occp, const Timing *gp, const Lanes *lanep, const double *p,
+                   const double *t_plan, Py_ssize_t n1, double s0, double s_end,
+                   double ego_length, double dt_an, int force, double *bounds, uint8_t *valid,
+                   Decided *d) {
+    Occ occ = *occp;
+    Timing g = *gp;
+    Lanes lane = *lanep;
+    Py_ssize_t steps = occ.steps;
+    const double *t_an = occ.t, *s_lo = occ.s_lo;
+    double *s_max = bounds, *follow_base = bounds + n1, *contact = bounds + 2 * n1;
     double half_len = 0.5 * ego_length, front0 = s0 + half_len, rear0 = s0 - half_len;
 
     /* _valid_occupancy, _ignored */
-    valid = malloc((size_t)steps);
-    if (valid == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
     Py_ssize_t k_in = -1, k_last = -1;
     for (Py_ssize_t j = 0; j < steps; j++) {
         valid[j] = occ.inside[j] && occ.s_hi[j] > rear0 && s_lo[j] < s_end;
@@ -1879,7 +1845,7 @@ static PyObject *object_decision(PyObject *self, PyObject *args) {
     int behind = occ.inside[0] && occ.s_hi[0] <= front0 + p[P_BEHIND_TOLERANCE];
     int code = D_IGNORE, merging = 0, set = 0, n_stops = 0;
     double zone_in = NAN, zone_out = NAN, w_in = NAN, w_out = NAN, block_s = NAN;
-    double stops[3];
+    double *stops = d->stops;
     if (k_in < 0 || behind) goto build;
 
     int lead = valid[0] && occ.aligned[0];
@@ -2008,19 +1974,176 @@ static PyObject *object_decision(PyObject *self, PyObject *args) {
         stops[n_stops++] = rear_last - p[P_STOP_MARGIN] - half_len;
 
 build:;
-    PyObject *stop_tuple = PyTuple_New(n_stops);
-    if (stop_tuple == NULL) goto done;
-    for (int i = 0; i < n_stops; i++) {
-        PyObject *value = PyFloat_FromDouble(stops[i]);
+    d->code = code;
+    d->merging = merging;
+    d->set = set;
+    d->n_stops = n_stops;
+    d->zone_in = zone_in;
+    d->zone_out = zone_out;
+    d->w_in = w_in;
+    d->w_out = w_out;
+    d->block_s = block_s;
+}
+
+/* object_decision's result tuple for *d (NULL with an error set). */
+static PyObject *decided_tuple(const Decided *d) {
+    PyObject *stop_tuple = PyTuple_New(d->n_stops);
+    if (stop_tuple == NULL) return NULL;
+    for (int i = 0; i < d->n_stops; i++) {
+        PyObject *value = PyFloat_FromDouble(d->stops[i]);
         if (value == NULL) {
             Py_DECREF(stop_tuple);
-            goto done;
+            return NULL;
         }
         PyTuple_SET_ITEM(stop_tuple, i, value);
     }
-    result = Py_BuildValue("(idddddiiN)", code, zone_in, zone_out, w_in, w_out, block_s, merging,
-                           set, stop_tuple);
+    return Py_BuildValue("(idddddiiN)", d->code, d->zone_in, d->zone_out, d->w_in, d->w_out,
+                         d->block_s, d->merging, d->set, stop_tuple);
+}
+
+/* object_decision(inside, s_lo, s_hi, aligned, speed_along, t_an, t_plan, timing_s, timing_t,
+ *                 pos_t, pos_s, stop_t, stop_s, lane_start, lane_internal, lane_major,
+ *                 passage_start, passage_end, parameters, s0, s_end, ego_length, dt_an,
+ *                 force_yield, bounds_out)
+ * -> (decision, zone_in, zone_out, t_in, t_out, block_s, merging, set, stops):
+ * planner.obstacles.object_constraint for one object: its occupancy (T,) on the analysis grid
+ * t_an, the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
+ * parameters (planner.obstacles._decision_parameters). Writes the (3, N+1) bounds_out rows
+ * s_max, follow_base, contact where bit 0, 1, 2 of `set` says so. NaN zone, window or block_s:
+ * None. */
+static PyObject *object_decision(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 20 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double s0, s_end, ego_length, dt_an;
+    int force;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOddddpO", &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
+                          &o[14], &o[15], &o[16], &o[17], &o[18], &s0, &s_end, &ego_length,
+                          &dt_an, &force, &o[19]))
+        return NULL;
+    PyObject *result = NULL;
+    uint8_t *valid = NULL;
+    Py_ssize_t steps = item_count(o[0]), n1 = item_count(o[6]), m = item_count(o[7]);
+    Py_ssize_t f = item_count(o[9]), k = item_count(o[11]), lanes = item_count(o[13]);
+    if (steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0) return NULL;
+    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1) {
+        PyErr_SetString(PyExc_ValueError, "object_decision: empty grid, timing or route");
+        return NULL;
+    }
+    static const char *names[NB] = {
+        "inside",       "s_lo",          "s_hi",        "aligned",    "speed_along",
+        "t_an",         "t_plan",        "timing_s",    "timing_t",   "pos_t",
+        "pos_s",        "stop_t",        "stop_s",      "lane_start", "lane_internal",
+        "lane_major",   "passage_start", "passage_end", "parameters", "bounds_out"};
+    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'd', 'd', 'd', 'd', 'd',
+                            'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
+    const Py_ssize_t counts[NB] = {steps, steps, steps, steps, steps, steps, n1,
+                                   m,     m,     f,     f,     k,     k,     lanes,
+                                   lanes, lanes, lanes, lanes, P_COUNT, 3 * n1};
+    for (int i = 0; i < NB; i++)
+        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
+    Occ occ = {steps, b[0].buf, b[3].buf, b[1].buf, b[2].buf, b[4].buf, b[5].buf};
+    Timing g = {m, f, k, b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
+                ego_length};
+    Lanes lane = {lanes, b[13].buf, b[16].buf, b[17].buf, b[14].buf, b[15].buf};
+    const double *p = b[18].buf, *t_plan = b[6].buf;
+    valid = malloc((size_t)steps);
+    if (valid == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    Decided d;
+    decide(&occ, &g, &lane, p, t_plan, n1, s0, s_end, ego_length, dt_an, force, b[19].buf, valid,
+           &d);
+    result = decided_tuple(&d);
 done:
+    free(valid);
+    release_buffers(b, NB);
+    return result;
+}
+
+/* object_decisions(inside, s_lo, s_hi, aligned, speed_along, rows, force, t_an, t_plan,
+ *                  timing_s, timing_t, pos_t, pos_s, stop_t, stop_s, lane_start,
+ *                  lane_internal, lane_major, passage_start, passage_end, parameters, s0,
+ *                  s_end, ego_length, dt_an, bounds_out) -> list:
+ * object_decision of the objects at `rows` (M,) of an occupancy (N, T) (each array; t_an
+ * (T,)), each forced to yield where `force` (M,) says so, in one call: a list of M result
+ * tuples, the bounds in bounds_out (M, 3, N+1). */
+static PyObject *object_decisions(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 22 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double s0, s_end, ego_length, dt_an;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOOOddddO", &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
+                          &o[14], &o[15], &o[16], &o[17], &o[18], &o[19], &o[20], &s0, &s_end,
+                          &ego_length, &dt_an, &o[21]))
+        return NULL;
+    PyObject *result = NULL, *list = NULL;
+    uint8_t *valid = NULL;
+    Py_ssize_t cells = item_count(o[0]), rows = item_count(o[5]), steps = item_count(o[7]);
+    Py_ssize_t n1 = item_count(o[8]), m = item_count(o[9]), f = item_count(o[11]);
+    Py_ssize_t k = item_count(o[13]), lanes = item_count(o[15]);
+    if (cells < 0 || rows < 0 || steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0)
+        return NULL;
+    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1 || cells % steps != 0) {
+        PyErr_SetString(PyExc_ValueError,
+                        "object_decisions: empty grid, timing or route, or rows not of T steps");
+        return NULL;
+    }
+    Py_ssize_t objects = cells / steps;
+    static const char *names[NB] = {
+        "inside",     "s_lo",          "s_hi",          "aligned",       "speed_along",
+        "rows",       "force",         "t_an",          "t_plan",        "timing_s",
+        "timing_t",   "pos_t",         "pos_s",         "stop_t",        "stop_s",
+        "lane_start", "lane_internal", "lane_major",    "passage_start", "passage_end",
+        "parameters", "bounds_out"};
+    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'i', '?', 'd', 'd', 'd', 'd',
+                            'd', 'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
+    const Py_ssize_t counts[NB] = {cells, cells, cells, cells, cells, rows,  rows,  steps,
+                                   n1,    m,     m,     f,     f,     k,     k,     lanes,
+                                   lanes, lanes, lanes, lanes, P_COUNT, rows * 3 * n1};
+    for (int i = 0; i < NB; i++)
+        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
+    const int64_t *row = b[5].buf;
+    const uint8_t *force = b[6].buf;
+    for (Py_ssize_t r = 0; r < rows; r++)
+        if (row[r] < 0 || row[r] >= objects) {
+            PyErr_SetString(PyExc_ValueError, "object_decisions: row out of range");
+            goto done;
+        }
+    Timing g = {m, f, k, b[9].buf, b[10].buf, b[11].buf, b[12].buf, b[13].buf, b[14].buf,
+                ego_length};
+    Lanes lane = {lanes, b[15].buf, b[18].buf, b[19].buf, b[16].buf, b[17].buf};
+    const double *p = b[20].buf, *t_plan = b[8].buf;
+    double *bounds = b[21].buf;
+    valid = malloc((size_t)steps);
+    list = PyList_New(rows);
+    if (valid == NULL || list == NULL) {
+        if (valid == NULL) PyErr_NoMemory();
+        goto done;
+    }
+    const uint8_t *inside = b[0].buf, *aligned = b[3].buf;
+    const double *s_lo = b[1].buf, *s_hi = b[2].buf, *speed = b[4].buf;
+    for (Py_ssize_t r = 0; r < rows; r++) {
+        Py_ssize_t at = (Py_ssize_t)row[r] * steps;
+        Occ occ = {steps, inside + at, aligned + at, s_lo + at, s_hi + at, speed + at, b[7].buf};
+        Decided d;
+        decide(&occ, &g, &lane, p, t_plan, n1, s0, s_end, ego_length, dt_an, force[r],
+               bounds + r * 3 * n1, valid, &d);
+        PyObject *item = decided_tuple(&d);
+        if (item == NULL) goto done;
+        PyList_SET_ITEM(list, r, item);
+    }
+    result = list;
+    list = NULL;
+done:
+    Py_XDECREF(list);
     free(valid);
     release_buffers(b, NB);
     return result;
@@ -2059,6 +2182,8 @@ static PyMethodDef methods[] = {
      "The speed QP's vectors and follow-row values for one problem (planner.speed_qp)."},
     {"follow_speed_qp", follow_speed_qp, METH_VARARGS,
      "One speed solve's follow rows and QP vectors (planner.planner)."},
+    {"object_decisions", object_decisions, METH_VARARGS,
+     "Several objects' decisions and constraints in one call (planner.obstacles)."},
     {"object_decision", object_decision, METH_VARARGS,
      "One object's decision and constraint from its occupancy (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};

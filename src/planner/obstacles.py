@@ -43,8 +43,10 @@ from __future__ import annotations
 import bisect
 import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import Any
 
 import numpy as np
 
@@ -430,26 +432,27 @@ def analyse(
     half_len = 0.5 * ego.length
     valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, s0 - half_len, s_end)
     ignored = _ignored(valid, occ.inside, occ.s_hi, s0 + half_len, config.behind_tolerance)
-    parts = tuple(
-        _ignored_part(oid, t_plan.size)
-        if ignored[i] and oid not in nudged
-        else object_constraint(
-            lane_map,
-            path,
-            occ,
-            i,
-            oid,
-            ego,
-            s0,
-            t_plan,
-            config,
-            force_yield=oid in force_yield,
-            nudged=oid in nudged,
-            s_end=s_end,
+    n1 = t_plan.size
+    parts: list[ObjectConstraint] = []
+    rows: list[int] = []
+    for i, oid in enumerate(objects.ids):
+        if oid in nudged:
+            none = _unbounded(n1)
+            parts.append(ObjectConstraint(ObjectDecision(oid, Decision.NUDGE), none, none, none))
+        else:
+            parts.append(_ignored_part(oid, n1))
+            if not ignored[i]:
+                rows.append(i)
+    # The objects that may matter are decided in one compiled call.
+    if rows:
+        ids = [objects.ids[i] for i in rows]
+        force = [oid in force_yield for oid in ids]
+        decided = object_constraints(
+            lane_map, path, occ, rows, ids, ego, s0, t_plan, config, force, s_end
         )
-        for i, oid in enumerate(objects.ids)
-    )
-    return SceneAnalysis(occupancy=occ, parts=parts, t_analysis=t_an, t_plan=t_plan)
+        for i, part in zip(rows, decided, strict=True):
+            parts[i] = part
+    return SceneAnalysis(occupancy=occ, parts=tuple(parts), t_analysis=t_an, t_plan=t_plan)
 
 
 @functools.lru_cache(maxsize=8)
@@ -567,7 +570,7 @@ def object_constraint(
         none = _unbounded(n1)
         return ObjectConstraint(ObjectDecision(oid, Decision.NUDGE), none, none, none)
     bounds = np.empty((3, n1))
-    code, zone_in, zone_out, t_in, t_out, block_s, merging, which, stops = _kernels.object_decision(
+    decided = _kernels.object_decision(
         occ.inside[i],
         occ.s_lo[i],
         occ.s_hi[i],
@@ -585,6 +588,94 @@ def object_constraint(
         force_yield,
         bounds,
     )
+    return _constraint_of(oid, decided, bounds)
+
+
+def object_constraints(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    rows: Sequence[int],
+    oids: Sequence[str],
+    ego: EgoTiming,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    force_yield: Sequence[bool],
+    s_end: float = math.inf,
+) -> list[ObjectConstraint]:
+    """object_constraint of the objects at `rows` of the occupancy (ids `oids`, each forced to
+    yield where force_yield says so, none nudged) in one compiled call,
+    planner._kernels.object_decisions: the same, bit for bit."""
+    decided, bounds = _decide_rows(
+        lane_map, path, occ, rows, ego, s0, t_plan, config, force_yield, s_end
+    )
+    return [
+        _constraint_of(oid, result, bounds[j])
+        for j, (oid, result) in enumerate(zip(oids, decided, strict=True))
+    ]
+
+
+def object_decisions(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    rows: Sequence[int],
+    ego: EgoTiming,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    s_end: float = math.inf,
+) -> list[Decision]:
+    """Only the decisions of object_constraints (none forced to yield), for a check that needs
+    no more."""
+    decided, _ = _decide_rows(
+        lane_map, path, occ, rows, ego, s0, t_plan, config, [False] * len(rows), s_end
+    )
+    return [_DECISIONS[result[0]] for result in decided]
+
+
+def _decide_rows(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    rows: Sequence[int],
+    ego: EgoTiming,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    force_yield: Sequence[bool],
+    s_end: float,
+) -> tuple[list[tuple[Any, ...]], np.ndarray]:
+    """The kernel's results for the objects at `rows`, and their bounds (M, 3, N+1)."""
+    bounds = np.empty((len(rows), 3, t_plan.size))
+    decided = _kernels.object_decisions(
+        np.ascontiguousarray(occ.inside),
+        np.ascontiguousarray(occ.s_lo),
+        np.ascontiguousarray(occ.s_hi),
+        np.ascontiguousarray(occ.aligned),
+        np.ascontiguousarray(occ.speed_along),
+        np.asarray(rows, dtype=np.int64),
+        np.asarray(force_yield, dtype=bool),
+        occ.t,
+        t_plan,
+        *ego.kernel_arrays,
+        *_path_lanes(lane_map, path),
+        _decision_parameters(config),
+        s0,
+        s_end,
+        ego.length,
+        config.analysis_dt,
+        bounds,
+    )
+    return decided, bounds
+
+
+def _constraint_of(oid: str, decided: tuple[Any, ...], bounds: np.ndarray) -> ObjectConstraint:
+    """The ObjectConstraint of object `oid` from the decision kernel's result and its bounds
+    (3, N+1)."""
+    code, zone_in, zone_out, t_in, t_out, block_s, merging, which, stops = decided
+    n1 = bounds.shape[1]
     if code == 0:
         return _ignored_part(oid, n1)
     none = _unbounded(n1)

@@ -46,6 +46,7 @@ from planner.obstacles import (
     analyse,
     combine,
     object_constraint,
+    object_decisions,
 )
 from planner.profiles import (
     JerkLimitedProfile,
@@ -1017,12 +1018,19 @@ def _failed_passes(
     reach = max(z[1] for z in zones if z is not None) + 0.5 * ego.length
     continued = reach > solution.s[-1]
     timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width, continued)
-    return [
-        j
-        for j in passing
-        if _decide_again(prepared, analysis, objects, j, timing).decision.decision
-        is not Decision.PASS
-    ]
+    # (Only the decisions are needed: all of them in one compiled call.)
+    decisions = object_decisions(
+        prepared.lane_map,
+        road.path,
+        analysis.occupancy,
+        passing,
+        timing,
+        road.s0,
+        prepared.t,
+        cfg.obstacles,
+        s_end=road.s_goal + 0.5 * ego.length,
+    )
+    return [j for j, d in zip(passing, decisions, strict=True) if d is not Decision.PASS]
 
 
 def _decide_again(

@@ -22,6 +22,8 @@ from planner.obstacles import (
     analyse,
     clip_boxes_to_band,
     object_constraint,
+    object_constraints,
+    object_decisions,
     occupancy,
 )
 from planner.planner import prepare
@@ -379,3 +381,39 @@ def _moved_tracks(objects: ObjectTracks, rng: np.random.Generator) -> ObjectTrac
         y=objects.y + shift[:, 1],
         heading=objects.heading + turn,
     )
+
+
+def test_objects_decided_in_one_call_are_decided_as_one_by_one() -> None:
+    """object_constraints (one compiled call for many objects, as analyse decides them) and
+    object_decisions (the pass re-check's) give what object_constraint gives each object on
+    its own, forced to yield or not: the examples' objects and 100 moved variants of each
+    example's occupancy."""
+    rng = np.random.default_rng(17)
+    compared = 0
+    for path in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(path))
+        if prepared.analysis is None:
+            continue
+        road, cfg, timing = prepared.road, prepared.config.obstacles, prepared.timing
+        assert timing is not None
+        s_end = road.s_goal + 0.5 * prepared.scenario.ego.length
+        occupancies = [prepared.analysis.occupancy]
+        occupancies += [_variant(occupancies[0], road.s0, rng) for _ in range(100)]
+        for occ in occupancies:
+            rows = list(range(occ.inside.shape[0]))[::-1]  # any order
+            force = [bool(f) for f in rng.random(len(rows)) < 0.5]
+            ids = [f"o{i}" for i in rows]
+            common = (prepared.lane_map, road.path, occ)
+            tail = (timing, road.s0, prepared.t, cfg)
+            batch = object_constraints(*common, rows, ids, *tail, force, s_end=s_end)
+            codes = object_decisions(*common, rows, *tail, s_end=s_end)
+            for i, oid, forced, got, code in zip(rows, ids, force, batch, codes, strict=True):
+                one = object_constraint(*common, i, oid, *tail, force_yield=forced, s_end=s_end)
+                assert got.decision == one.decision
+                for name in ("s_max", "follow_base", "contact"):
+                    np.testing.assert_array_equal(getattr(got, name), getattr(one, name))
+                assert got.stop_s == one.stop_s
+                alone = object_constraint(*common, i, oid, *tail, s_end=s_end)
+                assert code is alone.decision.decision
+                compared += 1
+    assert compared > 1_000, compared
