@@ -435,11 +435,24 @@ static int clip_box_cs(double s, double d, double c, double sn, double length, d
         cd[i] = d + u * sn + w * c;
     }
     double lo = INFINITY, hi = -INFINITY;
+    int inside = 0, above = 0, below = 0;
     for (int i = 0; i < 4; i++) {
         if (fabs(cd[i]) <= half_width) {
+            inside++;
             if (cs[i] < lo) lo = cs[i];
             if (cs[i] > hi) hi = cs[i];
+        } else if (cd[i] > half_width) {
+            above++;
+        } else if (cd[i] < -half_width) {
+            below++;
         }
+    }
+    /* With every corner in the band, or every one beyond the same border, no edge crosses a
+     * border (the products below are never negative). */
+    if (inside == 4 || above == 4 || below == 4) {
+        *lo_out = lo;
+        *hi_out = hi;
+        return isfinite(lo) && isfinite(hi);
     }
     const double borders[2] = {half_width, -half_width};
     for (int e = 0; e < 2; e++) {

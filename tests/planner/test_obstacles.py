@@ -49,6 +49,48 @@ def test_clipping_known_boxes() -> None:
     np.testing.assert_allclose(hi[:3], [12.0, 12.0, 11.0])
 
 
+def _clip_box_python(
+    s: float, d: float, phi: float, length: float, width: float, half_width: float
+) -> tuple[float, float, bool]:
+    """One box clipped to the band in plain Python, every corner and every edge's crossings
+    of both borders, as the kernel did before it skipped boxes wholly in or beside the band."""
+    c, sn = math.cos(phi), math.sin(phi)
+    corners = [(u * 0.5 * length, w * 0.5 * width) for u, w in ((1, 1), (1, -1), (-1, -1), (-1, 1))]
+    cs = [s + u * c - w * sn for u, w in corners]
+    cd = [d + u * sn + w * c for u, w in corners]
+    lo, hi = math.inf, -math.inf
+    for x, y in zip(cs, cd, strict=True):
+        if abs(y) <= half_width:
+            lo, hi = min(lo, x), max(hi, x)
+    for border in (half_width, -half_width):
+        for i in range(4):
+            j = (i + 1) % 4
+            a, b = cd[i] - border, cd[j] - border
+            if a * b < 0.0:
+                x = cs[i] + a / (a - b) * (cs[j] - cs[i])
+                lo, hi = min(lo, x), max(hi, x)
+    return lo, hi, math.isfinite(lo) and math.isfinite(hi)
+
+
+def test_clipping_is_bit_for_bit_the_corners_and_crossings() -> None:
+    """Boxes in the band, across a border, beside it and exactly touching it: the kernel's
+    extents are those of every corner and crossing computed one by one, bit for bit."""
+    rng = np.random.default_rng(1)
+    n = 3000
+    s, d = rng.uniform(-10.0, 10.0, n), rng.uniform(-6.0, 6.0, n)
+    d[:300] = rng.choice([-HALF_WIDTH - 1.0, HALF_WIDTH + 1.0, 0.0], 300)  # touching a border
+    phi = rng.uniform(-math.pi, math.pi, n)
+    phi[:300] = 0.0
+    length, width = rng.uniform(1.0, 12.0, n), np.full(n, 2.0)
+    lo, hi, ok = clip_boxes_to_band(s, d, phi, length, width, HALF_WIDTH)
+    kinds = collections.Counter()
+    for i in range(n):
+        want = _clip_box_python(s[i], d[i], phi[i], length[i], width[i], HALF_WIDTH)
+        assert (lo[i], hi[i], bool(ok[i])) == want, i
+        kinds["in" if ok[i] else "out"] += 1
+    assert kinds["in"] > 500 and kinds["out"] > 500, kinds
+
+
 def test_clipping_agrees_with_shapely() -> None:
     rng = np.random.default_rng(0)
     n = 2000
