@@ -1426,41 +1426,47 @@ static void fill_follow_rows(const uint8_t *following, const double *base, const
     }
 }
 
-/* replace_speed_bounds(s, v, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
- *                      tolerance, v_bound_out) -> bool:
- * after a solve with positions s and speeds v (N+1,) (planner.planner._solve_under_holds):
- * the envelope (K,) [m/s] along path_s (uniform step path_ds) at s, taken where v exceeds it
- * (and the hardest stop's v_brake) by more than the tolerance, or where v is at its bound and
- * the envelope there is looser by more than it; elsewhere the old bound. Writes v_bound_out
- * (N+1,); True when a bound moved or a followed row's (finite follow_max) speed moved from
- * v_hat by more than the tolerance. */
+/* replace_speed_bounds(x, s0, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
+ *                      tolerance, s_out, v_out, a_out, v_bound_out) -> bool:
+ * after a solve (planner.planner._solve_under_holds), its solution x (3 (N+1),: s relative to
+ * s0, v, a) as positions s = x_s + s0, speeds v = max(x_v, 0) and accelerations (N+1,) each,
+ * written to s_out, v_out, a_out; then the speed bounds re-placed at s: the envelope (K,)
+ * [m/s] along path_s (uniform step path_ds) at s, taken where v exceeds it (and the hardest
+ * stop's v_brake) by more than the tolerance, or where v is at its bound and the envelope
+ * there is looser by more than it; elsewhere the old bound. Writes v_bound_out (N+1,); True
+ * when a bound moved or a followed row's (finite follow_max) speed moved from v_hat by more
+ * than the tolerance. */
 static PyObject *replace_speed_bounds(PyObject *self, PyObject *args) {
     (void)self;
-    PyObject *o[9];
-    Py_buffer b[9];
-    double path_ds, tol;
+    enum { NB = 11 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double s0, path_ds, tol;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOddO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6],
-                          &o[7], &path_ds, &tol, &o[8]))
+    if (!PyArg_ParseTuple(args, "OdOOOOOOddOOOO", &o[0], &s0, &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &o[6], &path_ds, &tol, &o[7], &o[8], &o[9], &o[10]))
         return NULL;
     PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[0]), kp = item_count(o[6]);
+    Py_ssize_t n = item_count(o[1]), kp = item_count(o[5]);
     if (n < 0 || kp < 0) return NULL;
     if (kp < 2 || !(path_ds > 0.0)) {
         PyErr_SetString(PyExc_ValueError, "replace_speed_bounds: need >= 2 path samples");
         return NULL;
     }
-    static const char *names[9] = {"s", "v", "v_hat", "v_bound", "brake_v", "follow_max",
-                                   "path_s", "envelope", "v_bound_out"};
-    for (int i = 0; i < 9; i++)
-        if (get_buffer(o[i], &b[i], 'd', (i == 6 || i == 7) ? kp : n, i == 8, names[i]) < 0)
-            goto done;
-    const double *s = b[0].buf, *v = b[1].buf, *v_hat = b[2].buf, *v_bound = b[3].buf;
-    const double *brake_v = b[4].buf, *fmax = b[5].buf, *path_s = b[6].buf, *env = b[7].buf;
-    double *out = b[8].buf;
+    static const char *names[NB] = {"x",     "v_hat", "v_bound", "brake_v", "follow_max", "path_s",
+                                    "envelope", "s_out", "v_out",   "a_out",   "v_bound_out"};
+    const Py_ssize_t counts[NB] = {3 * n, n, n, n, n, kp, kp, n, n, n, n};
+    for (int i = 0; i < NB; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 7, names[i]) < 0) goto done;
+    const double *x = b[0].buf, *v_hat = b[1].buf, *v_bound = b[2].buf, *brake_v = b[3].buf;
+    const double *fmax = b[4].buf, *path_s = b[5].buf, *env = b[6].buf;
+    double *s = b[7].buf, *v = b[8].buf, *acc = b[9].buf, *out = b[10].buf;
     int changed = 0;
     double inv_ds = 1.0 / path_ds;
     for (Py_ssize_t k = 0; k < n; k++) {
+        s[k] = x[k] + s0;
+        v[k] = np_maximum(x[n + k], 0.0);
+        acc[k] = x[2 * n + k];
         double own = interp(s[k], path_s, env, kp, inv_ds);
         int violated = v[k] > np_maximum(own, brake_v[k]) + tol;
         int tight = v[k] >= v_bound[k] - tol && own > v_bound[k] + tol;
@@ -1470,7 +1476,53 @@ static PyObject *replace_speed_bounds(PyObject *self, PyObject *args) {
     }
     result = PyBool_FromLong(changed);
 done:
-    release_buffers(b, 9);
+    release_buffers(b, NB);
+    return result;
+}
+
+/* guess_start(s_guess, v_guess, a_guess, s_hold, brake_s, brake_v, path_s, envelope, path_ds,
+ *             s0, v_bound_out, x0_out):
+ * where planner.planner._solve_under_holds starts from a guess (s, v, a) (N+1,) each under the
+ * position holds s_hold, never behind the hardest stop (brake_s, brake_v): the guess's positions
+ * s_g = max(min(s, s_hold), brake_s), the speed bounds there from the envelope (K,) [m/s] along
+ * path_s (uniform step path_ds), written to v_bound_out, and the QP's warm start x0 (3 (N+1),)
+ * = [s_g - s0, min(v, max(v_bound, brake_v)), a]. */
+static PyObject *guess_start(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 10 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double path_ds, s0;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOddOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5], &o[6],
+                          &o[7], &path_ds, &s0, &o[8], &o[9]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]), kp = item_count(o[6]);
+    if (n < 0 || kp < 0) return NULL;
+    if (kp < 2 || !(path_ds > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "guess_start: need >= 2 path samples");
+        return NULL;
+    }
+    static const char *names[NB] = {"s_guess", "v_guess", "a_guess", "s_hold",      "brake_s",
+                                    "brake_v", "path_s",  "envelope", "v_bound_out", "x0_out"};
+    const Py_ssize_t counts[NB] = {n, n, n, n, n, n, kp, kp, n, 3 * n};
+    for (int i = 0; i < NB; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 8, names[i]) < 0) goto done;
+    const double *sg = b[0].buf, *vg = b[1].buf, *ag = b[2].buf, *hold = b[3].buf;
+    const double *brake_s = b[4].buf, *brake_v = b[5].buf, *path_s = b[6].buf, *env = b[7].buf;
+    double *v_bound = b[8].buf, *x0 = b[9].buf;
+    double inv_ds = 1.0 / path_ds;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double s = np_maximum(np_minimum(sg[k], hold[k]), brake_s[k]);
+        v_bound[k] = interp(s, path_s, env, kp, inv_ds);
+        x0[k] = s - s0;
+        x0[n + k] = np_minimum(vg[k], np_maximum(v_bound[k], brake_v[k]));
+        x0[2 * n + k] = ag[k];
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, NB);
     return result;
 }
 
@@ -2178,7 +2230,9 @@ static PyMethodDef methods[] = {
     {"box_collisions", box_collisions, METH_VARARGS,
      "Objects whose predicted box overlaps the ego's planned box (planner.planner)."},
     {"replace_speed_bounds", replace_speed_bounds, METH_VARARGS,
-     "The speed bounds re-placed at a speed solution's positions (planner.planner)."},
+     "A speed solution unpacked and its speed bounds re-placed there (planner.planner)."},
+    {"guess_start", guess_start, METH_VARARGS,
+     "A speed solve's start from its guess under the holds (planner.planner)."},
     {"sample_phases", sample_phases, METH_VARARGS,
      "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
     {"time_parameterise", time_parameterise, METH_VARARGS,

@@ -234,8 +234,8 @@ def follow_speed_qp(
     /,
 ) -> None: ...
 def replace_speed_bounds(
-    s: np.ndarray,
-    v: np.ndarray,
+    x: np.ndarray,
+    s0: float,
     v_hat: np.ndarray,
     v_bound: np.ndarray,
     brake_v: np.ndarray,
@@ -244,9 +244,27 @@ def replace_speed_bounds(
     envelope: np.ndarray,
     path_ds: float,
     tolerance: float,
+    s_out: np.ndarray,
+    v_out: np.ndarray,
+    a_out: np.ndarray,
     v_bound_out: np.ndarray,
     /,
 ) -> bool: ...
+def guess_start(
+    s_guess: np.ndarray,
+    v_guess: np.ndarray,
+    a_guess: np.ndarray,
+    s_hold: np.ndarray,
+    brake_s: np.ndarray,
+    brake_v: np.ndarray,
+    path_s: np.ndarray,
+    envelope: np.ndarray,
+    path_ds: float,
+    s0: float,
+    v_bound_out: np.ndarray,
+    x0_out: np.ndarray,
+    /,
+) -> None: ...
 def object_decisions(
     inside: np.ndarray,
     s_lo: np.ndarray,

@@ -676,18 +676,20 @@ def _solve_under_holds(
     rss_decel = -config.obstacles.ego_min_accel
     s_g0, v_g, a_g = guess
     # The guess knows the envelope but not the time-dependent holds: where it runs past one,
-    # the solution will be at the hold (or behind it).
-    s_g = np.maximum(np.minimum(s_g0, s_hold), brake.s)
-    v_bound = _bounds_at(envelope, path, s_g)
+    # the solution will be at the hold (or behind it). The speed bounds are placed at those
+    # positions, and the QP starts from them, in s relative to the ego (s0 -> 0: absolute
+    # offsets of hundreds of metres slow ADMM down), its speeds within the bounds (in the
+    # compiled planner._kernels.guess_start).
+    v_bound, x0 = np.empty(s_hold.size), np.empty(3 * s_hold.size)
+    _kernels.guess_start(
+        s_g0, v_g, a_g, s_hold, brake.s, brake.v, path.s, envelope, path.ds, s0, v_bound, x0
+    )
     v_hat = v_g
-    # The QP works in s relative to the ego (s0 -> 0): absolute offsets of hundreds of metres
-    # slow ADMM down.
-    x0 = np.concatenate([s_g - s0, np.minimum(v_g, np.maximum(v_bound, brake.v)), a_g])
     solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     y0: np.ndarray | None = None
     following = np.isfinite(follow_base)
     parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
-    layout, mats = parts.layout, parts.matrices
+    mats = parts.matrices
     # One QP whose vectors and follow coefficients each solve fills anew (nothing keeps it
     # beyond the solve: the OSQP layer copies what it is given).
     q, lower, upper, A = speed_qp_buffers(parts)
@@ -744,18 +746,18 @@ def _solve_under_holds(
         )
         if not (result.ok or usable):
             return None, solve_time, iterations
-        s_q = result.x[layout.s] + s0
-        v_q, a_q = np.maximum(result.x[layout.v], 0.0), result.x[layout.a]
-        solution = (s_q, v_q, a_q)
-        # The bounds were placed at estimated positions. Re-place, at the solution's own
+        # The solution (s, v, a), positions absolute again and speeds at or above 0. The
+        # bounds were placed at estimated positions. Re-place, at the solution's own
         # positions, the bounds it exceeds and the binding ones that are tighter there (the
         # guess runs ahead where the envelope binds, which would stop the plan short of a stop
         # point); the others cannot change the solution. Done when none moved and no followed
-        # row's speed moved from its estimate (by _BOUND_TOLERANCE).
-        own = np.empty(s_q.size)
+        # row's speed moved from its estimate (by _BOUND_TOLERANCE). (One compiled call.)
+        s_q, v_q, a_q = np.empty(s_hold.size), np.empty(s_hold.size), np.empty(s_hold.size)
+        own = np.empty(s_hold.size)
+        solution = (s_q, v_q, a_q)
         if not _kernels.replace_speed_bounds(
-            s_q,
-            v_q,
+            result.x,
+            s0,
             v_hat,
             v_bound,
             brake.v,
@@ -764,6 +766,9 @@ def _solve_under_holds(
             envelope,
             path.ds,
             _BOUND_TOLERANCE,
+            s_q,
+            v_q,
+            a_q,
             own,
         ):
             break

@@ -164,18 +164,21 @@ def _replace_numpy(x: dict, s: np.ndarray, v: np.ndarray, path_s, envelope, foll
 
 @pytest.mark.parametrize("seed", range(20))
 def test_replaced_speed_bounds_are_bit_for_bit_their_numpy_form(seed: int) -> None:
+    """replace_speed_bounds unpacks a solution x (s relative to s0, v, a) as the numpy code did
+    (s + s0, max(v, 0), a) and re-places the bounds at it as its numpy form does."""
     rng = np.random.default_rng(100 + seed)
     x = _inputs(rng)
     path_s = x["s0"] - 20.0 + np.arange(800) * 0.5
     envelope = np.minimum(rng.uniform(0.0, 15.0, path_s.size), 13.9)
-    s = np.sort(x["s0"] + rng.uniform(-1.0, 420.0, 51))  # some beyond the path's end
-    s[0] = x["s0"]
-    v = np.where(rng.random(51) < 0.5, x["v_bound"], rng.uniform(0.0, 15.0, 51))
+    s = np.sort(rng.uniform(-1.0, 420.0, 51))  # relative to s0; some beyond the path's end
+    s[0] = 0.0
+    v = np.where(rng.random(51) < 0.5, x["v_bound"], rng.uniform(-0.01, 15.0, 51))
+    solution = np.concatenate([s, v, rng.uniform(-2.5, 1.5, 51)])
     _, follow_max, _ = _follow_rows_numpy(x)
-    out = np.empty(51)
+    s_out, v_out, a_out, out = (np.empty(51) for _ in range(4))
     changed = _kernels.replace_speed_bounds(
-        s,
-        v,
+        solution,
+        x["s0"],
         x["v_hat"],
         x["v_bound"],
         x["brake_v"],
@@ -184,11 +187,52 @@ def test_replaced_speed_bounds_are_bit_for_bit_their_numpy_form(seed: int) -> No
         envelope,
         0.5,
         TOLERANCE,
+        s_out,
+        v_out,
+        a_out,
         out,
     )
-    expected, expected_changed = _replace_numpy(x, s, v, path_s, envelope, follow_max)
+    s_q, v_q = solution[:51] + x["s0"], np.maximum(solution[51:102], 0.0)
+    np.testing.assert_array_equal(s_out, s_q)
+    np.testing.assert_array_equal(v_out, v_q)
+    np.testing.assert_array_equal(a_out, solution[102:])
+    expected, expected_changed = _replace_numpy(x, s_q, v_q, path_s, envelope, follow_max)
     np.testing.assert_array_equal(out, expected)
     assert changed is expected_changed
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_a_solve_starts_from_its_guess_as_the_numpy_form_does(seed: int) -> None:
+    """guess_start: the guess held back by the holds and kept ahead of the hardest stop, the
+    speed bounds there and the QP's warm start, as the numpy code computed them."""
+    rng = np.random.default_rng(200 + seed)
+    x = _inputs(rng)
+    path_s = x["s0"] - 20.0 + np.arange(800) * 0.5
+    envelope = np.minimum(rng.uniform(0.0, 15.0, path_s.size), 13.9)
+    s_guess = x["s0"] + np.cumsum(rng.uniform(0.0, 1.5, 51))
+    v_guess, a_guess = rng.uniform(0.0, 15.0, 51), rng.uniform(-2.5, 1.5, 51)
+    v_bound, x0 = np.empty(51), np.empty(153)
+    _kernels.guess_start(
+        s_guess,
+        v_guess,
+        a_guess,
+        x["s_hold"],
+        x["brake_s"],
+        x["brake_v"],
+        path_s,
+        envelope,
+        0.5,
+        x["s0"],
+        v_bound,
+        x0,
+    )
+    s_g = np.maximum(np.minimum(s_guess, x["s_hold"]), x["brake_s"])
+    expected_bound = np.interp(s_g, path_s, envelope)
+    expected_x0 = np.concatenate(
+        [s_g - x["s0"], np.minimum(v_guess, np.maximum(expected_bound, x["brake_v"])), a_guess]
+    )
+    np.testing.assert_array_equal(v_bound, expected_bound)
+    np.testing.assert_array_equal(x0, expected_x0)
 
 
 def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
