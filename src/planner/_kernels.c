@@ -1,13 +1,15 @@
-/* Compiled kernels of the planner's geometry and object decisions: loops over a few hundred
- * points or boxes, and the branches of one object's decision, whose
- * numpy form cost more in per-call overhead than in arithmetic (a 20-object plan made some
- * 200 numpy calls in them). Each kernel is the element-wise maths of the Python code it
- * replaced, in the same order of operations, so that plans and labels stay bit for bit what
- * the numpy code gave; the callers (planner.frenet, planner.obstacles, planner.planner,
- * planner.scenario) own the documentation and the shapes.
+/* Compiled kernels of the planner's geometry, speed profiles, speed QP and object decisions:
+ * loops over a few hundred points, steps or boxes, and the branches of each object's
+ * decision, whose numpy form cost more in per-call overhead than in arithmetic (a 20-object
+ * plan made some 200 numpy calls in them). Each kernel is the element-wise maths of the
+ * Python code it replaced, in the same order of operations, so that plans and labels stay bit
+ * for bit what the numpy code gave (tests/planner compares each with its numpy form); the
+ * callers (planner.frenet, planner.obstacles, planner.planner, planner.profiles,
+ * planner.speed_qp, planner.scenario) own the documentation and the shapes.
  *
- * Arrays come in through the buffer protocol: C-contiguous float64, int64, int32 or bool
- * buffers, each checked here for its type and its length against the counts the others imply
+ * Arrays come in as numpy arrays, read from their headers (numpy's C API), or as other
+ * objects through the buffer protocol: C-contiguous, native and aligned float64, int64, int32
+ * or bool, each checked here for its type and its length against the counts the others imply
  * (a ValueError names the argument). Build flags (setup.py) keep a * b + c as two roundings.
  */
 #define PY_SSIZE_T_CLEAN
