@@ -1877,17 +1877,17 @@ static void held_bound(const double *t_plan, Py_ssize_t n1, double hold, double 
 
 enum { D_IGNORE, D_STOP, D_FOLLOW, D_YIELD, D_PASS };
 
-/* What object_decision returns for one object. */
+/* One object's decision, as object_decisions returns it. */
 typedef struct {
     int code, merging, set, n_stops;
     double zone_in, zone_out, w_in, w_out, block_s;
     double stops[3];
 } Decided;
 
-/* One object's decision (object_decision): its occupancy, the ego's timing, the path's lanes,
- * the parameters, the planner grid t_plan (n1,); writes the bounds (3 n1: s_max, follow_base,
- * contact, where the decision's `set` says so) and *d; valid (the occupancy's steps) is
- * scratch. */
+/* One object's decision (planner.obstacles.object_constraint): its occupancy (T steps on the
+ * analysis grid), the ego's timing, the path's lanes, the parameters, the planner grid t_plan
+ * (n1,); writes the bounds (3 n1: s_max, follow_base, contact, where the decision's `set`
+ * says so) and *d; valid (the occupancy's steps) is scratch. */
 static void decide(const Occ *occp, const Timing *gp, const Lanes *lanep, const double *p,
                    const double *t_plan, Py_ssize_t n1, double s0, double s_end,
                    double ego_length, double dt_an, int force, double *bounds, uint8_t *valid,
@@ -2052,7 +2052,7 @@ build:;
     d->block_s = block_s;
 }
 
-/* object_decision's result tuple for *d (NULL with an error set). */
+/* object_decisions' result tuple for *d (NULL with an error set). */
 static PyObject *decided_tuple(const Decided *d) {
     PyObject *stop_tuple = PyTuple_New(d->n_stops);
     if (stop_tuple == NULL) return NULL;
@@ -2068,77 +2068,17 @@ static PyObject *decided_tuple(const Decided *d) {
                          d->block_s, d->merging, d->set, stop_tuple);
 }
 
-/* object_decision(inside, s_lo, s_hi, aligned, speed_along, t_an, t_plan, timing_s, timing_t,
- *                 pos_t, pos_s, stop_t, stop_s, lane_start, lane_internal, lane_major,
- *                 passage_start, passage_end, parameters, s0, s_end, ego_length, dt_an,
- *                 force_yield, bounds_out)
- * -> (decision, zone_in, zone_out, t_in, t_out, block_s, merging, set, stops):
- * planner.obstacles.object_constraint for one object: its occupancy (T,) on the analysis grid
- * t_an, the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
- * parameters (planner.obstacles._decision_parameters). Writes the (3, N+1) bounds_out rows
- * s_max, follow_base, contact where bit 0, 1, 2 of `set` says so. NaN zone, window or block_s:
- * None. */
-static PyObject *object_decision(PyObject *self, PyObject *args) {
-    (void)self;
-    enum { NB = 20 };
-    PyObject *o[NB];
-    Py_buffer b[NB];
-    double s0, s_end, ego_length, dt_an;
-    int force;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOddddpO", &o[0], &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
-                          &o[14], &o[15], &o[16], &o[17], &o[18], &s0, &s_end, &ego_length,
-                          &dt_an, &force, &o[19]))
-        return NULL;
-    PyObject *result = NULL;
-    uint8_t *valid = NULL;
-    Py_ssize_t steps = item_count(o[0]), n1 = item_count(o[6]), m = item_count(o[7]);
-    Py_ssize_t f = item_count(o[9]), k = item_count(o[11]), lanes = item_count(o[13]);
-    if (steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0) return NULL;
-    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1) {
-        PyErr_SetString(PyExc_ValueError, "object_decision: empty grid, timing or route");
-        return NULL;
-    }
-    static const char *names[NB] = {
-        "inside",       "s_lo",          "s_hi",        "aligned",    "speed_along",
-        "t_an",         "t_plan",        "timing_s",    "timing_t",   "pos_t",
-        "pos_s",        "stop_t",        "stop_s",      "lane_start", "lane_internal",
-        "lane_major",   "passage_start", "passage_end", "parameters", "bounds_out"};
-    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'd', 'd', 'd', 'd', 'd',
-                            'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
-    const Py_ssize_t counts[NB] = {steps, steps, steps, steps, steps, steps, n1,
-                                   m,     m,     f,     f,     k,     k,     lanes,
-                                   lanes, lanes, lanes, lanes, P_COUNT, 3 * n1};
-    for (int i = 0; i < NB; i++)
-        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
-    Occ occ = {steps, b[0].buf, b[3].buf, b[1].buf, b[2].buf, b[4].buf, b[5].buf};
-    Timing g = {m, f, k, b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
-                ego_length};
-    Lanes lane = {lanes, b[13].buf, b[16].buf, b[17].buf, b[14].buf, b[15].buf};
-    const double *p = b[18].buf, *t_plan = b[6].buf;
-    valid = malloc((size_t)steps);
-    if (valid == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
-    Decided d;
-    decide(&occ, &g, &lane, p, t_plan, n1, s0, s_end, ego_length, dt_an, force, b[19].buf, valid,
-           &d);
-    result = decided_tuple(&d);
-done:
-    free(valid);
-    release_buffers(b, NB);
-    return result;
-}
-
 /* object_decisions(inside, s_lo, s_hi, aligned, speed_along, rows, force, t_an, t_plan,
  *                  timing_s, timing_t, pos_t, pos_s, stop_t, stop_s, lane_start,
  *                  lane_internal, lane_major, passage_start, passage_end, parameters, s0,
  *                  s_end, ego_length, dt_an, bounds_out) -> list:
- * object_decision of the objects at `rows` (M,) of an occupancy (N, T) (each array; t_an
- * (T,)), each forced to yield where `force` (M,) says so, in one call: a list of M result
- * tuples, the bounds in bounds_out (M, 3, N+1). */
+ * planner.obstacles.object_constraint of the objects at `rows` (M,) of an occupancy (N, T)
+ * (each array) on the analysis grid t_an (T,), each forced to yield where `force` (M,) says
+ * so: the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
+ * parameters (planner.obstacles._decision_parameters). Returns a list of M tuples (decision,
+ * zone_in, zone_out, t_in, t_out, block_s, merging, set, stops), NaN zone, window or block_s
+ * for None; writes each object's (3, N+1) rows of bounds_out (M, 3, N+1), s_max,
+ * follow_base, contact, where bit 0, 1, 2 of `set` says so. */
 static PyObject *object_decisions(PyObject *self, PyObject *args) {
     (void)self;
     enum { NB = 22 };
@@ -2253,8 +2193,6 @@ static PyMethodDef methods[] = {
      "One speed solve's follow rows and QP vectors (planner.planner)."},
     {"object_decisions", object_decisions, METH_VARARGS,
      "Several objects' decisions and constraints in one call (planner.obstacles)."},
-    {"object_decision", object_decision, METH_VARARGS,
-     "One object's decision and constraint from its occupancy (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {

@@ -194,7 +194,7 @@ class EgoTiming:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """s, t, the finite (t, s) samples positions_at interpolates, and the hardest stop's
         t and s (empty when not known), as contiguous float64 arrays for the compiled
-        decisions (planner._kernels.object_decision)."""
+        decisions (planner._kernels.object_decisions)."""
         finite = np.isfinite(self.t)
         no_stop = np.empty(0)
         arrays = (
@@ -437,8 +437,7 @@ def analyse(
     rows: list[int] = []
     for i, oid in enumerate(objects.ids):
         if oid in nudged:
-            none = _unbounded(n1)
-            parts.append(ObjectConstraint(ObjectDecision(oid, Decision.NUDGE), none, none, none))
+            parts.append(_nudged_part(oid, n1))
         else:
             parts.append(_ignored_part(oid, n1))
             if not ignored[i]:
@@ -562,33 +561,22 @@ def object_constraint(
     with the ego's timing `ego` from s0 [m] at t = 0, its front never beyond s_end [m], on the
     planner grid t_plan (N+1,) [s]. The steps (which occupancy matters, lead, merge or
     crossing, the conflict's margins and hold, the pass judge line, the stop, RSS and box
-    bounds) run in the compiled planner._kernels.object_decision;
-    tests/planner/reference_decisions.py is the same in Python, and the tests compare the two
-    bit for bit."""
-    n1 = t_plan.size
+    bounds) run in the compiled planner._kernels.object_decisions (as object_constraints
+    calls it for many objects); tests/planner/reference_decisions.py is the same in Python,
+    and the tests compare the two bit for bit."""
     if nudged:
-        none = _unbounded(n1)
-        return ObjectConstraint(ObjectDecision(oid, Decision.NUDGE), none, none, none)
-    bounds = np.empty((3, n1))
-    decided = _kernels.object_decision(
-        occ.inside[i],
-        occ.s_lo[i],
-        occ.s_hi[i],
-        occ.aligned[i],
-        occ.speed_along[i],
-        occ.t,
-        t_plan,
-        *ego.kernel_arrays,
-        *_path_lanes(lane_map, path),
-        _decision_parameters(config),
-        s0,
-        s_end,
-        ego.length,
-        config.analysis_dt,
-        force_yield,
-        bounds,
+        return _nudged_part(oid, t_plan.size)
+    decided, bounds = _decide_rows(
+        lane_map, path, occ, [i], ego, s0, t_plan, config, [force_yield], s_end
     )
-    return _constraint_of(oid, decided, bounds)
+    return _constraint_of(oid, decided[0], bounds[0])
+
+
+def _nudged_part(object_id: str, size: int) -> ObjectConstraint:
+    """A nudged object's part: passed laterally, it bounds nothing (the shared unbounded
+    array of `size`)."""
+    none = _unbounded(size)
+    return ObjectConstraint(ObjectDecision(object_id, Decision.NUDGE), none, none, none)
 
 
 def object_constraints(

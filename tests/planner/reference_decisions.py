@@ -1,5 +1,5 @@
 """The object decisions of planner.obstacles.object_constraint in Python: the reference that
-the compiled planner._kernels.object_decision is compared with, bit for bit
+the compiled planner._kernels.object_decisions is compared with, bit for bit
 (tests/planner/test_obstacles.py). It is the code the kernel replaced, step for step."""
 
 from __future__ import annotations
