@@ -57,10 +57,10 @@ from planner.profiles import (
     velocity_profile,
     velocity_trajectory,
 )
-from planner.qp import QuadraticProgram, clear_qp_cache, constraint_violation, solve
+from planner.qp import clear_qp_cache, constraint_violation, solve
 from planner.route import find_route
 from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
-from planner.speed_qp import MotionLimits, follow_row_norm, speed_qp_buffers, speed_qp_parts
+from planner.speed_qp import MotionLimits, empty_speed_qp, fill_follow_speed_qp, speed_qp_parts
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
 # until they move by less than this [m/s].
@@ -689,12 +689,10 @@ def _solve_under_holds(
     y0: np.ndarray | None = None
     following = np.isfinite(follow_base)
     parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
-    mats = parts.matrices
     # One QP whose vectors and follow coefficients each solve fills anew (nothing keeps it
     # beyond the solve: the OSQP layer copies what it is given).
-    q, lower, upper, A = speed_qp_buffers(parts)
+    qp = empty_speed_qp(parts)
     follow_max = np.empty(s_hold.size)
-    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
     solve_time, iterations = 0.0, 0
     for _ in range(_MAX_BOUND_ITERATIONS):
         # The RSS constraint s + f(v) <= base, f(v) = t_idle v + v^2 / (2 |a_e|), by its
@@ -705,10 +703,10 @@ def _solve_under_holds(
         # speed bound never below that stop's speed (plus _INTERIOR_MARGIN where it would be).
         # A follow row that the position and speed bounds already imply is dropped: it cannot
         # bind, and left in it would still nudge ADMM's iterates. The rows and the QP's
-        # vectors are filled in one compiled call, planner._kernels.follow_speed_qp: its
-        # follow rows, then the SpeedProblem build_speed_qp would assemble from them (v_ref
-        # v_bound, s_max s_hold, positions relative to s0; tests/planner/test_kernels.py).
-        _kernels.follow_speed_qp(
+        # vectors are filled in one compiled call (speed_qp.fill_follow_speed_qp).
+        fill_follow_speed_qp(
+            qp,
+            parts,
             following,
             follow_base,
             v_hat,
@@ -722,17 +720,6 @@ def _solve_under_holds(
             s0,
             v0,
             a0,
-            parts.q_scale,
-            follow_row_norm(),
-            parts.lower,
-            parts.upper,
-            mats.A.data,
-            mats.position_index,
-            mats.coef_index,
-            q,
-            lower,
-            upper,
-            A.data,
             follow_max,
         )
         result = solve(qp, x0, config.solver, y0)

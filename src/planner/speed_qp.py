@@ -354,18 +354,24 @@ def follow_row_norm() -> float:
     return 0.0 if FOLLOW_ROW_NORM is None else FOLLOW_ROW_NORM
 
 
-def speed_qp_buffers(
-    parts: SpeedQPParts,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, sparse.csc_matrix]:
-    """New q (n,), l (M,), u (M,) and A (a shallow copy of the matrices' A, sharing its
-    read-only pattern, with its own values) for one problem, to be filled by a kernel."""
-    layout, template = parts.layout, parts.matrices.A
+def empty_speed_qp(parts: SpeedQPParts) -> QuadraticProgram:
+    """A QP of the parts' matrices with new q (n,), l (M,), u (M,) and values of A (a shallow
+    copy of the matrices' A, sharing its read-only pattern), unset: for a kernel to fill."""
+    layout, mats = parts.layout, parts.matrices
     # A shallow copy sharing the pattern with new values: the constructor would check the
     # pattern again, 20 us a build.
-    A = copy.copy(template)
-    A.data = np.empty_like(template.data)
-    q = np.empty(layout.size)
-    return q, np.empty(layout.num_constraints), np.empty(layout.num_constraints), A
+    A = copy.copy(mats.A)
+    A.data = np.empty_like(mats.A.data)
+    m = layout.num_constraints
+    # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
+    return QuadraticProgram(
+        P=mats.P,
+        q=np.empty(layout.size),
+        A=A,
+        l=np.empty(m),
+        u=np.empty(m),
+        pattern_key=mats.pattern_key,
+    )
 
 
 def build_speed_qp(
@@ -376,8 +382,8 @@ def build_speed_qp(
     values of this problem, filled by the compiled planner._kernels.speed_qp_vectors (which
     checks the problem as SpeedProblem.validate does; wrong shapes are a ValueError too)."""
     parts = speed_qp_parts(problem.steps, problem.dt, cost, limits)
-    n1, mats = parts.layout.n1, parts.matrices
-    q, lower, upper, A = speed_qp_buffers(parts)
+    n1 = parts.layout.n1
+    qp = empty_speed_qp(parts)
     _kernels.speed_qp_vectors(
         _float_vector(problem, "v_ref", n1),
         _float_vector(problem, "v_max", n1),
@@ -388,6 +394,63 @@ def build_speed_qp(
         float(problem.s0),
         float(problem.v0),
         float(problem.a0),
+        *_fill_templates(parts),
+        *_fill_outputs(qp),
+    )
+    return qp, parts.layout
+
+
+def fill_follow_speed_qp(
+    qp: QuadraticProgram,
+    parts: SpeedQPParts,
+    following: np.ndarray,
+    follow_base: np.ndarray,
+    v_hat: np.ndarray,
+    v_bound: np.ndarray,
+    brake_s: np.ndarray,
+    brake_v: np.ndarray,
+    s_hold: np.ndarray,
+    follow_time: float,
+    rss_decel: float,
+    interior: float,
+    s0: float,
+    v0: float,
+    a0: float,
+    follow_max: np.ndarray,
+) -> None:
+    """Fills qp (empty_speed_qp(parts)) in one compiled call, planner._kernels.follow_speed_qp:
+    the RSS rows linearised at the speeds v_hat (N+1,) (planner.planner._solve_under_holds
+    documents them), then the SpeedProblem build_speed_qp would assemble from them (v_ref
+    v_bound, s_max s_hold, positions relative to s0 [m], the initial state (0, v0, a0)). Writes
+    the rows' right-hand sides relative to s0 to follow_max (N+1,) [m]."""
+    _kernels.follow_speed_qp(
+        following,
+        follow_base,
+        v_hat,
+        v_bound,
+        brake_s,
+        brake_v,
+        s_hold,
+        follow_time,
+        rss_decel,
+        interior,
+        s0,
+        v0,
+        a0,
+        *_fill_templates(parts),
+        *_fill_outputs(qp),
+        follow_max,
+    )
+
+
+def _fill_templates(
+    parts: SpeedQPParts,
+) -> tuple[float, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """What the filling kernels read of the parts, in their order: the linear cost's factor,
+    the follow rows' norm, the bounds' templates, A's template values and the follow entries'
+    indices."""
+    mats = parts.matrices
+    return (
         parts.q_scale,
         follow_row_norm(),
         parts.lower,
@@ -395,14 +458,12 @@ def build_speed_qp(
         mats.A.data,
         mats.position_index,
         mats.coef_index,
-        q,
-        lower,
-        upper,
-        A.data,
     )
-    # P and the pattern of A are fixed by (N, dt, cost); only the follow coefficients vary.
-    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
-    return qp, parts.layout
+
+
+def _fill_outputs(qp: QuadraticProgram) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """What the filling kernels write of a QP, in their order: q, l, u and A's values."""
+    return qp.q, qp.l, qp.u, qp.A.data
 
 
 def _float_vector(problem: SpeedProblem, name: str, n1: int) -> np.ndarray:

@@ -14,8 +14,8 @@ from planner.speed_qp import (
     MotionLimits,
     SpeedProblem,
     build_speed_qp,
-    follow_row_norm,
-    speed_qp_buffers,
+    empty_speed_qp,
+    fill_follow_speed_qp,
     speed_qp_parts,
 )
 
@@ -62,10 +62,10 @@ def _follow_qp(x: dict, v0: float = 5.0, a0: float = 0.3) -> tuple[QuadraticProg
     """follow_speed_qp's QP and follow_max (relative to s0) for the inputs x."""
     n1 = x["follow_base"].size
     parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
-    q, lower, upper, A = speed_qp_buffers(parts)
-    follow_max = np.empty(n1)
-    mats = parts.matrices
-    _kernels.follow_speed_qp(
+    qp, follow_max = empty_speed_qp(parts), np.empty(n1)
+    fill_follow_speed_qp(
+        qp,
+        parts,
         np.isfinite(x["follow_base"]),
         x["follow_base"],
         x["v_hat"],
@@ -79,20 +79,8 @@ def _follow_qp(x: dict, v0: float = 5.0, a0: float = 0.3) -> tuple[QuadraticProg
         x["s0"],
         v0,
         a0,
-        parts.q_scale,
-        follow_row_norm(),
-        parts.lower,
-        parts.upper,
-        mats.A.data,
-        mats.position_index,
-        mats.coef_index,
-        q,
-        lower,
-        upper,
-        A.data,
         follow_max,
     )
-    qp = QuadraticProgram(P=mats.P, q=q, A=A, l=lower, u=upper, pattern_key=mats.pattern_key)
     return qp, follow_max
 
 
