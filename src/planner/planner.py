@@ -50,10 +50,12 @@ from planner.obstacles import (
 )
 from planner.profiles import (
     JerkLimitedProfile,
+    Phases,
     backward_envelope,
     curve_speed_limit,
     emergency_stop,
     envelope_with_stop,
+    trajectory_phases,
     velocity_profile,
     velocity_trajectory,
 )
@@ -326,19 +328,12 @@ def guess_ramp(
     horizon plus _GUESS_EXTRA_TIME, sampled along the path it reaches (in the compiled
     planner._kernels.ramp_speeds; a profile with a braking pre-phase, or none, by
     guess_ramp_numpy, the same bit for bit)."""
-    v_target = float(np.interp(s0, path.s, path.speed_limit))
-    ramp_t = _ramp_times(float(t[-1]) + _GUESS_EXTRA_TIME, t.size)
-    traj = velocity_trajectory(s0, v0, a0, v_target, lim.max_accel, lim.min_accel, lim.max_jerk)
-    profile = None if traj is None else traj.profiles[0][0]
-    if profile is None or profile.brake.duration > 0.0:
+    v_target, ramp_t, phases = _ramp_phases(path, t, s0, v0, a0, lim)
+    if phases is None:
         return guess_ramp_numpy(path, t, s0, v0, a0, lim)
     v_along = np.empty(path.s.size)
     lo, hi = _kernels.ramp_speeds(
-        profile.t,
-        profile.p,
-        profile.v,
-        profile.a,
-        profile.j,
+        *phases,
         ramp_t,
         path.s,
         path.ds,
@@ -350,6 +345,18 @@ def guess_ramp(
     along = v_along[: hi - lo]
     along.setflags(write=False)
     return GuessRamp(lo, hi, along)
+
+
+def _ramp_phases(
+    path: ReferencePath, t: np.ndarray, s0: float, v0: float, a0: float, lim: MotionLimits
+) -> tuple[float, np.ndarray, Phases | None]:
+    """The guess's ramp from (v0, a0) at s0: the road's limit there, its target [m/s]; its
+    sample times over t's horizon plus _GUESS_EXTRA_TIME, as many as t's; and Ruckig's phases
+    of it (None where Ruckig gives none, or a braking pre-phase: the numpy path then)."""
+    v_target = float(np.interp(s0, path.s, path.speed_limit))
+    ramp_t = _ramp_times(float(t[-1]) + _GUESS_EXTRA_TIME, t.size)
+    traj = velocity_trajectory(s0, v0, a0, v_target, lim.max_accel, lim.min_accel, lim.max_jerk)
+    return v_target, ramp_t, None if traj is None else trajectory_phases(traj)
 
 
 def guess_ramp_numpy(
@@ -804,23 +811,15 @@ def timing_of(
     # The continuation is initial_guess from the plan's last state. Its usual case (a Ruckig
     # profile of seven phases) runs in one compiled call; a profile with a braking pre-phase,
     # or none, takes the numpy path, which gives the same bit for bit.
-    v_target = float(np.interp(s_end, path.s, path.speed_limit))
-    traj = velocity_trajectory(
-        s_end, v_end, a_end, v_target, lim.max_accel, lim.min_accel, lim.max_jerk
-    )
-    profile = None if traj is None else traj.profiles[0][0]
-    if profile is None or profile.brake.duration > 0.0:
+    v_target, ramp_t, phases = _ramp_phases(path, t_ext, s_end, v_end, a_end, lim)
+    if phases is None:
         s_all, t_all = continued_positions(road, plan, t_ext, lim, dt)
         return _timing(road, v0, s_all, t_all, config, length, width)
     size = plan.s.size + t_ext.size - 1
     s_all, t_all = np.empty(size), np.empty(size)
     kept = _kernels.continued_timing(
-        profile.t,
-        profile.p,
-        profile.v,
-        profile.a,
-        profile.j,
-        _ramp_times(float(t_ext[-1]) + _GUESS_EXTRA_TIME, t_ext.size),
+        *phases,
+        ramp_t,
         np.ascontiguousarray(plan.s, dtype=float),
         dt,
         t_ext,

@@ -10,6 +10,7 @@ still be met is  v(s_i)^2 = min_k (v_k^2 + 2 b (s_k - s_i)),  a reversed cumulat
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -218,8 +219,8 @@ def sample_trajectory(
     A profile with a braking pre-phase (initial state beyond the limits) is sampled with
     at_time instead.
     """
-    profile = traj.profiles[0][0]
-    if profile.brake.duration > 0.0:
+    phases = trajectory_phases(traj)
+    if phases is None:
         out = np.array([traj.at_time(float(min(ti, traj.duration))) for ti in t])[:, :, 0]
         s, v, a = out[:, 0], out[:, 1], out[:, 2]
         beyond = np.maximum(t - traj.duration, 0.0)
@@ -228,18 +229,22 @@ def sample_trajectory(
     # jerk j_k (k = 0..6); the eighth state is the end. The loop over the samples runs in the
     # compiled planner._kernels (tau^3 as tau * tau * tau).
     s, v, a = np.empty(t.size), np.empty(t.size), np.empty(t.size)
-    _kernels.sample_phases(
-        profile.t,
-        profile.p,
-        profile.v,
-        profile.a,
-        profile.j,
-        np.ascontiguousarray(t, dtype=float),
-        s,
-        v,
-        a,
-    )
+    _kernels.sample_phases(*phases, np.ascontiguousarray(t, dtype=float), s, v, a)
     return s, v, a
+
+
+Phases = tuple[Sequence[float], Sequence[float], Sequence[float], Sequence[float], Sequence[float]]
+
+
+def trajectory_phases(traj: ruckig.Trajectory) -> Phases | None:
+    """A one-DoF Ruckig trajectory's seven constant-jerk phases as the compiled kernels read
+    them: durations (7,) [s], the state p, v, a at each phase's start and at the end (8,), the
+    jerks (7,) [m/s^3]. None for a profile with a braking pre-phase (an initial state beyond
+    the limits), which they do not cover."""
+    profile = traj.profiles[0][0]
+    if profile.brake.duration > 0.0:
+        return None
+    return profile.t, profile.p, profile.v, profile.a, profile.j
 
 
 def emergency_stop(
