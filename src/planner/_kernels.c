@@ -20,6 +20,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static const double PI = 3.14159265358979323846; /* np.pi: the double nearest pi */
 
@@ -1697,6 +1698,350 @@ done:
     return result;
 }
 
+/* ---------------------------------------------------------------- the speed solve's loop */
+
+/* Seconds on the clock time.perf_counter reads (CLOCK_MONOTONIC). */
+static double monotonic_seconds(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1.0e-9 * (double)ts.tv_nsec;
+}
+
+/* What the loop needs of the cached OSQP solver (planner.qp.CachedOsqp): its extension object,
+ * the values of A it was last given (updated here), whether its last solve changed rho, the
+ * initial rho, OSQP's infinity and the layer's map from OSQP's status text (lower case) to its
+ * own status. */
+typedef struct {
+    PyObject *ext, *statuses;
+    double *a_last;
+    int rho_changed;
+    double rho, infinity;
+} Osqp;
+
+/* A method call on the extension object whose result is not used (as the QP layer ignores
+ * the codes the calls return): 0, or -1 with the error set. */
+static int call_ext(PyObject *ext, const char *name, PyObject *a, PyObject *b, PyObject *c,
+                    PyObject *d) {
+    PyObject *r;
+    if (a == NULL) r = PyObject_CallMethod(ext, name, NULL);
+    else if (b == NULL) r = PyObject_CallMethod(ext, name, "O", a);
+    else if (c == NULL) r = PyObject_CallMethod(ext, name, "OO", a, b);
+    else if (d == NULL) r = PyObject_CallMethod(ext, name, "OOO", a, b, c);
+    else r = PyObject_CallMethod(ext, name, "OOOO", a, b, c, d);
+    if (r == NULL) return -1;
+    Py_DECREF(r);
+    return 0;
+}
+
+/* An OSQP answer's vector `name` of `count` float64 into out: 1 when it is one, else 0 with
+ * out untouched (and no error set); -1 with an error set when reading it fails. */
+static int answer_vector(PyObject *solution, const char *name, Py_ssize_t count, double *out) {
+    PyObject *obj = PyObject_GetAttrString(solution, name);
+    if (obj == NULL) return -1;
+    int got = 0;
+    if (obj != Py_None) {
+        PyArrayObject *a = (PyArrayObject *)PyArray_FROMANY(obj, NPY_DOUBLE, 0, 0,
+                                                            NPY_ARRAY_CARRAY_RO);
+        if (a == NULL) {
+            Py_DECREF(obj);
+            return -1;
+        }
+        if (PyArray_NDIM(a) == 1 && PyArray_SIZE(a) == count) {
+            memcpy(out, PyArray_DATA(a), sizeof(double) * (size_t)count);
+            got = 1;
+        }
+        Py_DECREF(a);
+    }
+    Py_DECREF(obj);
+    return got;
+}
+
+/* One solve of planner.qp.solve_osqp on a cached solver: A's values where they changed, the
+ * vectors (the bounds clipped to OSQP's infinity into lc, uc), rho back to its initial value
+ * if the last solve changed it, the warm start from (x0, y0) and the solve. Writes x (n,; NaN
+ * without an answer of that size) and y (m,; zeros without a finite one of that size), the
+ * status (0 solved, 1 max_iter, 2 other), the iterations and the time of OSQP's calls [s].
+ * 0, or -1 with an error set. */
+static int osqp_solve(Osqp *st, PyObject *q, PyObject *lower_obj, PyObject *upper_obj,
+                      PyObject *a_obj, PyObject *lc_obj, PyObject *uc_obj, PyObject *x0_obj,
+                      PyObject *y0_obj, Py_ssize_t nnz, double *x, Py_ssize_t n, double *y,
+                      Py_ssize_t m, int *status, long *iterations, double *spent) {
+    const double *lower = PyArray_DATA((PyArrayObject *)lower_obj);
+    const double *upper = PyArray_DATA((PyArrayObject *)upper_obj);
+    const double *a_data = PyArray_DATA((PyArrayObject *)a_obj);
+    double *lc = PyArray_DATA((PyArrayObject *)lc_obj), *uc = PyArray_DATA((PyArrayObject *)uc_obj);
+    for (Py_ssize_t i = 0; i < m; i++) {
+        lc[i] = np_maximum(lower[i], -st->infinity);
+        uc[i] = np_minimum(upper[i], st->infinity);
+    }
+    int a_changed = memcmp(a_data, st->a_last, sizeof(double) * (size_t)nnz) != 0;
+    double start = monotonic_seconds();
+    if (a_changed && call_ext(st->ext, "update_data_mat", Py_None, Py_None, a_obj, Py_None) < 0)
+        return -1;
+    if (call_ext(st->ext, "update_data_vec", q, lc_obj, uc_obj, NULL) < 0) return -1;
+    if (st->rho_changed) {
+        PyObject *rho = PyFloat_FromDouble(st->rho);
+        if (rho == NULL) return -1;
+        int bad = call_ext(st->ext, "update_rho", rho, NULL, NULL, NULL);
+        Py_DECREF(rho);
+        if (bad) return -1;
+    }
+    double updating = monotonic_seconds() - start;
+    if (a_changed) memcpy(st->a_last, a_data, sizeof(double) * (size_t)nnz);
+    start = monotonic_seconds();
+    if (call_ext(st->ext, "warm_start", x0_obj, y0_obj, NULL, NULL) < 0) return -1;
+    if (call_ext(st->ext, "solve", NULL, NULL, NULL, NULL) < 0) return -1;
+    *spent = updating + (monotonic_seconds() - start);
+    PyObject *info = PyObject_GetAttrString(st->ext, "info");
+    if (info == NULL) return -1;
+    PyObject *solution = PyObject_GetAttrString(st->ext, "solution");
+    PyObject *text = NULL, *lowered = NULL, *iter = NULL, *updates = NULL;
+    int result = -1;
+    if (solution == NULL) goto done;
+    int got = answer_vector(solution, "x", n, x);
+    if (got < 0) goto done;
+    if (!got)
+        for (Py_ssize_t i = 0; i < n; i++) x[i] = NAN;
+    got = answer_vector(solution, "y", m, y);
+    if (got < 0) goto done;
+    int finite = got;
+    for (Py_ssize_t i = 0; i < m && finite; i++) finite = isfinite(y[i]);
+    if (!finite)
+        for (Py_ssize_t i = 0; i < m; i++) y[i] = 0.0;
+    /* Without the count, assume rho changed: resetting it is then merely redundant. */
+    updates = PyObject_GetAttrString(info, "rho_updates");
+    if (updates == NULL) {
+        if (!PyErr_ExceptionMatches(PyExc_AttributeError)) goto done;
+        PyErr_Clear();
+        st->rho_changed = 1;
+    } else {
+        long count = PyLong_AsLong(updates);
+        if (count == -1 && PyErr_Occurred()) goto done;
+        st->rho_changed = count > 0;
+    }
+    PyObject *status_text = PyObject_GetAttrString(info, "status");
+    if (status_text == NULL) goto done;
+    text = PyObject_Str(status_text);
+    Py_DECREF(status_text);
+    if (text == NULL) goto done;
+    lowered = PyObject_CallMethod(text, "lower", NULL);
+    if (lowered == NULL) goto done;
+    PyObject *mapped = PyDict_GetItemWithError(st->statuses, lowered); /* borrowed */
+    if (mapped == NULL && PyErr_Occurred()) goto done;
+    *status = 2;
+    if (mapped != NULL && PyUnicode_Check(mapped)) {
+        if (PyUnicode_CompareWithASCIIString(mapped, "solved") == 0) *status = 0;
+        else if (PyUnicode_CompareWithASCIIString(mapped, "max_iter") == 0) *status = 1;
+    }
+    iter = PyObject_GetAttrString(info, "iter");
+    if (iter == NULL) goto done;
+    *iterations = PyLong_AsLong(iter);
+    if (*iterations == -1 && PyErr_Occurred()) goto done;
+    result = 0;
+done:
+    Py_XDECREF(iter);
+    Py_XDECREF(updates);
+    Py_XDECREF(lowered);
+    Py_XDECREF(text);
+    Py_XDECREF(solution);
+    Py_DECREF(info);
+    return result;
+}
+
+/* planner.qp.constraint_violation of x (n,) for the CSC matrix A (m rows: its column pointers,
+ * row indices and values) and the bounds l, u (m,): max(l - A x, A x - u, 0) over the rows,
+ * inf for a non-finite x; A x summed column by column, as scipy's CSC product sums it. ax (m,)
+ * is scratch. */
+static double violation(const int64_t *indptr, const int64_t *indices, const double *values,
+                        const double *lower, const double *upper, const double *x, Py_ssize_t n,
+                        Py_ssize_t m, double *ax) {
+    for (Py_ssize_t j = 0; j < n; j++)
+        if (!isfinite(x[j])) return INFINITY;
+    for (Py_ssize_t i = 0; i < m; i++) ax[i] = 0.0;
+    for (Py_ssize_t j = 0; j < n; j++)
+        for (int64_t p = indptr[j]; p < indptr[j + 1]; p++) ax[indices[p]] += values[p] * x[j];
+    double worst = 0.0;
+    for (Py_ssize_t i = 0; i < m; i++) {
+        double over = np_maximum(lower[i] - ax[i], ax[i] - upper[i]);
+        worst = np_maximum(worst, over);
+    }
+    return np_maximum(worst, 0.0);
+}
+
+/* solve_under_holds(osqp, limits, start, rows, templates, out)
+ *     -> (found, solve_time, iterations, rho_changed):
+ * the loop of planner.planner._solve_under_holds on a cached OSQP solver, its solves made
+ * here (osqp_solve) instead of through planner.qp.solve: the same calls with the same values.
+ *   osqp = (ext, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
+ *   limits = (max_solves, tolerance, usable_violation);
+ *   start = (v_guess, v_bound, x0, brake_s, brake_v, s_hold, path_s, envelope, path_ds, s0):
+ *     the guess's speeds, and the speed bounds and warm start guess_start made of it (both
+ *     overwritten);
+ *   rows = (following, follow_base, follow_time, rss_decel, interior, v0, a0);
+ *   templates = (q_scale, row_norm, lower, upper, a_template, position_index, coef_index,
+ *     a_indptr, a_indices): planner.speed_qp.loop_templates;
+ *   out = (s, v, a) (N+1,) each: the last solution, reintegrated by the caller.
+ * found is False when a solve fails (neither solved nor a usable iterate). The QP's vectors
+ * and A's values, which OSQP is given, are arrays made here. */
+static PyObject *solve_under_holds(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 18, NQ = 7 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    Osqp st = {NULL, NULL, NULL, 0, 0.0, 0.0};
+    Py_ssize_t max_solves;
+    double tol, usable, path_ds, s0, follow_time, rss_decel, interior, v0, a0, q_scale, norm;
+    memset(b, 0, sizeof(b));
+    /* o: 0 a_last | 1 v_guess 2 v_bound 3 x0 4 brake_s 5 brake_v 6 s_hold 7 path_s 8 envelope
+     * | 9 following 10 follow_base | 11 lower_t 12 upper_t 13 a_template 14 position_index
+     * 15 coef_index 16 a_indptr 17 a_indices; out: s, v, a. */
+    PyObject *out_s, *out_v, *out_a;
+    if (!PyArg_ParseTuple(args, "(OOpddO!)(ndd)(OOOOOOOOdd)(OOddddd)(ddOOOOOOO)(OOO)", &st.ext,
+                          &o[0], &st.rho_changed, &st.rho, &st.infinity, &PyDict_Type,
+                          &st.statuses, &max_solves, &tol, &usable, &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &o[7], &o[8], &path_ds, &s0, &o[9], &o[10],
+                          &follow_time, &rss_decel, &interior, &v0, &a0, &q_scale, &norm,
+                          &o[11], &o[12], &o[13], &o[14], &o[15], &o[16], &o[17], &out_s, &out_v,
+                          &out_a))
+        return NULL;
+    PyObject *result = NULL;
+    /* The QP's arrays: q (nv), lower, upper (m), A's values (nnz), the bounds clipped to
+     * OSQP's infinity (m each) and the warm start's duals (m). */
+    PyObject *qa[NQ] = {NULL};
+    double *work = NULL;
+    Py_buffer ob[3];
+    memset(ob, 0, sizeof(ob));
+    Py_ssize_t n1 = item_count(o[1]), m = item_count(o[11]), nnz = item_count(o[13]),
+               kp = item_count(o[7]);
+    if (n1 < 0 || m < 0 || nnz < 0 || kp < 0) return NULL;
+    Py_ssize_t steps = n1 - 1, nv = 3 * n1;
+    if (n1 < 2 || m != 2 * steps + 3 * n1 + steps + n1) {
+        PyErr_SetString(PyExc_ValueError, "solve_under_holds: bounds do not fit the steps");
+        return NULL;
+    }
+    if (kp < 2 || !(path_ds > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "solve_under_holds: need >= 2 path samples");
+        return NULL;
+    }
+    {
+        static const char *names[NB] = {
+            "a_last",        "v_guess",        "v_bound",    "x0",             "brake_s",
+            "brake_v",       "s_hold",         "path_s",     "envelope",       "following",
+            "follow_base",   "lower_template", "upper_template", "a_template", "position_index",
+            "coef_index",    "a_indptr",       "a_indices"};
+        const Py_ssize_t counts[NB] = {nnz, n1, n1, nv, n1, n1, n1, kp, kp,
+                                       n1,  n1, m,  m,  nnz, n1, n1, nv + 1, nnz};
+        for (int i = 0; i < NB; i++) {
+            char kind = i == 9 ? '?' : ((i >= 14) ? 'i' : 'd');
+            int writable = i == 0 || i == 2 || i == 3;
+            /* x0 is handed to OSQP as it is: a numpy array. */
+            if (i == 3 && !PyArray_Check(o[i])) {
+                PyErr_SetString(PyExc_ValueError, "solve_under_holds: x0 must be an ndarray");
+                goto done;
+            }
+            if (get_buffer(o[i], &b[i], kind, counts[i], writable, names[i]) < 0) goto done;
+        }
+        const char *out_names[3] = {"s_out", "v_out", "a_out"};
+        PyObject *outs[3] = {out_s, out_v, out_a};
+        for (int i = 0; i < 3; i++)
+            if (get_buffer(outs[i], &ob[i], 'd', n1, 1, out_names[i]) < 0) goto done;
+    }
+    const int64_t *indptr = b[16].buf, *indices = b[17].buf;
+    int pattern_ok = indptr[0] == 0 && indptr[nv] == nnz;
+    for (Py_ssize_t j = 0; j < nv && pattern_ok; j++) pattern_ok = indptr[j + 1] >= indptr[j];
+    for (Py_ssize_t p = 0; p < nnz && pattern_ok; p++)
+        pattern_ok = indices[p] >= 0 && indices[p] < m;
+    if (!pattern_ok) {
+        PyErr_SetString(PyExc_ValueError, "solve_under_holds: A's pattern does not fit its values");
+        goto done;
+    }
+    {
+        const npy_intp sizes[NQ] = {nv, m, m, nnz, m, m, m};
+        for (int i = 0; i < NQ; i++) {
+            npy_intp size = sizes[i];
+            qa[i] = PyArray_SimpleNew(1, &size, NPY_DOUBLE);
+            if (qa[i] == NULL) goto done;
+        }
+    }
+    double *q = PyArray_DATA((PyArrayObject *)qa[0]), *lower = PyArray_DATA((PyArrayObject *)qa[1]);
+    double *upper = PyArray_DATA((PyArrayObject *)qa[2]);
+    double *a_data = PyArray_DATA((PyArrayObject *)qa[3]), *y0 = PyArray_DATA((PyArrayObject *)qa[6]);
+    st.a_last = b[0].buf;
+    /* work: coef, v_max, s_max, s_min, follow_max, v_hat, own (n1 each), x (nv), ax (m). */
+    work = malloc(sizeof(double) * (size_t)(7 * n1 + nv + m));
+    if (work == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
+    double *follow_max = work + 4 * n1, *v_hat = work + 5 * n1, *own = work + 6 * n1;
+    double *x = work + 7 * n1, *ax = work + 7 * n1 + nv;
+    double *v_bound = b[2].buf, *x0 = b[3].buf;
+    const double *brake_s = b[4].buf, *brake_v = b[5].buf, *s_hold = b[6].buf;
+    const double *path_s = b[7].buf, *env = b[8].buf;
+    double *s_out = ob[0].buf, *v_out = ob[1].buf, *a_out = ob[2].buf;
+    memcpy(v_hat, b[1].buf, sizeof(double) * (size_t)n1);
+    for (Py_ssize_t i = 0; i < m; i++) y0[i] = 0.0;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        s_max[k] = s_hold[k] - s0;
+        s_min[k] = -INFINITY;
+    }
+    SpeedTemplates tp = {b[11].buf, b[12].buf, b[13].buf, b[14].buf, b[15].buf, m, nnz};
+    double solve_time = 0.0, inv_ds = 1.0 / path_ds;
+    long iterations = 0;
+    int found = 0;
+    for (Py_ssize_t solve = 0; solve < max_solves; solve++) {
+        fill_follow_rows(b[9].buf, b[10].buf, v_hat, v_bound, brake_s, brake_v, s_hold, n1,
+                         follow_time, rss_decel, interior, s0, coef, follow_max, v_max);
+        if (fill_speed_qp(v_bound, v_max, s_max, s_min, coef, follow_max, n1, 0.0, v0, a0,
+                          q_scale, norm, &tp, q, lower, upper, a_data) < 0)
+            goto done;
+        int status;
+        long iters;
+        double spent;
+        if (osqp_solve(&st, qa[0], qa[1], qa[2], qa[3], qa[4], qa[5], o[3], qa[6], nnz, x, nv,
+                       y0, m, &status, &iters, &spent) < 0)
+            goto done;
+        solve_time += spent;
+        iterations += iters;
+        int ok = status == 0;
+        for (Py_ssize_t j = 0; j < nv && ok; j++) ok = isfinite(x[j]);
+        if (!ok &&
+            !(status == 1 && violation(indptr, indices, a_data, lower, upper, x, nv, m, ax) <= usable)) {
+            found = 0;
+            break;
+        }
+        found = 1;
+        /* replace_speed_bounds of this solution (see there). */
+        int changed = 0;
+        for (Py_ssize_t k = 0; k < n1; k++) {
+            s_out[k] = x[k] + s0;
+            v_out[k] = np_maximum(x[n1 + k], 0.0);
+            a_out[k] = x[2 * n1 + k];
+            double bound = interp(s_out[k], path_s, env, kp, inv_ds);
+            int violated = v_out[k] > np_maximum(bound, brake_v[k]) + tol;
+            int tight = v_out[k] >= v_bound[k] - tol && bound > v_bound[k] + tol;
+            int moved = violated || tight;
+            own[k] = moved ? bound : v_bound[k];
+            if (moved || (isfinite(follow_max[k]) && fabs(v_out[k] - v_hat[k]) > tol))
+                changed = 1;
+        }
+        if (!changed) break;
+        memcpy(v_bound, own, sizeof(double) * (size_t)n1);
+        memcpy(v_hat, v_out, sizeof(double) * (size_t)n1);
+        memcpy(x0, x, sizeof(double) * (size_t)nv);
+        /* y0 already holds this solve's duals (osqp_solve wrote them there). */
+    }
+    result = Py_BuildValue("(OdlO)", found ? Py_True : Py_False, solve_time, iterations,
+                           st.rho_changed ? Py_True : Py_False);
+done:
+    for (int i = 0; i < NQ; i++) Py_XDECREF(qa[i]);
+    free(work);
+    release_buffers(ob, 3);
+    release_buffers(b, NB);
+    return result;
+}
+
 /* ---------------------------------------------------------------- object decisions */
 
 /* One object's occupancy of the corridor on the analysis grid, T steps. */
@@ -2191,6 +2536,8 @@ static PyMethodDef methods[] = {
      "The speed QP's vectors and follow-row values for one problem (planner.speed_qp)."},
     {"follow_speed_qp", follow_speed_qp, METH_VARARGS,
      "One speed solve's follow rows and QP vectors (planner.planner)."},
+    {"solve_under_holds", solve_under_holds, METH_VARARGS,
+     "A speed solve's bound iteration on a cached OSQP solver (planner.planner)."},
     {"object_decisions", object_decisions, METH_VARARGS,
      "Several objects' decisions and constraints in one call (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};

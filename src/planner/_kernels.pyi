@@ -1,5 +1,6 @@
 # Types of the compiled kernels (src/planner/_kernels.c); arrays are C-contiguous buffers.
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -233,6 +234,36 @@ def follow_speed_qp(
     follow_max: np.ndarray,
     /,
 ) -> None: ...
+def solve_under_holds(
+    osqp: tuple[Any, np.ndarray, bool, float, float, dict[str, str]],
+    limits: tuple[int, float, float],
+    start: tuple[
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        float,
+        float,
+    ],
+    rows: tuple[np.ndarray, np.ndarray, float, float, float, float, float],
+    templates: tuple[
+        float,
+        float,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+    ],
+    out: tuple[np.ndarray, np.ndarray, np.ndarray],
+    /,
+) -> tuple[bool, float, int, bool]: ...
 def replace_speed_bounds(
     x: np.ndarray,
     s0: float,

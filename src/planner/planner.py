@@ -59,10 +59,23 @@ from planner.profiles import (
     velocity_profile,
     velocity_trajectory,
 )
-from planner.qp import clear_qp_cache, constraint_violation, solve
+from planner.qp import (
+    CachedOsqp,
+    cached_osqp,
+    clear_qp_cache,
+    constraint_violation,
+    solve,
+)
 from planner.route import find_route
 from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
-from planner.speed_qp import MotionLimits, empty_speed_qp, fill_follow_speed_qp, speed_qp_parts
+from planner.speed_qp import (
+    MotionLimits,
+    SpeedQPParts,
+    empty_speed_qp,
+    fill_follow_speed_qp,
+    loop_templates,
+    speed_qp_parts,
+)
 
 # The speed bounds are re-placed at a QP solution's own positions, and the QP solved again,
 # until they move by less than this [m/s].
@@ -671,13 +684,18 @@ def _solve_under_holds(
     v0: float,
     lim: MotionLimits,
     config: PlannerConfig,
+    compiled: bool = True,
 ) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
     """One tier's QP under the position holds s_hold (N+1,) [m] and the RSS rows of
     follow_base (N+1,) [m], from its guess (s, v, a) under the speed envelope (K,) [m/s] along
     the path, with the speed bounds re-placed at the solution's positions and the RSS rows
     iterated to the exact distance (up to _MAX_BOUND_ITERATIONS solves). Returns the solution
     (s, v, a) [m, m/s, m/s^2] before reintegration, or None when a solve fails; the solver
-    time [s] and iterations it took."""
+    time [s] and iterations it took.
+
+    On a cached OSQP solver the loop runs in one compiled call,
+    planner._kernels.solve_under_holds, which makes the same solves with the same values as
+    the loop here (not `compiled`: this loop always; tests/planner compares the two)."""
     path, s0, a0 = road.path, road.s0, 0.0
     follow_time = config.obstacles.idle_time
     rss_decel = -config.obstacles.ego_min_accel
@@ -696,6 +714,24 @@ def _solve_under_holds(
     y0: np.ndarray | None = None
     following = np.isfinite(follow_base)
     parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
+    # On a cached OSQP solver, the loop below in one compiled call.
+    entry = cached_osqp(parts.template, config.solver) if compiled else None
+    if entry is not None:
+        return _compiled_holds(
+            entry,
+            parts,
+            v_g,
+            v_bound,
+            x0,
+            s_hold,
+            brake,
+            following,
+            follow_base,
+            road,
+            envelope,
+            v0,
+            config,
+        )
     # One QP whose vectors and follow coefficients each solve fills anew (nothing keeps it
     # beyond the solve: the OSQP layer copies what it is given).
     qp = empty_speed_qp(parts)
@@ -769,6 +805,47 @@ def _solve_under_holds(
         v_bound, v_hat = own, v_q
         x0, y0 = result.x.copy(), result.y.copy()
     return solution, solve_time, iterations
+
+
+def _compiled_holds(
+    entry: CachedOsqp,
+    parts: SpeedQPParts,
+    v_guess: np.ndarray,
+    v_bound: np.ndarray,
+    x0: np.ndarray,
+    s_hold: np.ndarray,
+    brake: JerkLimitedProfile,
+    following: np.ndarray,
+    follow_base: np.ndarray,
+    road: RoadContext,
+    envelope: np.ndarray,
+    v0: float,
+    config: PlannerConfig,
+) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
+    """_solve_under_holds' loop in one compiled call on the cached OSQP solver `entry`, from
+    the speed bounds v_bound (N+1,) [m/s] and warm start x0 (3 (N+1),) guess_start made of the
+    guess with speeds v_guess (N+1,) [m/s]: the same result."""
+    n1 = s_hold.size
+    s, v, a = np.empty(n1), np.empty(n1), np.empty(n1)
+    path = road.path
+    found, solve_time, iterations, rho_changed = _kernels.solve_under_holds(
+        entry.loop_state(config.solver),
+        (_MAX_BOUND_ITERATIONS, _BOUND_TOLERANCE, _USABLE_VIOLATION),
+        (v_guess, v_bound, x0, brake.s, brake.v, s_hold, path.s, envelope, path.ds, road.s0),
+        (
+            following,
+            follow_base,
+            config.obstacles.idle_time,
+            -config.obstacles.ego_min_accel,
+            _INTERIOR_MARGIN,
+            v0,
+            0.0,
+        ),
+        loop_templates(parts),
+        (s, v, a),
+    )
+    entry.rho_changed = rho_changed
+    return ((s, v, a) if found else None), solve_time, iterations
 
 
 @functools.lru_cache(maxsize=4096)

@@ -104,15 +104,32 @@ _OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
 
 
 @dataclass
-class _CachedSolver:
+class CachedOsqp:
     """An OSQP object, its extension object (None when the wrapper does not expose what this
-    layer calls), the bytes of the values of A it was last given, and whether its last solve
-    changed rho (adaptive rho): only then is rho reset before the next."""
+    layer calls), the values of A it was last given (a copy, (nnz,)), and whether its last
+    solve changed rho (adaptive rho): only then is rho reset before the next."""
 
     solver: Any
     ext: Any | None
-    a_bytes: bytes
+    a_values: np.ndarray
     rho_changed: bool = False
+
+    def loop_state(
+        self, settings: SolverConfig
+    ) -> tuple[Any, np.ndarray, bool, float, float, dict[str, str]]:
+        """What a compiled loop that makes this solver's solves itself reads of it, in its
+        order (planner._kernels.solve_under_holds): the extension object, A's last values
+        (updated there in place), whether rho must be reset, the initial rho, OSQP's
+        infinity and the map from OSQP's status text (lower case) to this layer's status.
+        The loop hands back rho_changed after its last solve."""
+        return (
+            self.ext,
+            self.a_values,
+            self.rho_changed,
+            settings.rho,
+            _OSQP_INFINITY,
+            _OSQP_STATUS,
+        )
 
 
 # OSQP objects, one per (P, sparsity pattern of A, settings), least recently used first. New
@@ -120,7 +137,7 @@ class _CachedSolver:
 # with OSQP's scaling off that is a numeric refactorisation of the same KKT pattern, which
 # gives bit for bit the solver a fresh set-up would (tests/planner/test_qp.py), at a third of
 # its cost.
-_osqp_cache: OrderedDict[tuple[object, ...], _CachedSolver] = OrderedDict()
+_osqp_cache: OrderedDict[tuple[object, ...], CachedOsqp] = OrderedDict()
 _OSQP_CACHE_SIZE = 64
 
 
@@ -167,13 +184,12 @@ def _extension(solver: Any) -> Any | None:
     return ext
 
 
-def _update_osqp(entry: _CachedSolver, problem: QuadraticProgram, rho: float) -> float:
+def _update_osqp(entry: CachedOsqp, problem: QuadraticProgram, rho: float) -> float:
     """A cached solver given the problem: the values of A where they changed (bit for bit), the
     vectors, and rho back to its initial value if the last solve changed it (setting the same
     rho again would refactorise the same matrix). Returns the time OSQP's calls took [s]."""
     solver, ext = entry.solver, entry.ext
-    a_bytes = problem.A.data.tobytes()
-    a_changed = a_bytes != entry.a_bytes
+    a_changed = problem.A.data.tobytes() != entry.a_values.tobytes()
     if ext is None:
         start = time.perf_counter()
         if a_changed:
@@ -192,12 +208,12 @@ def _update_osqp(entry: _CachedSolver, problem: QuadraticProgram, rho: float) ->
             ext.update_rho(rho)
     spent = time.perf_counter() - start
     if a_changed:
-        entry.a_bytes = a_bytes
+        entry.a_values[:] = problem.A.data
     return spent
 
 
 def _run_osqp(
-    entry: _CachedSolver, x0: np.ndarray, y0: np.ndarray
+    entry: CachedOsqp, x0: np.ndarray, y0: np.ndarray
 ) -> tuple[str, int, Any, Any, float]:
     """Warm-starts and solves; (status, iterations, x, y) with OSQP's own status text, and the
     time the warm start and the solve took [s]."""
@@ -255,7 +271,7 @@ def solve_osqp(
             scaling=0,
         )
         spent = time.perf_counter() - start
-        entry = _CachedSolver(solver, _extension(solver), problem.A.data.tobytes())
+        entry = CachedOsqp(solver, _extension(solver), np.array(problem.A.data, dtype=float))
         _osqp_cache[key] = entry
         if len(_osqp_cache) > _OSQP_CACHE_SIZE:
             _osqp_cache.popitem(last=False)
@@ -272,6 +288,21 @@ def solve_osqp(
     if y is None or y.shape != (problem.num_constraints,) or not np.isfinite(y).all():
         y = np.zeros(problem.num_constraints)
     return QPSolution(x=x, y=y, status=status, iterations=iterations, solve_time_s=elapsed)
+
+
+def cached_osqp(problem: QuadraticProgram, settings: SolverConfig) -> CachedOsqp | None:
+    """The cached OSQP solver of the problem's P, pattern of A and settings, for a compiled
+    loop that makes its solves itself with the same calls solve_osqp makes (a solve's values
+    are the loop's own); None when the backend is not OSQP, the wrapper exposes no extension
+    object, or no such solver is cached yet (solve sets one up)."""
+    if settings.name != "osqp":
+        return None
+    key = _problem_key(problem, settings)
+    entry = _osqp_cache.get(key)
+    if entry is None or entry.ext is None:
+        return None
+    _osqp_cache.move_to_end(key)
+    return entry
 
 
 def solve_qpsolvers(

@@ -327,6 +327,10 @@ class SpeedQPParts:
         lower: (M,) the bounds' template: the rows that depend on (N, limits) alone filled in.
         upper: (M,) likewise.
         q_scale: The linear cost's factor on v_ref, -2 dt w_v.
+        a_pattern: A's column pointers (n+1,) and row indices (nnz,) as int64.
+        template: The QP of the matrices and templates (q = 0), whose P and pattern of A
+            identify the solver every problem of the parts is solved with
+            (planner.qp.cached_osqp).
     """
 
     layout: SpeedLayout
@@ -334,18 +338,35 @@ class SpeedQPParts:
     lower: np.ndarray
     upper: np.ndarray
     q_scale: float
+    a_pattern: tuple[np.ndarray, np.ndarray]
+    template: QuadraticProgram
 
 
 @functools.lru_cache(maxsize=64)
 def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits) -> SpeedQPParts:
     """The shared part of every speed QP of (N, dt, cost, limits) (cached)."""
     lower, upper = _bound_templates(steps, limits)
+    layout = speed_layout(steps)
+    matrices = speed_qp_matrices(steps, dt, cost)
+    pattern = tuple(np.array(v, dtype=np.int64) for v in (matrices.A.indptr, matrices.A.indices))
+    no_cost = np.zeros(layout.size)
+    for array in (*pattern, no_cost):
+        array.setflags(write=False)
     return SpeedQPParts(
-        layout=speed_layout(steps),
-        matrices=speed_qp_matrices(steps, dt, cost),
+        layout=layout,
+        matrices=matrices,
         lower=lower,
         upper=upper,
         q_scale=-2.0 * dt * cost.speed_weight,
+        a_pattern=(pattern[0], pattern[1]),
+        template=QuadraticProgram(
+            P=matrices.P,
+            q=no_cost,
+            A=matrices.A,
+            l=lower,
+            u=upper,
+            pattern_key=matrices.pattern_key,
+        ),
     )
 
 
@@ -441,6 +462,16 @@ def fill_follow_speed_qp(
         *_fill_outputs(qp),
         follow_max,
     )
+
+
+def loop_templates(
+    parts: SpeedQPParts,
+) -> tuple[
+    float, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
+]:
+    """What the compiled speed solve (planner._kernels.solve_under_holds) reads of the parts:
+    the filling kernels' templates, then A's pattern (int64)."""
+    return (*_fill_templates(parts), *parts.a_pattern)
 
 
 def _fill_templates(

@@ -4,18 +4,24 @@ stop, holds and RSS bases, some unbounded)."""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
-from planner import _kernels
-from planner.config import CostConfig
-from planner.qp import QuadraticProgram
+import planner.planner as planner_module
+from planner import PlannerConfig, Scenario, _kernels, plan
+from planner.config import CostConfig, SolverConfig
+from planner.planner import clear_caches
+from planner.qp import QuadraticProgram, cached_osqp
 from planner.speed_qp import (
     MotionLimits,
     SpeedProblem,
     build_speed_qp,
     empty_speed_qp,
     fill_follow_speed_qp,
+    loop_templates,
     speed_qp_parts,
 )
 
@@ -228,3 +234,83 @@ def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
     x["v_hat"] = x["v_hat"][:-1]
     with pytest.raises(ValueError, match="v_hat: expected 51 items, got 50"):
         _follow_qp(x)
+
+
+EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.json"))
+
+
+def _holds_calls(
+    monkeypatch: pytest.MonkeyPatch, config: PlannerConfig
+) -> list[tuple[object, ...]]:
+    """The arguments of every _solve_under_holds call the examples' plans make, and their
+    plans with the ego 30% slower and 15% faster."""
+    calls: list[tuple[object, ...]] = []
+    original = planner_module._solve_under_holds
+
+    def record(*args: object, **kwargs: object) -> object:
+        calls.append(args)
+        return original(*args, **kwargs)
+
+    clear_caches()
+    with monkeypatch.context() as patch:
+        patch.setattr(planner_module, "_solve_under_holds", record)
+        for path in EXAMPLES:
+            scene = json.loads(path.read_text())
+            for factor in (1.0, 0.7, 1.15):
+                scene["ego"]["speed"] *= factor
+                plan(Scenario.from_dict(scene), config)
+                scene["ego"]["speed"] /= factor
+    return calls
+
+
+@pytest.mark.parametrize("max_iter", [SolverConfig().max_iter, 15])
+def test_the_compiled_bound_iteration_is_the_python_loop_bit_for_bit(
+    monkeypatch: pytest.MonkeyPatch, max_iter: int
+) -> None:
+    """The speed solve's loop in one compiled call (planner._kernels.solve_under_holds, on a
+    cached OSQP solver) against the same loop through planner.qp.solve, on every solve the
+    examples' plans make: the same solutions, or none, and the same iterations. At 15
+    iterations some solves stop at the limit: their iterates are used or not (the violation)
+    as the loop decides."""
+    config = PlannerConfig(solver=SolverConfig(max_iter=max_iter))
+    calls = _holds_calls(monkeypatch, config)
+    assert len(calls) >= 40
+    found = failed = 0
+    for args in calls:
+        expected = planner_module._solve_under_holds(*args, compiled=False)  # type: ignore[arg-type]
+        parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, args[7])  # type: ignore[arg-type]
+        assert cached_osqp(parts.template, config.solver) is not None
+        got = planner_module._solve_under_holds(*args)  # type: ignore[arg-type]
+        assert got[2] == expected[2] and got[1] > 0.0
+        if expected[0] is None:
+            assert got[0] is None
+            failed += 1
+            continue
+        assert got[0] is not None
+        found += 1
+        for g, e in zip(got[0], expected[0], strict=True):
+            np.testing.assert_array_equal(g, e)
+    assert found > 0
+    if max_iter == 15:
+        assert failed > 0
+
+
+def test_the_compiled_bound_iteration_refuses_a_pattern_that_does_not_fit() -> None:
+    """A's row indices beyond its rows are a ValueError before any solve."""
+    n1 = 6
+    parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
+    indptr, indices = parts.a_pattern
+    bad = indices.copy()
+    bad[0] = parts.layout.num_constraints
+    a_last = np.array(parts.matrices.A.data)
+    templates = (*loop_templates(parts)[:7], indptr, bad)
+    x = _inputs(np.random.default_rng(0), n1)
+    path_s = np.arange(100.0)
+    out = (np.empty(n1), np.empty(n1), np.empty(n1))
+    start = (x["v_hat"], x["v_bound"], np.zeros(3 * n1), x["brake_s"], x["brake_v"])
+    start += (x["s_hold"], path_s, np.full(100, 10.0), 1.0, x["s0"])
+    rows = (np.isfinite(x["follow_base"]), x["follow_base"], 2.0, 1.0, 0.3, 5.0, 0.0)
+    with pytest.raises(ValueError, match="A's pattern"):
+        _kernels.solve_under_holds(
+            (object(), a_last, False, 0.1, 1e30, {}), (3, 0.1, 0.05), start, rows, templates, out
+        )
