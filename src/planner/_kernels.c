@@ -605,6 +605,52 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
         if (sp[j] < 0.0) sp[j] = 0.0;
 }
 
+/* ignored_objects(inside, s_lo, s_hi, rear0, s_end, front0, tolerance, out):
+ * planner.obstacles._ignored of the occupancy (N, T) each, with _valid_occupancy's rear0 and
+ * s_end [m] and the ego's front0 [m]: an object none of whose steps is inside with
+ * s_hi > rear0 and s_lo < s_end, or inside at t = 0 with s_hi <= front0 + tolerance. Writes
+ * out (N,). */
+static PyObject *ignored_objects(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 4 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double rear0, s_end, front0, tolerance;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOddddO", &o[0], &o[1], &o[2], &rear0, &s_end, &front0,
+                          &tolerance, &o[3]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[3]), cells = item_count(o[0]);
+    if (n < 0 || cells < 0) return NULL;
+    Py_ssize_t steps = n > 0 ? cells / n : 0;
+    if (n > 0 && (steps < 1 || steps * n != cells)) {
+        PyErr_SetString(PyExc_ValueError, "ignored_objects: need (N, T) arrays, T >= 1");
+        return NULL;
+    }
+    static const char *names[NB] = {"inside", "s_lo", "s_hi", "out"};
+    const Py_ssize_t counts[NB] = {cells, cells, cells, n};
+    for (int i = 0; i < NB; i++) {
+        char kind = (i == 0 || i == 3) ? '?' : 'd';
+        if (get_buffer(o[i], &b[i], kind, counts[i], i == 3, names[i]) < 0) goto done;
+    }
+    const uint8_t *inside = b[0].buf;
+    const double *s_lo = b[1].buf, *s_hi = b[2].buf;
+    uint8_t *out = b[3].buf;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        const uint8_t *in = inside + i * steps;
+        const double *lo = s_lo + i * steps, *hi = s_hi + i * steps;
+        int any = 0;
+        for (Py_ssize_t j = 0; j < steps && !any; j++) any = in[j] && hi[j] > rear0 && lo[j] < s_end;
+        int behind = in[0] && hi[0] <= front0 + tolerance;
+        out[i] = (uint8_t)(!any || behind);
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, NB);
+    return result;
+}
+
 /* How far from the path [m] a box's centre can lie and still touch the corridor, with the
  * prefilter's margin: half its diagonal, the corridor's half width and the margin. */
 static double object_reach(double length, double width, double half_width, double margin) {
@@ -2530,6 +2576,8 @@ static PyMethodDef methods[] = {
      "An initial guess from its ramp's speeds along the path (planner.planner)."},
     {"continued_timing", continued_timing, METH_VARARGS,
      "A speed plan's timing along s, continued by a Ruckig ramp (planner.planner)."},
+    {"ignored_objects", ignored_objects, METH_VARARGS,
+     "The objects none of whose corridor occupancy can matter (planner.obstacles)."},
     {"object_occupancy", object_occupancy, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {"speed_qp_vectors", speed_qp_vectors, METH_VARARGS,

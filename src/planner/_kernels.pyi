@@ -234,6 +234,17 @@ def follow_speed_qp(
     follow_max: np.ndarray,
     /,
 ) -> None: ...
+def ignored_objects(
+    inside: np.ndarray,
+    s_lo: np.ndarray,
+    s_hi: np.ndarray,
+    rear0: float,
+    s_end: float,
+    front0: float,
+    tolerance: float,
+    out: np.ndarray,
+    /,
+) -> None: ...
 def solve_under_holds(
     osqp: tuple[Any, np.ndarray, bool, float, float, dict[str, str]],
     limits: tuple[int, float, float],

@@ -429,9 +429,7 @@ def analyse(
     t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
     half_width = 0.5 * ego.width + config.lateral_margin
     occ = occupancy(path, objects, t_an, half_width, config)
-    half_len = 0.5 * ego.length
-    valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, s0 - half_len, s_end)
-    ignored = _ignored(valid, occ.inside, occ.s_hi, s0 + half_len, config.behind_tolerance)
+    ignored = ignored_objects(occ, s0, 0.5 * ego.length, s_end, config.behind_tolerance)
     n1 = t_plan.size
     parts: list[ObjectConstraint] = []
     rows: list[int] = []
@@ -492,6 +490,26 @@ def _ignored(
     traffic)."""
     behind = inside[..., 0] & (s_hi[..., 0] <= front0 + tolerance)
     return np.asarray(~valid.any(axis=-1) | behind)
+
+
+def ignored_objects(
+    occ: Occupancy, s0: float, half_length: float, s_end: float, tolerance: float
+) -> np.ndarray:
+    """(N,) _ignored of _valid_occupancy for the ego centred at s0 [m] with half its length
+    [m], its goal s_end [m] and the behind tolerance [m], in one compiled call
+    (planner._kernels.ignored_objects: the same booleans)."""
+    ignored = np.empty(occ.inside.shape[0], dtype=bool)
+    _kernels.ignored_objects(
+        occ.inside,
+        occ.s_lo,
+        occ.s_hi,
+        s0 - half_length,
+        s_end,
+        s0 + half_length,
+        tolerance,
+        ignored,
+    )
+    return ignored
 
 
 @functools.lru_cache(maxsize=256)

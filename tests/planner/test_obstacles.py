@@ -19,8 +19,11 @@ from planner.obstacles import (
     Decision,
     EgoTiming,
     Occupancy,
+    _ignored,
+    _valid_occupancy,
     analyse,
     clip_boxes_to_band,
+    ignored_objects,
     object_constraint,
     object_constraints,
     object_decisions,
@@ -459,3 +462,27 @@ def test_objects_decided_in_one_call_are_decided_as_one_by_one() -> None:
                 assert code is alone.decision.decision
                 compared += 1
     assert compared > 1_000, compared
+
+
+def test_the_compiled_ignore_rule_is_its_numpy_form() -> None:
+    """ignored_objects (one compiled call) against _ignored of _valid_occupancy, on the examples'
+    occupancies and 50 moved variants of each, with the ego at its start and moved along the
+    path: the same objects ignored, and some of each kind."""
+    rng = np.random.default_rng(11)
+    counts = collections.Counter()
+    for path in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(path))
+        if prepared.analysis is None:
+            continue
+        s0, half = prepared.road.s0, 0.5 * prepared.scenario.ego.length
+        tolerance = prepared.config.obstacles.behind_tolerance
+        occupancies = [prepared.analysis.occupancy]
+        occupancies += [_variant(occupancies[0], s0, rng) for _ in range(50)]
+        for occ in occupancies:
+            for ego_s, s_end in ((s0, math.inf), (s0 + rng.uniform(-20, 60), s0 + 80.0)):
+                valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, ego_s - half, s_end)
+                want = _ignored(valid, occ.inside, occ.s_hi, ego_s + half, tolerance)
+                got = ignored_objects(occ, ego_s, half, s_end, tolerance)
+                np.testing.assert_array_equal(got, want)
+                counts.update(want.tolist())
+    assert counts[True] > 100 and counts[False] > 100, counts
