@@ -1364,16 +1364,58 @@ done:
     return result;
 }
 
+/* The doubles of scratch continue_timing needs for T ramp times and K path samples: the ramp's
+ * s, v, a (T each), the capped speed along the window (K), the continuation's s and v (T
+ * each) and time_parameterised's (3 (K + 1)). */
+static Py_ssize_t continue_scratch(Py_ssize_t nt, Py_ssize_t kp) { return 5 * nt + 4 * kp + 3; }
+
+/* continued_timing's positions and times (see there) into s_out and t_out (n + T - 1 at most);
+ * returns how many. */
+static Py_ssize_t continue_timing(const Phases *ph, const double *ramp_t, Py_ssize_t nt,
+                                  const double *plan_s, Py_ssize_t n, double dt,
+                                  const double *t_ext, const double *path_s,
+                                  const double *envelope, Py_ssize_t kp, double ds, double v_end,
+                                  double v_target, double *s_out, double *t_out, double *work) {
+    double *rs = work, *rv = rs + nt, *ra = rv + nt, *cap = ra + nt, *gs = cap + kp,
+           *gv = gs + nt, *scratch = gv + nt;
+    double s_end = plan_s[n - 1];
+    Py_ssize_t lo, hi;
+    ramp_stretch(path_s, kp, ds, s_end, v_end, v_target, ramp_t[nt - 1], &lo, &hi);
+    /* The ramp's speeds along the stretch, capped in place by the envelope. */
+    ramp_along(ph, ramp_t, nt, path_s, lo, hi, cap, rs, rv, ra);
+    guess_along(cap, envelope, path_s, kp, lo, hi, s_end, t_ext, nt, gs, gv, cap, scratch);
+    double t_last = (double)n * dt - dt;
+    Py_ssize_t m = 0;
+    double last = 0.0;
+    for (Py_ssize_t i = 0; i < n + nt - 1; i++) {
+        double s_i, t_i;
+        if (i < n) {
+            s_i = plan_s[i];
+            t_i = (double)i * dt;
+        } else {
+            s_i = gs[i - n + 1];
+            t_i = t_last + t_ext[i - n + 1];
+        }
+        if (i == 0 || s_i - last > 1.0e-9) {
+            s_out[m] = s_i;
+            t_out[m] = t_i;
+            m++;
+        }
+        last = s_i;
+    }
+    return m;
+}
+
 /* continued_timing(durations, p, v, a, j, ramp_t, plan_s, dt, t_ext, path_s, envelope, ds,
  *                  v_end, v_target, s_out, t_out) -> M:
  * planner.planner.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
  * continued by the initial guess (planner.planner.initial_guess) from its last state: the
  * Ruckig ramp (its phases, from the plan's last state with v_end [m/s] its speed) sampled at
- * ramp_t (T,) [s] towards v_target [m/s], as a speed along the path (K samples path_s, spacing ds [m]) on the stretch
- * it reaches over ramp_t[T-1], capped by the envelope (K,) [m/s], in time at t_ext (T,) [s] and
- * within the path. Writes the positions [m] and times [s] of the plan and of the continuation
- * after its first sample (n + T - 1 at most), only where s rose by more than 1e-9 m
- * (planner.planner._timing), to s_out and t_out; returns how many. */
+ * ramp_t (T,) [s] towards v_target [m/s], as a speed along the path (K samples path_s, spacing
+ * ds [m]) on the stretch it reaches over ramp_t[T-1], capped by the envelope (K,) [m/s], in time
+ * at t_ext (T,) [s] and within the path. Writes the positions [m] and times [s] of the plan and
+ * of the continuation after its first sample (n + T - 1 at most), only where s rose by more
+ * than 1e-9 m (planner.planner._timing), to s_out and t_out; returns how many. */
 static PyObject *continued_timing(PyObject *self, PyObject *args) {
     (void)self;
     enum { NB = 7 };
@@ -1403,44 +1445,14 @@ static PyObject *continued_timing(PyObject *self, PyObject *args) {
         for (int i = 0; i < NB; i++)
             if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 5, names[i]) < 0) goto done;
     }
-    const double *ramp_t = b[0].buf, *plan_s = b[1].buf, *t_ext = b[2].buf, *path_s = b[3].buf,
-                 *envelope = b[4].buf;
-    double *s_out = b[5].buf, *t_out = b[6].buf;
-    /* Scratch: the ramp's s, v, a (T each), the capped speed along the window (K), the
-     * continuation's s and v (T each) and time_parameterised's (3 (K + 1)). */
-    work = malloc(sizeof(double) * (size_t)(5 * nt + 4 * kp + 3));
+    work = malloc(sizeof(double) * (size_t)continue_scratch(nt, kp));
     if (work == NULL) {
         PyErr_NoMemory();
         goto done;
     }
-    double *rs = work, *rv = rs + nt, *ra = rv + nt, *cap = ra + nt, *gs = cap + kp,
-           *gv = gs + nt, *scratch = gv + nt;
-    double s_end = plan_s[n - 1];
-    Py_ssize_t lo, hi;
-    ramp_stretch(path_s, kp, ds, s_end, v_end, v_target, ramp_t[nt - 1], &lo, &hi);
-    /* The ramp's speeds along the stretch, capped in place by the envelope. */
-    ramp_along(&ph, ramp_t, nt, path_s, lo, hi, cap, rs, rv, ra);
-    guess_along(cap, envelope, path_s, kp, lo, hi, s_end, t_ext, nt, gs, gv, cap, scratch);
-    double t_last = (double)n * dt - dt;
-    Py_ssize_t m = 0;
-    double last = 0.0;
-    for (Py_ssize_t i = 0; i < n + nt - 1; i++) {
-        double s_i, t_i;
-        if (i < n) {
-            s_i = plan_s[i];
-            t_i = (double)i * dt;
-        } else {
-            s_i = gs[i - n + 1];
-            t_i = t_last + t_ext[i - n + 1];
-        }
-        if (i == 0 || s_i - last > 1.0e-9) {
-            s_out[m] = s_i;
-            t_out[m] = t_i;
-            m++;
-        }
-        last = s_i;
-    }
-    result = PyLong_FromSsize_t(m);
+    result = PyLong_FromSsize_t(continue_timing(&ph, b[0].buf, nt, b[1].buf, n, dt, b[2].buf,
+                                                b[3].buf, b[4].buf, kp, ds, v_end, v_target,
+                                                b[5].buf, b[6].buf, work));
 done:
     free(work);
     release_buffers(b, NB);
@@ -2459,82 +2471,131 @@ static PyObject *decided_tuple(const Decided *d) {
                          d->block_s, d->merging, d->set, stop_tuple);
 }
 
-/* object_decisions(inside, s_lo, s_hi, aligned, speed_along, rows, force, t_an, t_plan,
- *                  timing_s, timing_t, pos_t, pos_s, stop_t, stop_s, lane_start,
- *                  lane_internal, lane_major, passage_start, passage_end, parameters, s0,
- *                  s_end, ego_length, dt_an, bounds_out) -> list:
- * planner.obstacles.object_constraint of the objects at `rows` (M,) of an occupancy (N, T)
- * (each array) on the analysis grid t_an (T,), each forced to yield where `force` (M,) says
- * so: the planner grid t_plan (N+1,), the ego's timing, the path's lanes (L,) and the
- * parameters (planner.obstacles._decision_parameters). Returns a list of M tuples (decision,
- * zone_in, zone_out, t_in, t_out, block_s, merging, set, stops), NaN zone, window or block_s
- * for None; writes each object's (3, N+1) rows of bounds_out (M, 3, N+1), s_max,
- * follow_base, contact, where bit 0, 1, 2 of `set` says so. */
+/* The inputs of the decisions but the ego's timing (object_decisions, pass_decisions): an
+ * occupancy (N, T) (each array) on the analysis grid t_an (T,), the objects' rows (M,) and
+ * whether each is forced to yield (M,), the planner grid t_plan (N+1,), the ego's hardest
+ * stop (K,; empty: not known), the path's lanes (L,), the parameters
+ * (planner.obstacles._decision_parameters), s0, s_end, the ego's length and the analysis
+ * step. */
+enum { DA_NB = 17 };
+typedef struct {
+    Py_buffer b[DA_NB];
+    double s0, s_end, ego_length, dt_an;
+    Py_ssize_t objects, rows, steps, n1, k, lanes;
+} DecisionArgs;
+
+/* Parses and checks the decision inputs, in the order above, from the tuple `args`
+ * (planner.obstacles._decision_arguments): 0, or -1 with the error set (release them with
+ * release_buffers either way). */
+static int decision_args(PyObject *args, DecisionArgs *a, const char *kernel) {
+    PyObject *o[DA_NB];
+    memset(a->b, 0, sizeof(a->b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOdddd", &o[0], &o[1], &o[2], &o[3], &o[4],
+                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
+                          &o[14], &o[15], &o[16], &a->s0, &a->s_end, &a->ego_length, &a->dt_an))
+        return -1;
+    Py_ssize_t cells = item_count(o[0]);
+    a->rows = item_count(o[5]);
+    a->steps = item_count(o[7]);
+    a->n1 = item_count(o[8]);
+    a->k = item_count(o[9]);
+    a->lanes = item_count(o[11]);
+    if (cells < 0 || a->rows < 0 || a->steps < 0 || a->n1 < 0 || a->k < 0 || a->lanes < 0)
+        return -1;
+    if (a->steps < 1 || a->n1 < 1 || a->lanes < 1 || cells % a->steps != 0) {
+        PyErr_Format(PyExc_ValueError, "%s: empty grid or route, or rows not of T steps", kernel);
+        return -1;
+    }
+    a->objects = cells / a->steps;
+    static const char *names[DA_NB] = {
+        "inside",        "s_lo",          "s_hi",          "aligned",     "speed_along",
+        "rows",          "force",         "t_an",          "t_plan",      "stop_t",
+        "stop_s",        "lane_start",    "lane_internal", "lane_major",  "passage_start",
+        "passage_end",   "parameters"};
+    const char kinds[DA_NB] = {'?', 'd', 'd', '?', 'd', 'i', '?', 'd', 'd',
+                               'd', 'd', 'd', '?', '?', 'd', 'd', 'd'};
+    const Py_ssize_t counts[DA_NB] = {cells,    cells,    cells,    cells,   cells,   a->rows,
+                                      a->rows,  a->steps, a->n1,    a->k,    a->k,    a->lanes,
+                                      a->lanes, a->lanes, a->lanes, a->lanes, P_COUNT};
+    for (int i = 0; i < DA_NB; i++)
+        if (get_buffer(o[i], &a->b[i], kinds[i], counts[i], 0, names[i]) < 0) return -1;
+    const int64_t *row = a->b[5].buf;
+    for (Py_ssize_t r = 0; r < a->rows; r++)
+        if (row[r] < 0 || row[r] >= a->objects) {
+            PyErr_Format(PyExc_ValueError, "%s: row out of range", kernel);
+            return -1;
+        }
+    return 0;
+}
+
+/* Decides the rows of `a` against the ego's timing (s, t (m,), the finite samples (f,)
+ * positions_at interpolates), writing each row's bounds (3, N+1) at bounds + r 3 (N+1) and its
+ * Decided to decided[r]; valid (T,) is scratch. */
+static void decide_rows(const DecisionArgs *a, const double *timing_s, const double *timing_t,
+                        Py_ssize_t m, const double *pos_t, const double *pos_s, Py_ssize_t f,
+                        double *bounds, uint8_t *valid, Decided *decided) {
+    Timing g = {m, f, a->k, timing_s, timing_t, pos_t, pos_s, a->b[9].buf, a->b[10].buf,
+                a->ego_length};
+    Lanes lane = {a->lanes, a->b[11].buf, a->b[14].buf, a->b[15].buf, a->b[12].buf,
+                  a->b[13].buf};
+    const int64_t *row = a->b[5].buf;
+    const uint8_t *force = a->b[6].buf, *inside = a->b[0].buf, *aligned = a->b[3].buf;
+    const double *s_lo = a->b[1].buf, *s_hi = a->b[2].buf, *speed = a->b[4].buf;
+    Py_ssize_t steps = a->steps, n1 = a->n1;
+    for (Py_ssize_t r = 0; r < a->rows; r++) {
+        Py_ssize_t at = (Py_ssize_t)row[r] * steps;
+        Occ occ = {steps, inside + at, aligned + at, s_lo + at, s_hi + at, speed + at,
+                   a->b[7].buf};
+        decide(&occ, &g, &lane, a->b[16].buf, a->b[8].buf, n1, a->s0, a->s_end, a->ego_length,
+               a->dt_an, force[r], bounds + r * 3 * n1, valid, &decided[r]);
+    }
+}
+
+/* object_decisions(decision, timing_s, timing_t, pos_t, pos_s, bounds_out) -> list:
+ * planner.obstacles.object_constraint of the objects at the rows of `decision` (the inputs of
+ * decision_args), each forced to yield where its `force` says so, with the ego's timing
+ * (timing_s, timing_t (m,) and the finite samples pos_t, pos_s (f,) positions_at
+ * interpolates). Returns a list of M tuples (decision, zone_in, zone_out, t_in, t_out,
+ * block_s, merging, set, stops), NaN zone, window or block_s for None; writes each object's
+ * (3, N+1) rows of bounds_out (M, 3, N+1), s_max, follow_base, contact, where bit 0, 1, 2 of
+ * `set` says so. */
 static PyObject *object_decisions(PyObject *self, PyObject *args) {
     (void)self;
-    enum { NB = 22 };
-    PyObject *o[NB];
+    enum { NB = 5 };
+    PyObject *o[NB], *decision;
     Py_buffer b[NB];
-    double s0, s_end, ego_length, dt_an;
+    DecisionArgs da;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOOOOOddddO", &o[0], &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
-                          &o[14], &o[15], &o[16], &o[17], &o[18], &o[19], &o[20], &s0, &s_end,
-                          &ego_length, &dt_an, &o[21]))
+    memset(da.b, 0, sizeof(da.b));
+    if (!PyArg_ParseTuple(args, "O!OOOOO", &PyTuple_Type, &decision, &o[0], &o[1], &o[2], &o[3],
+                          &o[4]))
         return NULL;
     PyObject *result = NULL, *list = NULL;
     uint8_t *valid = NULL;
-    Py_ssize_t cells = item_count(o[0]), rows = item_count(o[5]), steps = item_count(o[7]);
-    Py_ssize_t n1 = item_count(o[8]), m = item_count(o[9]), f = item_count(o[11]);
-    Py_ssize_t k = item_count(o[13]), lanes = item_count(o[15]);
-    if (cells < 0 || rows < 0 || steps < 0 || n1 < 0 || m < 0 || f < 0 || k < 0 || lanes < 0)
-        return NULL;
-    if (steps < 1 || n1 < 1 || m < 1 || f < 1 || lanes < 1 || cells % steps != 0) {
-        PyErr_SetString(PyExc_ValueError,
-                        "object_decisions: empty grid, timing or route, or rows not of T steps");
-        return NULL;
-    }
-    Py_ssize_t objects = cells / steps;
-    static const char *names[NB] = {
-        "inside",     "s_lo",          "s_hi",          "aligned",       "speed_along",
-        "rows",       "force",         "t_an",          "t_plan",        "timing_s",
-        "timing_t",   "pos_t",         "pos_s",         "stop_t",        "stop_s",
-        "lane_start", "lane_internal", "lane_major",    "passage_start", "passage_end",
-        "parameters", "bounds_out"};
-    const char kinds[NB] = {'?', 'd', 'd', '?', 'd', 'i', '?', 'd', 'd', 'd', 'd',
-                            'd', 'd', 'd', 'd', 'd', '?', '?', 'd', 'd', 'd', 'd'};
-    const Py_ssize_t counts[NB] = {cells, cells, cells, cells, cells, rows,  rows,  steps,
-                                   n1,    m,     m,     f,     f,     k,     k,     lanes,
-                                   lanes, lanes, lanes, lanes, P_COUNT, rows * 3 * n1};
-    for (int i = 0; i < NB; i++)
-        if (get_buffer(o[i], &b[i], kinds[i], counts[i], i == NB - 1, names[i]) < 0) goto done;
-    const int64_t *row = b[5].buf;
-    const uint8_t *force = b[6].buf;
-    for (Py_ssize_t r = 0; r < rows; r++)
-        if (row[r] < 0 || row[r] >= objects) {
-            PyErr_SetString(PyExc_ValueError, "object_decisions: row out of range");
-            goto done;
-        }
-    Timing g = {m, f, k, b[9].buf, b[10].buf, b[11].buf, b[12].buf, b[13].buf, b[14].buf,
-                ego_length};
-    Lanes lane = {lanes, b[15].buf, b[18].buf, b[19].buf, b[16].buf, b[17].buf};
-    const double *p = b[20].buf, *t_plan = b[8].buf;
-    double *bounds = b[21].buf;
-    valid = malloc((size_t)steps);
-    list = PyList_New(rows);
-    if (valid == NULL || list == NULL) {
-        if (valid == NULL) PyErr_NoMemory();
+    Decided *decided = NULL;
+    if (decision_args(decision, &da, "object_decisions") < 0) goto done;
+    Py_ssize_t m = item_count(o[0]), f = item_count(o[2]);
+    if (m < 0 || f < 0) goto done;
+    if (m < 1 || f < 1) {
+        PyErr_SetString(PyExc_ValueError, "object_decisions: empty timing");
         goto done;
     }
-    const uint8_t *inside = b[0].buf, *aligned = b[3].buf;
-    const double *s_lo = b[1].buf, *s_hi = b[2].buf, *speed = b[4].buf;
-    for (Py_ssize_t r = 0; r < rows; r++) {
-        Py_ssize_t at = (Py_ssize_t)row[r] * steps;
-        Occ occ = {steps, inside + at, aligned + at, s_lo + at, s_hi + at, speed + at, b[7].buf};
-        Decided d;
-        decide(&occ, &g, &lane, p, t_plan, n1, s0, s_end, ego_length, dt_an, force[r],
-               bounds + r * 3 * n1, valid, &d);
-        PyObject *item = decided_tuple(&d);
+    {
+        static const char *names[NB] = {"timing_s", "timing_t", "pos_t", "pos_s", "bounds_out"};
+        const Py_ssize_t counts[NB] = {m, m, f, f, da.rows * 3 * da.n1};
+        for (int i = 0; i < NB; i++)
+            if (get_buffer(o[i], &b[i], 'd', counts[i], i == NB - 1, names[i]) < 0) goto done;
+    }
+    valid = malloc((size_t)da.steps);
+    decided = malloc(sizeof(Decided) * (size_t)(da.rows > 0 ? da.rows : 1));
+    list = PyList_New(da.rows);
+    if (valid == NULL || decided == NULL || list == NULL) {
+        if (valid == NULL || decided == NULL) PyErr_NoMemory();
+        goto done;
+    }
+    decide_rows(&da, b[0].buf, b[1].buf, m, b[2].buf, b[3].buf, f, b[4].buf, valid, decided);
+    for (Py_ssize_t r = 0; r < da.rows; r++) {
+        PyObject *item = decided_tuple(&decided[r]);
         if (item == NULL) goto done;
         PyList_SET_ITEM(list, r, item);
     }
@@ -2543,7 +2604,99 @@ static PyObject *object_decisions(PyObject *self, PyObject *args) {
 done:
     Py_XDECREF(list);
     free(valid);
+    free(decided);
     release_buffers(b, NB);
+    release_buffers(da.b, DA_NB);
+    return result;
+}
+
+/* pass_decisions(decision, continuation) -> list of int:
+ * the decisions (planner.obstacles.Decision codes: ignore, stop, follow, yield, pass) of the
+ * rows of `decision` against the timing of a speed plan continued beyond its end:
+ * continuation = continued_timing's arguments but its outputs (durations, p, v, a, j, ramp_t,
+ * plan_s, dt, t_ext, path_s, envelope, ds, v_end, v_target). Its decisions are
+ * object_decisions' with the EgoTiming planner.planner.timing_of gives (the plan's pass
+ * re-check, planner.planner._failed_passes). */
+static PyObject *pass_decisions(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 5 };
+    PyObject *seq[5], *o[NB], *decision, *continuation;
+    Py_buffer b[NB];
+    DecisionArgs da;
+    double dt, ds, v_end, v_target;
+    memset(b, 0, sizeof(b));
+    memset(da.b, 0, sizeof(da.b));
+    if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &decision, &PyTuple_Type, &continuation))
+        return NULL;
+    if (!PyArg_ParseTuple(continuation, "OOOOOOOdOOOddd", &seq[0], &seq[1], &seq[2], &seq[3],
+                          &seq[4], &o[0], &o[1], &dt, &o[2], &o[3], &o[4], &ds, &v_end,
+                          &v_target))
+        return NULL;
+    Phases ph;
+    if (get_phases(seq, &ph) < 0) return NULL;
+    PyObject *result = NULL, *list = NULL;
+    double *work = NULL, *bounds = NULL;
+    uint8_t *valid = NULL;
+    Decided *decided = NULL;
+    if (decision_args(decision, &da, "pass_decisions") < 0) goto done;
+    Py_ssize_t nt = item_count(o[0]), n = item_count(o[1]), kp = item_count(o[3]);
+    if (nt < 0 || n < 0 || kp < 0) goto done;
+    if (nt < 1 || n < 1 || kp < 1) {
+        PyErr_SetString(PyExc_ValueError,
+                        "pass_decisions: need >= 1 ramp time, plan sample and path sample");
+        goto done;
+    }
+    {
+        static const char *names[NB] = {"ramp_t", "plan_s", "t_ext", "path_s", "envelope"};
+        const Py_ssize_t counts[NB] = {nt, n, nt, kp, kp};
+        for (int i = 0; i < NB; i++)
+            if (get_buffer(o[i], &b[i], 'd', counts[i], 0, names[i]) < 0) goto done;
+    }
+    Py_ssize_t size = n + nt - 1;
+    /* work: continue_timing's scratch, its s and t (size each), the finite samples (size
+     * each). */
+    work = malloc(sizeof(double) * (size_t)(continue_scratch(nt, kp) + 4 * size));
+    bounds = malloc(sizeof(double) * (size_t)(3 * da.n1 * (da.rows > 0 ? da.rows : 1)));
+    valid = malloc((size_t)da.steps);
+    decided = malloc(sizeof(Decided) * (size_t)(da.rows > 0 ? da.rows : 1));
+    if (work == NULL || bounds == NULL || valid == NULL || decided == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    double *ts = work + continue_scratch(nt, kp), *tt = ts + size, *ps = tt + size,
+           *pt = ps + size;
+    Py_ssize_t m = continue_timing(&ph, b[0].buf, nt, b[1].buf, n, dt, b[2].buf, b[3].buf,
+                                   b[4].buf, kp, ds, v_end, v_target, ts, tt, work);
+    /* EgoTiming.kernel_arrays: the samples with a finite time. */
+    Py_ssize_t f = 0;
+    for (Py_ssize_t i = 0; i < m; i++)
+        if (isfinite(tt[i])) {
+            pt[f] = tt[i];
+            ps[f] = ts[i];
+            f++;
+        }
+    if (f < 1) {
+        PyErr_SetString(PyExc_ValueError, "pass_decisions: no finite time in the timing");
+        goto done;
+    }
+    decide_rows(&da, ts, tt, m, pt, ps, f, bounds, valid, decided);
+    list = PyList_New(da.rows);
+    if (list == NULL) goto done;
+    for (Py_ssize_t r = 0; r < da.rows; r++) {
+        PyObject *code = PyLong_FromLong(decided[r].code);
+        if (code == NULL) goto done;
+        PyList_SET_ITEM(list, r, code);
+    }
+    result = list;
+    list = NULL;
+done:
+    Py_XDECREF(list);
+    free(work);
+    free(bounds);
+    free(valid);
+    free(decided);
+    release_buffers(b, NB);
+    release_buffers(da.b, DA_NB);
     return result;
 }
 
@@ -2586,6 +2739,8 @@ static PyMethodDef methods[] = {
      "One speed solve's follow rows and QP vectors (planner.planner)."},
     {"solve_under_holds", solve_under_holds, METH_VARARGS,
      "A speed solve's bound iteration on a cached OSQP solver (planner.planner)."},
+    {"pass_decisions", pass_decisions, METH_VARARGS,
+     "Objects' decisions against a speed plan's continued timing (planner.planner)."},
     {"object_decisions", object_decisions, METH_VARARGS,
      "Several objects' decisions and constraints in one call (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};

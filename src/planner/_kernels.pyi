@@ -308,34 +308,15 @@ def guess_start(
     /,
 ) -> None: ...
 def object_decisions(
-    inside: np.ndarray,
-    s_lo: np.ndarray,
-    s_hi: np.ndarray,
-    aligned: np.ndarray,
-    speed_along: np.ndarray,
-    rows: np.ndarray,
-    force: np.ndarray,
-    t_an: np.ndarray,
-    t_plan: np.ndarray,
+    decision: tuple[Any, ...],
     timing_s: np.ndarray,
     timing_t: np.ndarray,
     pos_t: np.ndarray,
     pos_s: np.ndarray,
-    stop_t: np.ndarray,
-    stop_s: np.ndarray,
-    lane_start: np.ndarray,
-    lane_internal: np.ndarray,
-    lane_major: np.ndarray,
-    passage_start: np.ndarray,
-    passage_end: np.ndarray,
-    parameters: np.ndarray,
-    s0: float,
-    s_end: float,
-    ego_length: float,
-    dt_an: float,
     bounds_out: np.ndarray,
     /,
-) -> list[tuple[int, float, float, float, float, float, int, int, tuple[float, ...]]]: ...
+) -> list[tuple[Any, ...]]: ...
+def pass_decisions(decision: tuple[Any, ...], continuation: tuple[Any, ...], /) -> list[int]: ...
 def speed_qp_vectors(
     v_ref: np.ndarray,
     v_max: np.ndarray,

@@ -655,7 +655,42 @@ def _decide_rows(
 ) -> tuple[list[tuple[Any, ...]], np.ndarray]:
     """The kernel's results for the objects at `rows`, and their bounds (M, 3, N+1)."""
     bounds = np.empty((len(rows), 3, t_plan.size))
-    decided = _kernels.object_decisions(
+    s, t, pos_t, pos_s, stop_t, stop_s = ego.kernel_arrays
+    decision = _decision_arguments(
+        lane_map,
+        path,
+        occ,
+        rows,
+        force_yield,
+        (stop_t, stop_s),
+        ego.length,
+        s0,
+        t_plan,
+        config,
+        s_end,
+    )
+    decided = _kernels.object_decisions(decision, s, t, pos_t, pos_s, bounds)
+    return decided, bounds
+
+
+def _decision_arguments(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    rows: Sequence[int],
+    force_yield: Sequence[bool],
+    stop: tuple[np.ndarray, np.ndarray],
+    ego_length: float,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    s_end: float,
+) -> tuple[Any, ...]:
+    """What the decision kernels read besides the ego's timing, in their order: the
+    occupancy, the rows and their forced yields, the grids, the ego's hardest stop (t, s)
+    (empty arrays: not known), the path's lanes, the parameters, s0, s_end, the ego's length
+    and the analysis step."""
+    return (
         np.ascontiguousarray(occ.inside),
         np.ascontiguousarray(occ.s_lo),
         np.ascontiguousarray(occ.s_hi),
@@ -665,16 +700,48 @@ def _decide_rows(
         np.asarray(force_yield, dtype=bool),
         occ.t,
         t_plan,
-        *ego.kernel_arrays,
+        *stop,
         *_path_lanes(lane_map, path),
         _decision_parameters(config),
         s0,
         s_end,
-        ego.length,
+        ego_length,
         config.analysis_dt,
-        bounds,
     )
-    return decided, bounds
+
+
+def continued_pass_decisions(
+    lane_map: LaneMap,
+    path: ReferencePath,
+    occ: Occupancy,
+    rows: Sequence[int],
+    continuation: tuple[Any, ...],
+    stop: tuple[np.ndarray, np.ndarray],
+    ego_length: float,
+    s0: float,
+    t_plan: np.ndarray,
+    config: ObstacleConfig,
+    s_end: float = math.inf,
+) -> list[Decision]:
+    """object_decisions of the objects at `rows` against a speed plan continued beyond its end
+    (`continuation`: the arguments of planner._kernels.continued_timing but its outputs), with
+    the ego's hardest stop (t, s) and length [m], in one compiled call
+    (planner._kernels.pass_decisions): the decisions object_decisions gives with the EgoTiming
+    planner.planner.timing_of makes of them."""
+    decision = _decision_arguments(
+        lane_map,
+        path,
+        occ,
+        rows,
+        [False] * len(rows),
+        stop,
+        ego_length,
+        s0,
+        t_plan,
+        config,
+        s_end,
+    )
+    return [_DECISIONS[code] for code in _kernels.pass_decisions(decision, continuation)]
 
 
 def _constraint_of(oid: str, decided: tuple[Any, ...], bounds: np.ndarray) -> ObjectConstraint:

@@ -45,6 +45,7 @@ from planner.obstacles import (
     SceneAnalysis,
     analyse,
     combine,
+    continued_pass_decisions,
     object_constraint,
     object_decisions,
 )
@@ -880,35 +881,74 @@ def timing_of(
     dt = config.horizon.dt
     if not continued:
         return _timing(road, v0, plan.s, np.arange(plan.s.size) * dt, config, length, width)
+    continuation = _continuation(road, plan, config)
+    if continuation is None:
+        lim = tier_named(config.limits, "comfortable").limits
+        s_all, t_all = continued_positions(
+            road, plan, _extension_times(config, plan.s.size), lim, dt
+        )
+        return _timing(road, v0, s_all, t_all, config, length, width)
+    size = plan.s.size + continuation[8].size - 1
+    s_all, t_all = np.empty(size), np.empty(size)
+    kept = _kernels.continued_timing(*continuation, s_all, t_all)
+    return _kept_timing(road, v0, s_all[:kept], t_all[:kept], config, length, width)
+
+
+# A plan's continuation as planner._kernels.continued_timing reads it: Ruckig's phases
+# (durations, p, v, a, j), ramp_t, plan_s, dt, t_ext, path_s, envelope, ds, v_end, v_target.
+Continuation = tuple[
+    Sequence[float],
+    Sequence[float],
+    Sequence[float],
+    Sequence[float],
+    Sequence[float],
+    np.ndarray,
+    np.ndarray,
+    float,
+    np.ndarray,
+    np.ndarray,
+    np.ndarray,
+    float,
+    float,
+    float,
+]
+
+
+def _extension_times(config: PlannerConfig, size: int) -> np.ndarray:
+    """The times [s] after the end of a plan of `size` samples at which timing_of continues
+    it: up to the obstacle analysis horizon, and 2 s more."""
+    dt = config.horizon.dt
+    extra = max(config.obstacles.analysis_horizon - size * dt, 0.0) + 2.0
+    return _step_times(int(np.ceil(extra / dt)) + 1, dt)
+
+
+def _continuation(
+    road: RoadContext, plan: SpeedSolution, config: PlannerConfig
+) -> Continuation | None:
+    """timing_of's continuation of a plan beyond its end as planner._kernels.continued_timing
+    reads it (its arguments but the outputs): initial_guess from the plan's last state under
+    the comfortable limits and their envelope, in its usual case, a Ruckig profile of seven
+    phases; None for a profile with a braking pre-phase, or none (continued_positions then
+    gives the same bit for bit)."""
     lim = tier_named(config.limits, "comfortable").limits
-    extra = max(config.obstacles.analysis_horizon - plan.s.size * dt, 0.0) + 2.0
-    t_ext = _step_times(int(np.ceil(extra / dt)) + 1, dt)
+    t_ext = _extension_times(config, plan.s.size)
     path, envelope = road.path, road.envelopes[-lim.min_accel]
     s_end, v_end, a_end = float(plan.s[-1]), float(plan.v[-1]), float(plan.a[-1])
-    # The continuation is initial_guess from the plan's last state. Its usual case (a Ruckig
-    # profile of seven phases) runs in one compiled call; a profile with a braking pre-phase,
-    # or none, takes the numpy path, which gives the same bit for bit.
     v_target, ramp_t, phases = _ramp_phases(path, t_ext, s_end, v_end, a_end, lim)
     if phases is None:
-        s_all, t_all = continued_positions(road, plan, t_ext, lim, dt)
-        return _timing(road, v0, s_all, t_all, config, length, width)
-    size = plan.s.size + t_ext.size - 1
-    s_all, t_all = np.empty(size), np.empty(size)
-    kept = _kernels.continued_timing(
+        return None
+    return (
         *phases,
         ramp_t,
         np.ascontiguousarray(plan.s, dtype=float),
-        dt,
+        config.horizon.dt,
         t_ext,
         path.s,
         envelope,
         path.ds,
         v_end,
         v_target,
-        s_all,
-        t_all,
     )
-    return _kept_timing(road, v0, s_all[:kept], t_all[:kept], config, length, width)
 
 
 def continued_positions(
@@ -1085,19 +1125,38 @@ def _failed_passes(
     zones = [analysis.parts[j].decision.zone for j in passing]
     reach = max(z[1] for z in zones if z is not None) + 0.5 * ego.length
     continued = reach > solution.s[-1]
-    timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width, continued)
-    # (Only the decisions are needed: all of them in one compiled call.)
-    decisions = object_decisions(
-        prepared.lane_map,
-        road.path,
-        analysis.occupancy,
-        passing,
-        timing,
-        road.s0,
-        prepared.t,
-        cfg.obstacles,
-        s_end=road.s_goal + 0.5 * ego.length,
-    )
+    s_end = road.s_goal + 0.5 * ego.length
+    # (Only the decisions are needed: all of them in one compiled call, with the plan's
+    # continuation where it has the usual form.)
+    continuation = _continuation(road, solution, cfg) if continued else None
+    if continuation is not None:
+        stop = hardest_stop(road, ego.speed, cfg, tier_named(cfg.limits, "hard").limits)
+        decisions = continued_pass_decisions(
+            prepared.lane_map,
+            road.path,
+            analysis.occupancy,
+            passing,
+            continuation,
+            (stop.t, stop.s),
+            ego.length,
+            road.s0,
+            prepared.t,
+            cfg.obstacles,
+            s_end=s_end,
+        )
+    else:
+        timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width, continued)
+        decisions = object_decisions(
+            prepared.lane_map,
+            road.path,
+            analysis.occupancy,
+            passing,
+            timing,
+            road.s0,
+            prepared.t,
+            cfg.obstacles,
+            s_end=s_end,
+        )
     return [j for j, d in zip(passing, decisions, strict=True) if d is not Decision.PASS]
 
 

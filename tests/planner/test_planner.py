@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import collections
 import math
 from dataclasses import replace
 from pathlib import Path
@@ -12,12 +13,13 @@ import pytest
 from planner import PlannerConfig, PlanStatus, Scenario, plan
 from planner.config import HorizonConfig, LimitsConfig, SolverConfig
 from planner.frenet import ReferencePath
-from planner.obstacles import EgoTiming
+from planner.obstacles import EgoTiming, continued_pass_decisions, object_decisions
 from planner.planner import (
     GuessRamp,
     RoadContext,
     SpeedSolution,
     _box_collisions,
+    _continuation,
     continued_positions,
     guess_ramp,
     guess_ramp_numpy,
@@ -357,3 +359,46 @@ def test_the_compiled_initial_guess_is_its_numpy_form_bit_for_bit() -> None:
                         np.testing.assert_array_equal(g, e)
                     compared += 1
     assert compared == 480
+
+
+def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() -> None:
+    """The pass re-check's compiled call (obstacles.continued_pass_decisions on the plan's
+    continuation) against object_decisions with the EgoTiming timing_of makes: every object of
+    the examples, against their free plans and those plans slowed to 85% down to 5%
+    (their speeds and progress scaled), ending moving, braking or standing: the same
+    decisions, and some of each kind."""
+    seen: collections.Counter[str] = collections.Counter()
+    for example in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(example))
+        if prepared.analysis is None:
+            continue
+        road, cfg, ego = prepared.road, prepared.config, prepared.scenario.ego
+        stop = hardest_stop(road, ego.speed, cfg, tier_named(cfg.limits, "hard").limits)
+        occ = prepared.analysis.occupancy
+        rows = list(range(occ.inside.shape[0]))
+        s_end = road.s_goal + 0.5 * ego.length
+        free = prepared.free
+        for factor in (1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.15, 0.05):
+            plan_ = replace(
+                free,
+                s=road.s0 + factor * (free.s - road.s0),
+                v=factor * free.v,
+                a=factor * free.a,
+            )
+            continuation = _continuation(road, plan_, cfg)
+            if continuation is None:
+                seen["numpy continuation"] += 1
+                continue
+            args = (road.path, occ, rows)
+            got = continued_pass_decisions(
+                prepared.lane_map, *args, continuation, (stop.t, stop.s), ego.length,
+                road.s0, prepared.t, cfg.obstacles, s_end=s_end,
+            )  # fmt: skip
+            timing = timing_of(road, ego.speed, plan_, cfg, ego.length, ego.width)
+            want = object_decisions(
+                prepared.lane_map, *args, timing, road.s0, prepared.t, cfg.obstacles, s_end=s_end
+            )
+            assert got == want
+            seen.update(d.value for d in want)
+    for kind in ("ignore", "stop", "follow", "yield", "pass"):
+        assert seen[kind] > 0, seen
