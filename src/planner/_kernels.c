@@ -1000,6 +1000,50 @@ done:
     return result;
 }
 
+/* A path's samples as path_points reads them (ReferencePath.cartesian_arrays). */
+typedef struct {
+    const double *s, *x, *y, *hu, *cx, *cy, *turn;
+    double ds;
+    Py_ssize_t k;
+} PathPoints;
+
+/* The Cartesian point and path heading (unwrapped) at Frenet (s, d), neither NaN: linear
+ * between samples, the end tangents continued straight beyond the ends. */
+static void path_point(const PathPoints *p, double si, double di, double *x, double *y,
+                       double *heading_out) {
+    Py_ssize_t last = p->k - 1;
+    double f = floor((si - p->s[0]) / p->ds);
+    if (f < 0.0) f = 0.0;
+    if (f > (double)(last - 1)) f = (double)(last - 1);
+    Py_ssize_t seg = (Py_ssize_t)f;
+    double t = (si - p->s[seg]) / p->ds;
+    double th = si < p->s[0] ? 0.0 : (si > p->s[last] ? 1.0 : t);
+    double heading = p->hu[seg] + th * p->turn[seg];
+    double x0 = p->x[seg] + t * p->cx[seg], y0 = p->y[seg] + t * p->cy[seg];
+    *x = x0 - di * sin(heading);
+    *y = y0 + di * cos(heading);
+    *heading_out = heading;
+}
+
+/* The path arguments of path_points and trajectory_points (the first 8), checked: 0, or -1
+ * with the error set. */
+static int path_points_args(PyObject *const *o, Py_buffer *b, double ds, PathPoints *p,
+                            const char *kernel) {
+    Py_ssize_t k = item_count(o[0]);
+    if (k < 0) return -1;
+    if (k < 2 || !(ds > 0.0)) {
+        PyErr_Format(PyExc_ValueError, "%s: need >= 2 samples and ds > 0", kernel);
+        return -1;
+    }
+    static const char *names[7] = {"s_path", "x", "y", "heading", "chord_x", "chord_y", "turn"};
+    Py_ssize_t counts[7] = {k, k, k, k, k - 1, k - 1, k - 1};
+    for (int i = 0; i < 7; i++)
+        if (get_buffer(o[i], &b[i], 'd', counts[i], 0, names[i]) < 0) return -1;
+    PathPoints q = {b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, b[6].buf, ds, k};
+    *p = q;
+    return 0;
+}
+
 /* path_points(s_path, x, y, heading_unwrapped, chord_x, chord_y, turn, ds, s, d, x_out, y_out,
  *             heading_out): Cartesian points at Frenet (s, d) (N,) (ReferencePath.to_cartesian):
  * position and heading linear between samples, the end tangents continued straight beyond the
@@ -1014,38 +1058,77 @@ static PyObject *path_points(PyObject *self, PyObject *args) {
                           &o[6], &ds, &o[7], &o[8], &o[9], &o[10], &o[11]))
         return NULL;
     PyObject *result = NULL;
-    Py_ssize_t k = item_count(o[0]), n = item_count(o[7]);
-    if (k < 0 || n < 0) return NULL;
-    if (k < 2 || !(ds > 0.0)) {
-        PyErr_SetString(PyExc_ValueError, "path_points: need >= 2 samples and ds > 0");
-        return NULL;
+    PathPoints p;
+    if (path_points_args(o, b, ds, &p, "path_points") < 0) goto done;
+    Py_ssize_t n = item_count(o[7]);
+    if (n < 0) goto done;
+    {
+        static const char *names[5] = {"s", "d", "x_out", "y_out", "heading_out"};
+        for (int i = 7; i < 12; i++)
+            if (get_buffer(o[i], &b[i], 'd', n, i >= 9, names[i - 7]) < 0) goto done;
     }
-    static const char *names[12] = {"s_path", "x", "y", "heading", "chord_x", "chord_y", "turn",
-                                    "s", "d", "x_out", "y_out", "heading_out"};
-    Py_ssize_t counts[12] = {k, k, k, k, k - 1, k - 1, k - 1, n, n, n, n, n};
-    for (int i = 0; i < 12; i++)
-        if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 9, names[i]) < 0) goto done;
-    const double *sp = b[0].buf, *px = b[1].buf, *py = b[2].buf, *hu = b[3].buf;
-    const double *cx = b[4].buf, *cy = b[5].buf, *turn = b[6].buf, *s = b[7].buf, *d = b[8].buf;
+    const double *s = b[7].buf, *d = b[8].buf;
     double *xo = b[9].buf, *yo = b[10].buf, *ho = b[11].buf;
-    Py_ssize_t last = k - 1;
     for (Py_ssize_t i = 0; i < n; i++) {
-        double si = s[i];
-        if (isnan(si) || isnan(d[i])) {
+        if (isnan(s[i]) || isnan(d[i])) {
             xo[i] = yo[i] = ho[i] = NAN;
             continue;
         }
-        double f = floor((si - sp[0]) / ds);
-        if (f < 0.0) f = 0.0;
-        if (f > (double)(last - 1)) f = (double)(last - 1);
-        Py_ssize_t seg = (Py_ssize_t)f;
-        double t = (si - sp[seg]) / ds;
-        double th = si < sp[0] ? 0.0 : (si > sp[last] ? 1.0 : t);
-        double heading = hu[seg] + th * turn[seg];
-        double x0 = px[seg] + t * cx[seg], y0 = py[seg] + t * cy[seg];
-        xo[i] = x0 - d[i] * sin(heading);
-        yo[i] = y0 + d[i] * cos(heading);
+        double heading;
+        path_point(&p, s[i], d[i], &xo[i], &yo[i], &heading);
         ho[i] = wrap_angle(heading);
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release_buffers(b, 12);
+    return result;
+}
+
+/* trajectory_points(s_path, x, y, heading_unwrapped, chord_x, chord_y, turn, ds, s, d, x_out,
+ *                   y_out, heading_out): a plan's Cartesian trajectory
+ * (planner.planner._trajectory) from its Frenet samples (s, d) (N+1,), t = 0 first: the points
+ * of path_points at samples 1..N (written to the (N,) outputs), each heading the path's plus
+ * the slope of the step to the next sample, atan2(d_k+1 - d_k, s_k+1 - s_k) where s rises by
+ * more than 1e-6 m (else, and at the last sample, the path's). NaN in, NaN out. */
+static PyObject *trajectory_points(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[12];
+    Py_buffer b[12];
+    double ds;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOOO", &o[0], &o[1], &o[2], &o[3], &o[4], &o[5],
+                          &o[6], &ds, &o[7], &o[8], &o[9], &o[10], &o[11]))
+        return NULL;
+    PyObject *result = NULL;
+    PathPoints p;
+    if (path_points_args(o, b, ds, &p, "trajectory_points") < 0) goto done;
+    Py_ssize_t n1 = item_count(o[7]);
+    if (n1 < 0) goto done;
+    if (n1 < 2) {
+        PyErr_SetString(PyExc_ValueError, "trajectory_points: need >= 2 samples");
+        goto done;
+    }
+    {
+        static const char *names[5] = {"s", "d", "x_out", "y_out", "heading_out"};
+        for (int i = 7; i < 12; i++)
+            if (get_buffer(o[i], &b[i], 'd', i >= 9 ? n1 - 1 : n1, i >= 9, names[i - 7]) < 0)
+                goto done;
+    }
+    const double *s = b[7].buf, *d = b[8].buf;
+    double *xo = b[9].buf, *yo = b[10].buf, *ho = b[11].buf;
+    for (Py_ssize_t i = 1; i < n1; i++) {
+        double x, y, heading;
+        if (isnan(s[i]) || isnan(d[i])) {
+            x = y = heading = NAN;
+        } else {
+            path_point(&p, s[i], d[i], &x, &y, &heading);
+            heading = wrap_angle(heading);
+        }
+        double step = i + 1 < n1 ? s[i + 1] - s[i] : 0.0;
+        double rise = i + 1 < n1 ? d[i + 1] - d[i] : 0.0;
+        xo[i - 1] = x;
+        yo[i - 1] = y;
+        ho[i - 1] = heading + (step > 1.0e-6 ? atan2(rise, step) : 0.0);
     }
     result = Py_NewRef(Py_None);
 done:
@@ -2705,6 +2788,8 @@ static PyMethodDef methods[] = {
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
     {"path_points", path_points, METH_VARARGS,
      "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
+    {"trajectory_points", trajectory_points, METH_VARARGS,
+     "A plan's Cartesian trajectory from its Frenet samples (planner.planner)."},
     {"reintegrate", reintegrate, METH_VARARGS,
      "A speed plan's accelerations clipped to the limits and integrated (planner.planner)."},
     {"grid_samples", grid_samples, METH_VARARGS,

@@ -108,6 +108,22 @@ def reintegrate(
     acc: np.ndarray,
     /,
 ) -> None: ...
+def trajectory_points(
+    s_path: np.ndarray,
+    x: np.ndarray,
+    y: np.ndarray,
+    heading_unwrapped: np.ndarray,
+    chord_x: np.ndarray,
+    chord_y: np.ndarray,
+    turn: np.ndarray,
+    ds: float,
+    s: np.ndarray,
+    d: np.ndarray,
+    x_out: np.ndarray,
+    y_out: np.ndarray,
+    heading_out: np.ndarray,
+    /,
+) -> None: ...
 def path_points(
     s_path: np.ndarray,
     x: np.ndarray,

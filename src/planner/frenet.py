@@ -219,7 +219,18 @@ class ReferencePath:
         s_arr = np.ascontiguousarray(s_in).reshape(-1)
         d_arr = np.ascontiguousarray(d_in).reshape(-1)
         x, y, heading = np.empty(s_arr.size), np.empty(s_arr.size), np.empty(s_arr.size)
-        _kernels.path_points(
+        _kernels.path_points(*self.cartesian_arrays(), s_arr, d_arr, x, y, heading)
+        return x.reshape(shape), y.reshape(shape), heading.reshape(shape)
+
+    def cartesian_arrays(
+        self,
+    ) -> tuple[
+        np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, float
+    ]:
+        """What the compiled kernels that map Frenet coordinates back read of the path
+        (planner._kernels.path_points, trajectory_points): s, x, y and the unwrapped heading
+        (K,), the chords and the heading's turn (K-1,), the spacing ds."""
+        return (
             self.s,
             self.x,
             self.y,
@@ -228,13 +239,7 @@ class ReferencePath:
             self._chord_y,
             self._turn,
             self.ds,
-            s_arr,
-            d_arr,
-            x,
-            y,
-            heading,
         )
-        return x.reshape(shape), y.reshape(shape), heading.reshape(shape)
 
     def _frenet_arrays(
         self,

@@ -441,22 +441,21 @@ def _lateral_offsets(s: np.ndarray, s0: float, d0: float, v0: float) -> np.ndarr
 def _trajectory(
     path: ReferencePath, t: np.ndarray, s: np.ndarray, v: np.ndarray, a: np.ndarray, d: np.ndarray
 ) -> Trajectory:
-    """Maps (s, d)(t) to the Cartesian trajectory, dropping the t = 0 sample."""
-    x, y, heading = path.to_cartesian(s, d)
-    # Forward differences, 0 after the last sample.
-    ds, dd = np.zeros_like(s), np.zeros_like(d)
-    ds[:-1], dd[:-1] = s[1:] - s[:-1], d[1:] - d[:-1]
-    heading = heading + np.where(ds > 1.0e-6, np.arctan2(dd, np.maximum(ds, 1.0e-6)), 0.0)
-    sl = slice(1, None)
+    """Maps (s, d)(t) (N+1,) to the Cartesian trajectory, dropping the t = 0 sample: each
+    heading the path's plus the slope of the step to the next sample where s rises by more
+    than 1e-6 m (in the compiled planner._kernels.trajectory_points)."""
+    n = s.size - 1
+    x, y, heading = np.empty(n), np.empty(n), np.empty(n)
+    _kernels.trajectory_points(
+        *path.cartesian_arrays(),
+        np.ascontiguousarray(s, dtype=float),
+        np.ascontiguousarray(d, dtype=float),
+        x,
+        y,
+        heading,
+    )
     return Trajectory(
-        t=t[sl],
-        x=x[sl],
-        y=y[sl],
-        heading=heading[sl],
-        speed=v[sl],
-        accel=a[sl],
-        s=s[sl],
-        d=d[sl],
+        t=t[1:], x=x, y=y, heading=heading, speed=v[1:], accel=a[1:], s=s[1:], d=d[1:]
     )
 
 

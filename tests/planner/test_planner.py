@@ -20,6 +20,7 @@ from planner.planner import (
     SpeedSolution,
     _box_collisions,
     _continuation,
+    _trajectory,
     continued_positions,
     guess_ramp,
     guess_ramp_numpy,
@@ -402,3 +403,45 @@ def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() ->
             seen.update(d.value for d in want)
     for kind in ("ignore", "stop", "follow", "yield", "pass"):
         assert seen[kind] > 0, seen
+
+
+def _trajectory_reference(
+    path: ReferencePath, s: np.ndarray, d: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """_trajectory's points and headings in numpy, with libm's atan2 (math.atan2) for the
+    steps' slopes."""
+    x, y, heading = path.to_cartesian(s, d)
+    ds, dd = np.zeros_like(s), np.zeros_like(d)
+    ds[:-1], dd[:-1] = s[1:] - s[:-1], d[1:] - d[:-1]
+    slope = np.array([math.atan2(r, q) if q > 1.0e-6 else 0.0 for r, q in zip(dd, ds, strict=True)])
+    return x[1:], y[1:], (heading + slope)[1:]
+
+
+def test_the_trajectory_is_its_numpy_form_bit_for_bit() -> None:
+    """The compiled trajectory (points, and headings with the slope of each step) against its
+    numpy form, on the examples' free plans on the lane centre, moved sideways along a wave,
+    and held where they stand for a while (steps that do not rise). Its slopes use libm's
+    atan2, not numpy's arctan2, whose AVX-512 form differs in the last bit for some inputs."""
+    rng = np.random.default_rng(5)
+    sloped = 0
+    for example in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(example))
+        road, free = prepared.road, prepared.free
+        n1 = free.s.size
+        for case in range(4):
+            s = free.s.copy()
+            d = np.zeros(n1)
+            if case >= 1:
+                d = rng.uniform(-1.5, 1.5) * np.sin(np.linspace(0.0, rng.uniform(1, 6), n1))
+            if case == 3:
+                k = int(rng.integers(1, n1 - 5))
+                s[k : k + 5] = s[k]
+            got = _trajectory(road.path, prepared.t, s, free.v, free.a, d)
+            x, y, heading = _trajectory_reference(road.path, s, d)
+            np.testing.assert_array_equal(got.x, x)
+            np.testing.assert_array_equal(got.y, y)
+            np.testing.assert_array_equal(got.heading, heading)
+            np.testing.assert_array_equal(got.d, d[1:])
+            assert got.t[0] == prepared.t[1] and got.s.size == n1 - 1
+            sloped += int((np.diff(d) != 0.0).sum())
+    assert sloped > 1_000
