@@ -197,15 +197,34 @@ static double chord_parameter(const Path *p, double px, double py, Py_ssize_t k)
     return (rx * p->cx[k] + ry * p->cy[k]) * p->inv_sq[k];
 }
 
+/* cos and sin of the last angle asked, kept: along a straight segment Newton's headings and
+ * the foot's are one angle (the same bits give the same values). */
+typedef struct {
+    double angle, c, s;
+    int known;
+} SinCos;
+
+static void sin_cos(SinCos *sc, double angle, double *c, double *s) {
+    if (!(sc->known && angle == sc->angle && signbit(angle) == signbit(sc->angle))) {
+        sc->c = cos(angle);
+        sc->s = sin(angle);
+        sc->angle = angle;
+        sc->known = 1;
+    }
+    *c = sc->c;
+    *s = sc->s;
+}
+
 /* Newton on f(t) = (p - c(t)) . tau(t) from the chord projection (ReferencePath.to_frenet). */
-static double segment_parameter(const Path *p, double px, double py, Py_ssize_t k) {
+static double segment_parameter(const Path *p, double px, double py, Py_ssize_t k, SinCos *sc) {
     double rx = px - p->x[k], ry = py - p->y[k];
     double vx = p->cx[k], vy = p->cy[k];
     double h0 = p->hu[k], dh = p->turn[k];
     double t = (rx * vx + ry * vy) * p->inv_sq[k];
     for (int i = 0; i < NEWTON_STEPS; i++) {
         double h = h0 + t * dh;
-        double cos_h = cos(h), sin_h = sin(h);
+        double cos_h, sin_h;
+        sin_cos(sc, h, &cos_h, &sin_h);
         double qx = rx - t * vx, qy = ry - t * vy;
         double f = qx * cos_h + qy * sin_h;
         double df = dh * (qy * cos_h - qx * sin_h) - (vx * cos_h + vy * sin_h);
@@ -295,13 +314,14 @@ static void project_point(const Path *p, double px, double py, int64_t *seg_io, 
         step = jump;
         if (!changed) break;
     }
-    double t = segment_parameter(p, px, py, seg);
+    SinCos sc = {0.0, 1.0, 0.0, 0};
+    double t = segment_parameter(p, px, py, seg, &sc);
     for (int j = 0; j < SHIFTS; j++) {
         int forward = (t > 1.0) && (seg < last);
         int back = (t < 0.0) && (seg > 0);
         if (!(forward || back)) break;
         seg += forward ? 1 : -1;
-        t = segment_parameter(p, px, py, seg);
+        t = segment_parameter(p, px, py, seg, &sc);
     }
     /* Beyond the ends t runs on along the end chord; elsewhere it is clamped. */
     int beyond = (seg == 0 && t < 0.0) || (seg == last && t > 1.0);
@@ -311,8 +331,10 @@ static void project_point(const Path *p, double px, double py, int64_t *seg_io, 
     double heading = p->hu[seg] + t_heading * p->turn[seg];
     double rx = px - p->x[seg] - t * p->cx[seg];
     double ry = py - p->y[seg] - t * p->cy[seg];
+    double cos_h, sin_h;
+    sin_cos(&sc, heading, &cos_h, &sin_h);
     *s_out = p->s[seg] + t * p->ds;
-    *d_out = -rx * sin(heading) + ry * cos(heading);
+    *d_out = -rx * sin_h + ry * cos_h;
     *seg_io = (int64_t)seg;
 }
 
@@ -543,6 +565,21 @@ static double interp(double x, const double *xp, const double *fp, Py_ssize_t k,
     return interp_search(x, xp, fp, k, &j);
 }
 
+/* Whether a box (centre d across the path, heading phi in [-pi, pi] relative to it) lies
+ * wholly beyond one border of the band |d| <= half_width by more than 1e-6 m, from a bound on
+ * its half extent across the path, L/2 |sin phi| + W/2 |cos phi|, that needs no sine or
+ * cosine: with u the angle from phi to the nearest multiple of pi (in [0, pi/2]),
+ * |sin phi| = sin u <= u and |cos phi| = cos u <= 1 - u^2/2 + u^4/24. Such a box is one
+ * clip_box_cs finds outside (all its corners beyond that border), so skipping it changes no
+ * bit; most boxes within the prefilter's reach but outside the band (oncoming traffic)
+ * are. */
+static int beyond_band(double d, double phi, double length, double width, double half_width) {
+    double a = fabs(phi);
+    double u = a > 0.5 * PI ? PI - a : a, u2 = u * u;
+    double extent = 0.5 * length * u + 0.5 * width * (1.0 - 0.5 * u2 + u2 * u2 / 24.0);
+    return fabs(d) - extent > half_width + 1.0e-6;
+}
+
 /* One object's row of the occupancy (planner.obstacles.occupancy): its K1 knots (x, y
  * interleaved) with their Frenet s_k, d_k, on the time grid t (T,); sc (T,) and head (K1 - 1,)
  * are scratch. Writes the row's inside, s_lo, s_hi, aligned and speed (T,) each. */
@@ -580,14 +617,18 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
         if (fabs(d_c) <= reach) {
             double at = clampd(s_c, path_s[0], path_s[kp - 1]);
             double phi = wrap_angle(psi - wrap_angle(interp(at, path_s, path_h, kp, inv_ds)));
-            if (!(phi == last_phi && signbit(phi) == signbit(last_phi))) {
-                c = cos(phi);
-                sn = sin(phi);
-                last_phi = phi;
+            if (beyond_band(d_c, phi, length, width, half_width)) {
+                lo = hi = NAN;
+            } else {
+                if (!(phi == last_phi && signbit(phi) == signbit(last_phi))) {
+                    c = cos(phi);
+                    sn = sin(phi);
+                    last_phi = phi;
+                }
+                in = clip_box_cs(s_c, d_c, c, sn, length, width, half_width, &lo, &hi);
+                if (in) along = fabs(phi) < lead_threshold;
+                else lo = hi = NAN;
             }
-            in = clip_box_cs(s_c, d_c, c, sn, length, width, half_width, &lo, &hi);
-            if (in) along = fabs(phi) < lead_threshold;
-            else lo = hi = NAN;
         }
         inside[j] = (uint8_t)in;
         aligned[j] = (uint8_t)along;
