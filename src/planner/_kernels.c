@@ -986,28 +986,10 @@ done:
     return result;
 }
 
-/* reintegrate(a, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, s, v, acc):
- * accelerations a (N+1,) [m/s^2] made consistent (planner.planner._reintegrate): each step's
- * change clipped to [jerk_lo, jerk_hi] (jerk limits times dt), each value to the acceleration
- * limits, starting from a0; then integrated with constant jerk from (s0, v0), the speed held at
- * 0 (and the position where it is) where it would turn negative. Writes s, v, acc (N+1,). */
-static PyObject *reintegrate(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[4];
-    Py_buffer b[4];
-    double s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OddddddddOOO", &o[0], &s0, &v0, &a0, &min_accel, &max_accel,
-                          &jerk_lo, &jerk_hi, &dt, &o[1], &o[2], &o[3]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[0]);
-    if (n < 0) return NULL;
-    static const char *names[4] = {"a", "s", "v", "acc"};
-    for (int i = 0; i < 4; i++)
-        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
-    const double *a = b[0].buf;
-    double *s = b[1].buf, *v = b[2].buf, *acc = b[3].buf;
+/* reintegrate's loops (see there) on a (n,) into s, v, acc (n,). */
+static void reintegrated(const double *a, Py_ssize_t n, double s0, double v0, double a0,
+                         double min_accel, double max_accel, double jerk_lo, double jerk_hi,
+                         double dt, double *s, double *v, double *acc) {
     if (n > 0) {
         /* min(max(x, lo), hi) with Python's semantics: x unless the bound is strictly beyond. */
         acc[0] = a0;
@@ -1035,6 +1017,30 @@ static PyObject *reintegrate(PyObject *self, PyObject *args) {
             s[k + 1] = s[k] + v[k] * dt + acc[k] * dt2 / 3.0 + acc[k + 1] * dt2 / 6.0;
         }
     }
+}
+
+/* reintegrate(a, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, s, v, acc):
+ * accelerations a (N+1,) [m/s^2] made consistent (planner.planner._reintegrate): each step's
+ * change clipped to [jerk_lo, jerk_hi] (jerk limits times dt), each value to the acceleration
+ * limits, starting from a0; then integrated with constant jerk from (s0, v0), the speed held at
+ * 0 (and the position where it is) where it would turn negative. Writes s, v, acc (N+1,). */
+static PyObject *reintegrate(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *o[4];
+    Py_buffer b[4];
+    double s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OddddddddOOO", &o[0], &s0, &v0, &a0, &min_accel, &max_accel,
+                          &jerk_lo, &jerk_hi, &dt, &o[1], &o[2], &o[3]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n = item_count(o[0]);
+    if (n < 0) return NULL;
+    static const char *names[4] = {"a", "s", "v", "acc"};
+    for (int i = 0; i < 4; i++)
+        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
+    reintegrated(b[0].buf, n, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, b[1].buf,
+                 b[2].buf, b[3].buf);
     result = Py_NewRef(Py_None);
 done:
     release_buffers(b, 4);
@@ -1665,6 +1671,22 @@ done:
     return result;
 }
 
+/* guess_start's loop (see there): v_bound (n,) and x0 (3 n,). */
+static void start_from_guess(const double *sg, const double *vg, const double *ag,
+                             const double *hold, const double *brake_s, const double *brake_v,
+                             const double *path_s, const double *env, Py_ssize_t kp,
+                             double path_ds, double s0, Py_ssize_t n, double *v_bound,
+                             double *x0) {
+    double inv_ds = 1.0 / path_ds;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        double s = np_maximum(np_minimum(sg[k], hold[k]), brake_s[k]);
+        v_bound[k] = interp(s, path_s, env, kp, inv_ds);
+        x0[k] = s - s0;
+        x0[n + k] = np_minimum(vg[k], np_maximum(v_bound[k], brake_v[k]));
+        x0[2 * n + k] = ag[k];
+    }
+}
+
 /* guess_start(s_guess, v_guess, a_guess, s_hold, brake_s, brake_v, path_s, envelope, path_ds,
  *             s0, v_bound_out, x0_out):
  * where planner.planner._solve_under_holds starts from a guess (s, v, a) (N+1,) each under the
@@ -1696,15 +1718,8 @@ static PyObject *guess_start(PyObject *self, PyObject *args) {
         if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 8, names[i]) < 0) goto done;
     const double *sg = b[0].buf, *vg = b[1].buf, *ag = b[2].buf, *hold = b[3].buf;
     const double *brake_s = b[4].buf, *brake_v = b[5].buf, *path_s = b[6].buf, *env = b[7].buf;
-    double *v_bound = b[8].buf, *x0 = b[9].buf;
-    double inv_ds = 1.0 / path_ds;
-    for (Py_ssize_t k = 0; k < n; k++) {
-        double s = np_maximum(np_minimum(sg[k], hold[k]), brake_s[k]);
-        v_bound[k] = interp(s, path_s, env, kp, inv_ds);
-        x0[k] = s - s0;
-        x0[n + k] = np_minimum(vg[k], np_maximum(v_bound[k], brake_v[k]));
-        x0[2 * n + k] = ag[k];
-    }
+    start_from_guess(sg, vg, ag, hold, brake_s, brake_v, path_s, env, kp, path_ds, s0, n,
+                     b[8].buf, b[9].buf);
     result = Py_NewRef(Py_None);
 done:
     release_buffers(b, NB);
@@ -2050,162 +2065,85 @@ static double violation(const int64_t *indptr, const int64_t *indices, const dou
     return np_maximum(worst, 0.0);
 }
 
-/* solve_under_holds(osqp, limits, start, rows, templates, out)
- *     -> (found, solve_time, iterations, rho_changed):
- * the loop of planner.planner._solve_under_holds on a cached OSQP solver, its solves made
- * here (osqp_solve) instead of through planner.qp.solve: the same calls with the same values.
- *   osqp = (ext, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
- *   limits = (max_solves, tolerance, usable_violation);
- *   start = (v_guess, v_bound, x0, brake_s, brake_v, s_hold, path_s, envelope, path_ds, s0):
- *     the guess's speeds, and the speed bounds and warm start guess_start made of it (both
- *     overwritten);
- *   rows = (following, follow_base, follow_time, rss_decel, interior, v0, a0);
- *   templates = (q_scale, row_norm, lower, upper, a_template, position_index, coef_index,
- *     a_indptr, a_indices): planner.speed_qp.loop_templates;
- *   out = (s, v, a) (N+1,) each: the last solution, reintegrated by the caller.
- * found is False when a solve fails (neither solved nor a usable iterate). The QP's vectors
- * and A's values, which OSQP is given, are arrays made here. */
-static PyObject *solve_under_holds(PyObject *self, PyObject *args) {
-    (void)self;
-    enum { NB = 18, NQ = 7 };
-    PyObject *o[NB];
-    Py_buffer b[NB];
-    Osqp st = {NULL, NULL, NULL, 0, 0.0, 0.0};
-    Py_ssize_t max_solves;
-    double tol, usable, path_ds, s0, follow_time, rss_decel, interior, v0, a0, q_scale, norm;
-    memset(b, 0, sizeof(b));
-    /* o: 0 a_last | 1 v_guess 2 v_bound 3 x0 4 brake_s 5 brake_v 6 s_hold 7 path_s 8 envelope
-     * | 9 following 10 follow_base | 11 lower_t 12 upper_t 13 a_template 14 position_index
-     * 15 coef_index 16 a_indptr 17 a_indices; out: s, v, a. */
-    PyObject *out_s, *out_v, *out_a;
-    if (!PyArg_ParseTuple(args, "(OOpddO!)(ndd)(OOOOOOOOdd)(OOddddd)(ddOOOOOOO)(OOO)", &st.ext,
-                          &o[0], &st.rho_changed, &st.rho, &st.infinity, &PyDict_Type,
-                          &st.statuses, &max_solves, &tol, &usable, &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &o[6], &o[7], &o[8], &path_ds, &s0, &o[9], &o[10],
-                          &follow_time, &rss_decel, &interior, &v0, &a0, &q_scale, &norm,
-                          &o[11], &o[12], &o[13], &o[14], &o[15], &o[16], &o[17], &out_s, &out_v,
-                          &out_a))
-        return NULL;
-    PyObject *result = NULL;
-    /* The QP's arrays: q (nv), lower, upper (m), A's values (nnz), the bounds clipped to
-     * OSQP's infinity (m each) and the warm start's duals (m). */
-    PyObject *qa[NQ] = {NULL};
-    double *work = NULL;
-    Py_buffer ob[3];
-    memset(ob, 0, sizeof(ob));
-    Py_ssize_t n1 = item_count(o[1]), m = item_count(o[11]), nnz = item_count(o[13]),
-               kp = item_count(o[7]);
-    if (n1 < 0 || m < 0 || nnz < 0 || kp < 0) return NULL;
-    Py_ssize_t steps = n1 - 1, nv = 3 * n1;
-    if (n1 < 2 || m != 2 * steps + 3 * n1 + steps + n1) {
-        PyErr_SetString(PyExc_ValueError, "solve_under_holds: bounds do not fit the steps");
-        return NULL;
-    }
-    if (kp < 2 || !(path_ds > 0.0)) {
-        PyErr_SetString(PyExc_ValueError, "solve_under_holds: need >= 2 path samples");
-        return NULL;
-    }
-    {
-        static const char *names[NB] = {
-            "a_last",        "v_guess",        "v_bound",    "x0",             "brake_s",
-            "brake_v",       "s_hold",         "path_s",     "envelope",       "following",
-            "follow_base",   "lower_template", "upper_template", "a_template", "position_index",
-            "coef_index",    "a_indptr",       "a_indices"};
-        const Py_ssize_t counts[NB] = {nnz, n1, n1, nv, n1, n1, n1, kp, kp,
-                                       n1,  n1, m,  m,  nnz, n1, n1, nv + 1, nnz};
-        for (int i = 0; i < NB; i++) {
-            char kind = i == 9 ? '?' : ((i >= 14) ? 'i' : 'd');
-            int writable = i == 0 || i == 2 || i == 3;
-            /* x0 is handed to OSQP as it is: a numpy array. */
-            if (i == 3 && !PyArray_Check(o[i])) {
-                PyErr_SetString(PyExc_ValueError, "solve_under_holds: x0 must be an ndarray");
-                goto done;
-            }
-            if (get_buffer(o[i], &b[i], kind, counts[i], writable, names[i]) < 0) goto done;
-        }
-        const char *out_names[3] = {"s_out", "v_out", "a_out"};
-        PyObject *outs[3] = {out_s, out_v, out_a};
-        for (int i = 0; i < 3; i++)
-            if (get_buffer(outs[i], &ob[i], 'd', n1, 1, out_names[i]) < 0) goto done;
-    }
-    const int64_t *indptr = b[16].buf, *indices = b[17].buf;
-    int pattern_ok = indptr[0] == 0 && indptr[nv] == nnz;
-    for (Py_ssize_t j = 0; j < nv && pattern_ok; j++) pattern_ok = indptr[j + 1] >= indptr[j];
-    for (Py_ssize_t p = 0; p < nnz && pattern_ok; p++)
-        pattern_ok = indices[p] >= 0 && indices[p] < m;
-    if (!pattern_ok) {
-        PyErr_SetString(PyExc_ValueError, "solve_under_holds: A's pattern does not fit its values");
-        goto done;
-    }
-    {
-        const npy_intp sizes[NQ] = {nv, m, m, nnz, m, m, m};
-        for (int i = 0; i < NQ; i++) {
-            npy_intp size = sizes[i];
-            qa[i] = PyArray_SimpleNew(1, &size, NPY_DOUBLE);
-            if (qa[i] == NULL) goto done;
-        }
-    }
-    double *q = PyArray_DATA((PyArrayObject *)qa[0]), *lower = PyArray_DATA((PyArrayObject *)qa[1]);
-    double *upper = PyArray_DATA((PyArrayObject *)qa[2]);
-    double *a_data = PyArray_DATA((PyArrayObject *)qa[3]), *y0 = PyArray_DATA((PyArrayObject *)qa[6]);
-    st.a_last = b[0].buf;
-    /* work: coef, v_max, s_max, s_min, follow_max, v_hat, own (n1 each), x (nv), ax (m). */
-    work = malloc(sizeof(double) * (size_t)(7 * n1 + nv + m));
-    if (work == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
+/* One tier's speed problem for holds_loop: the guess's speeds, the hardest stop, the envelope
+ * along the path, the RSS bases and whether each row follows, the QP's templates and pattern
+ * and the loop's limits. */
+typedef struct {
+    const double *v_guess, *brake_s, *brake_v, *path_s, *env, *follow_base;
+    const uint8_t *following;
+    const int64_t *indptr, *indices;
+    SpeedTemplates tp;
+    Py_ssize_t n1, kp, m, nnz, nv, max_solves;
+    double path_ds, s0, follow_time, rss_decel, interior, v0, a0, q_scale, norm, tol, usable;
+} Holds;
+
+/* The QP's arrays holds_loop hands to OSQP: q (nv), lower, upper (m), A's values (nnz), the
+ * bounds clipped to OSQP's infinity (m each), the warm start (nv, m). */
+enum { QA_Q, QA_LOWER, QA_UPPER, QA_A, QA_LC, QA_UC, QA_X0, QA_Y0, QA_COUNT };
+
+/* The loop of planner.planner._solve_under_holds under the holds s_hold (n1,), from the speed
+ * bounds v_bound and the warm start (QA_X0) start_from_guess made (both overwritten): each
+ * solve's QP filled (fill_follow_rows, fill_speed_qp), solved (osqp_solve), its solution
+ * unpacked and the bounds re-placed there (replace_speed_bounds), until none moves. Writes the
+ * last solution (s, v, a) to s_out, v_out, a_out and sets *found (0 when a solve failed: not
+ * solved and no usable iterate); adds to *solve_time and *iterations. work: 8 n1 + nv + m
+ * doubles. 0, or -1 with an error set. */
+static int holds_loop(Osqp *st, const Holds *h, const double *s_hold, double *v_bound,
+                      PyObject *const *qa, double *work, double *s_out, double *v_out,
+                      double *a_out, int *found, double *solve_time, long *iterations) {
+    Py_ssize_t n1 = h->n1, nv = h->nv, m = h->m;
+    double *q = PyArray_DATA((PyArrayObject *)qa[QA_Q]);
+    double *lower = PyArray_DATA((PyArrayObject *)qa[QA_LOWER]);
+    double *upper = PyArray_DATA((PyArrayObject *)qa[QA_UPPER]);
+    double *a_data = PyArray_DATA((PyArrayObject *)qa[QA_A]);
+    double *x0 = PyArray_DATA((PyArrayObject *)qa[QA_X0]);
+    double *y0 = PyArray_DATA((PyArrayObject *)qa[QA_Y0]);
     double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
     double *follow_max = work + 4 * n1, *v_hat = work + 5 * n1, *own = work + 6 * n1;
     double *x = work + 7 * n1, *ax = work + 7 * n1 + nv;
-    double *v_bound = b[2].buf, *x0 = b[3].buf;
-    const double *brake_s = b[4].buf, *brake_v = b[5].buf, *s_hold = b[6].buf;
-    const double *path_s = b[7].buf, *env = b[8].buf;
-    double *s_out = ob[0].buf, *v_out = ob[1].buf, *a_out = ob[2].buf;
-    memcpy(v_hat, b[1].buf, sizeof(double) * (size_t)n1);
+    memcpy(v_hat, h->v_guess, sizeof(double) * (size_t)n1);
     for (Py_ssize_t i = 0; i < m; i++) y0[i] = 0.0;
     for (Py_ssize_t k = 0; k < n1; k++) {
-        s_max[k] = s_hold[k] - s0;
+        s_max[k] = s_hold[k] - h->s0;
         s_min[k] = -INFINITY;
     }
-    SpeedTemplates tp = {b[11].buf, b[12].buf, b[13].buf, b[14].buf, b[15].buf, m, nnz};
-    double solve_time = 0.0, inv_ds = 1.0 / path_ds;
-    long iterations = 0;
-    int found = 0;
-    for (Py_ssize_t solve = 0; solve < max_solves; solve++) {
-        fill_follow_rows(b[9].buf, b[10].buf, v_hat, v_bound, brake_s, brake_v, s_hold, n1,
-                         follow_time, rss_decel, interior, s0, coef, follow_max, v_max);
-        if (fill_speed_qp(v_bound, v_max, s_max, s_min, coef, follow_max, n1, 0.0, v0, a0,
-                          q_scale, norm, &tp, q, lower, upper, a_data) < 0)
-            goto done;
+    double inv_ds = 1.0 / h->path_ds;
+    *found = 0;
+    for (Py_ssize_t solve = 0; solve < h->max_solves; solve++) {
+        fill_follow_rows(h->following, h->follow_base, v_hat, v_bound, h->brake_s, h->brake_v,
+                         s_hold, n1, h->follow_time, h->rss_decel, h->interior, h->s0, coef,
+                         follow_max, v_max);
+        if (fill_speed_qp(v_bound, v_max, s_max, s_min, coef, follow_max, n1, 0.0, h->v0, h->a0,
+                          h->q_scale, h->norm, &h->tp, q, lower, upper, a_data) < 0)
+            return -1;
         int status;
         long iters;
         double spent;
-        if (osqp_solve(&st, qa[0], qa[1], qa[2], qa[3], qa[4], qa[5], o[3], qa[6], nnz, x, nv,
-                       y0, m, &status, &iters, &spent) < 0)
-            goto done;
-        solve_time += spent;
-        iterations += iters;
+        if (osqp_solve(st, qa[QA_Q], qa[QA_LOWER], qa[QA_UPPER], qa[QA_A], qa[QA_LC], qa[QA_UC],
+                       qa[QA_X0], qa[QA_Y0], h->nnz, x, nv, y0, m, &status, &iters, &spent) < 0)
+            return -1;
+        *solve_time += spent;
+        *iterations += iters;
         int ok = status == 0;
         for (Py_ssize_t j = 0; j < nv && ok; j++) ok = isfinite(x[j]);
-        if (!ok &&
-            !(status == 1 && violation(indptr, indices, a_data, lower, upper, x, nv, m, ax) <= usable)) {
-            found = 0;
-            break;
+        if (!ok && !(status == 1 && violation(h->indptr, h->indices, a_data, lower, upper, x, nv,
+                                              m, ax) <= h->usable)) {
+            *found = 0;
+            return 0;
         }
-        found = 1;
+        *found = 1;
         /* replace_speed_bounds of this solution (see there). */
         int changed = 0;
         for (Py_ssize_t k = 0; k < n1; k++) {
-            s_out[k] = x[k] + s0;
+            s_out[k] = x[k] + h->s0;
             v_out[k] = np_maximum(x[n1 + k], 0.0);
             a_out[k] = x[2 * n1 + k];
-            double bound = interp(s_out[k], path_s, env, kp, inv_ds);
-            int violated = v_out[k] > np_maximum(bound, brake_v[k]) + tol;
-            int tight = v_out[k] >= v_bound[k] - tol && bound > v_bound[k] + tol;
+            double bound = interp(s_out[k], h->path_s, h->env, h->kp, inv_ds);
+            int violated = v_out[k] > np_maximum(bound, h->brake_v[k]) + h->tol;
+            int tight = v_out[k] >= v_bound[k] - h->tol && bound > v_bound[k] + h->tol;
             int moved = violated || tight;
             own[k] = moved ? bound : v_bound[k];
-            if (moved || (isfinite(follow_max[k]) && fabs(v_out[k] - v_hat[k]) > tol))
+            if (moved || (isfinite(follow_max[k]) && fabs(v_out[k] - v_hat[k]) > h->tol))
                 changed = 1;
         }
         if (!changed) break;
@@ -2214,12 +2152,218 @@ static PyObject *solve_under_holds(PyObject *self, PyObject *args) {
         memcpy(x0, x, sizeof(double) * (size_t)nv);
         /* y0 already holds this solve's duals (osqp_solve wrote them there). */
     }
+    return 0;
+}
+
+/* tier_holds(brake_s, brake_rss, s_max, follow_base, contact, margin, box_hold_out)
+ *     -> (fits, rss_short, boxed):
+ * a tier's checks of planner.planner.solve_speed, (N+1,) each: whether its hardest stop keeps
+ * the position holds (brake_s <= s_max + 1e-6 everywhere), whether it falls short of the RSS
+ * distance somewhere (brake_rss > follow_base + 1e-6), and, for a contact bound (an empty
+ * array: none), the box's hold min(s_max, max(contact, brake_s + margin)) written to
+ * box_hold_out (boxed: whether there is one). */
+static PyObject *tier_holds(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 6 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    double margin;
+    memset(b, 0, sizeof(b));
+    if (!PyArg_ParseTuple(args, "OOOOOdO", &o[0], &o[1], &o[2], &o[3], &o[4], &margin, &o[5]))
+        return NULL;
+    PyObject *result = NULL;
+    Py_ssize_t n1 = item_count(o[0]), nc = item_count(o[4]);
+    if (n1 < 0 || nc < 0) return NULL;
+    int boxed = nc > 0;
+    {
+        static const char *names[NB] = {"brake_s", "brake_rss", "s_max", "follow_base", "contact",
+                                        "box_hold_out"};
+        const Py_ssize_t counts[NB] = {n1, n1, n1, n1, boxed ? n1 : 0, n1};
+        for (int i = 0; i < NB; i++)
+            if (get_buffer(o[i], &b[i], 'd', counts[i], i == 5, names[i]) < 0) goto done;
+    }
+    const double *brake_s = b[0].buf, *brake_rss = b[1].buf, *s_max = b[2].buf;
+    const double *base = b[3].buf, *contact = b[4].buf;
+    double *box = b[5].buf;
+    int fits = 1, short_rss = 0;
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        if (brake_s[k] > s_max[k] + 1.0e-6) fits = 0;
+        if (brake_rss[k] > base[k] + 1.0e-6) short_rss = 1;
+        if (boxed) box[k] = np_minimum(s_max[k], np_maximum(contact[k], brake_s[k] + margin));
+    }
+    result = Py_BuildValue("(OOO)", fits ? Py_True : Py_False, short_rss ? Py_True : Py_False,
+                           boxed ? Py_True : Py_False);
+done:
+    release_buffers(b, NB);
+    return result;
+}
+
+/* solve_tier(osqp, limits, start, rows, motion, templates, out) -> (found, solve_time,
+ *            iterations, rho_changed):
+ * one tier of planner.planner.solve_speed past its checks (tier_holds), on a cached OSQP
+ * solver, its solves made here (osqp_solve) instead of through planner.qp.solve: the same
+ * calls with the same values.
+ *   osqp = (ext, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
+ *   limits = (max_solves, tolerance, usable_violation, comfortable);
+ *   start = (s_guess, v_guess, a_guess, s_hold, box_hold, contact, brake_s, brake_v, path_s,
+ *     envelope, path_ds, s0): the guess (N+1,) each, the position holds and the box's (an
+ *     empty array: none; box_hold may be s_hold's own array), the contact bound (empty: none),
+ *     the hardest stop (N+1,) each, the envelope (K,) along the path;
+ *   rows = (follow_base, follow_time, rss_decel, interior, v0, a0);
+ *   motion = (min_accel, max_accel, jerk_lo, jerk_hi, dt): the tier's limits for the
+ *     reintegration (jerks times dt);
+ *   templates = (q_scale, row_norm, lower, upper, a_template, position_index, coef_index,
+ *     a_indptr, a_indices): planner.speed_qp.loop_templates;
+ *   out = (s, v, a) (N+1,) each: the solution, reintegrated.
+ * Up to two attempts: the bound iteration under s_hold, and again under the box's hold where
+ * the plan runs into the box by more than the tolerance (none under the comfortable limits
+ * when only a harder stop could stay behind the box). found is False when no solution
+ * came. */
+static PyObject *solve_tier(PyObject *self, PyObject *args) {
+    (void)self;
+    enum { NB = 21 };
+    PyObject *o[NB];
+    Py_buffer b[NB];
+    Osqp st = {NULL, NULL, NULL, 0, 0.0, 0.0};
+    Holds h;
+    int comfortable;
+    double min_accel, max_accel, jerk_lo, jerk_hi, dt;
+    memset(b, 0, sizeof(b));
+    memset(&h, 0, sizeof(h));
+    /* o: 0 a_last | 1 s_guess 2 v_guess 3 a_guess 4 s_hold 5 box_hold 6 contact 7 brake_s
+     * 8 brake_v 9 path_s 10 envelope | 11 follow_base | 12 lower_t 13 upper_t 14 a_template
+     * 15 position_index 16 coef_index 17 a_indptr 18 a_indices | 19 .. out: s, v, a */
+    PyObject *out_s, *out_v, *out_a;
+    if (!PyArg_ParseTuple(args, "(OOpddO!)(nddp)(OOOOOOOOOOdd)(Oddddd)(ddddd)(ddOOOOOOO)(OOO)",
+                          &st.ext, &o[0], &st.rho_changed, &st.rho, &st.infinity, &PyDict_Type,
+                          &st.statuses, &h.max_solves, &h.tol, &h.usable, &comfortable, &o[1],
+                          &o[2], &o[3], &o[4], &o[5], &o[6], &o[7], &o[8], &o[9], &o[10],
+                          &h.path_ds, &h.s0, &o[11], &h.follow_time, &h.rss_decel, &h.interior,
+                          &h.v0, &h.a0, &min_accel, &max_accel, &jerk_lo, &jerk_hi, &dt,
+                          &h.q_scale, &h.norm, &o[12], &o[13], &o[14], &o[15], &o[16], &o[17],
+                          &o[18], &out_s, &out_v, &out_a))
+        return NULL;
+    o[19] = out_s;
+    o[20] = out_v;
+    PyObject *result = NULL;
+    PyObject *qa[QA_COUNT] = {NULL};
+    double *work = NULL;
+    uint8_t *following = NULL;
+    Py_buffer ob;
+    memset(&ob, 0, sizeof(ob));
+    Py_ssize_t n1 = item_count(o[1]), m = item_count(o[12]), nnz = item_count(o[14]),
+               kp = item_count(o[9]), nbox = item_count(o[5]), ncontact = item_count(o[6]);
+    if (n1 < 0 || m < 0 || nnz < 0 || kp < 0 || nbox < 0 || ncontact < 0) return NULL;
+    Py_ssize_t steps = n1 - 1, nv = 3 * n1;
+    if (n1 < 2 || m != 2 * steps + 3 * n1 + steps + n1) {
+        PyErr_SetString(PyExc_ValueError, "solve_tier: bounds do not fit the steps");
+        return NULL;
+    }
+    if (kp < 2 || !(h.path_ds > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "solve_tier: need >= 2 path samples");
+        return NULL;
+    }
+    int boxed = nbox > 0, touching = ncontact > 0;
+    {
+        static const char *names[NB] = {
+            "a_last",      "s_guess",        "v_guess",        "a_guess",    "s_hold",
+            "box_hold",    "contact",        "brake_s",        "brake_v",    "path_s",
+            "envelope",    "follow_base",    "lower_template", "upper_template",
+            "a_template",  "position_index", "coef_index",     "a_indptr",   "a_indices",
+            "s_out",       "v_out"};
+        const Py_ssize_t counts[NB] = {nnz, n1, n1, n1, n1, boxed ? n1 : 0, touching ? n1 : 0,
+                                       n1,  n1, kp, kp, n1, m, m, nnz, n1, n1, nv + 1, nnz,
+                                       n1,  n1};
+        for (int i = 0; i < NB; i++) {
+            char kind = (i >= 15 && i <= 18) ? 'i' : 'd';
+            if (get_buffer(o[i], &b[i], kind, counts[i], i == 0 || i >= 19, names[i]) < 0)
+                goto done;
+        }
+        if (get_buffer(out_a, &ob, 'd', n1, 1, "a_out") < 0) goto done;
+    }
+    h.indptr = b[17].buf;
+    h.indices = b[18].buf;
+    int pattern_ok = h.indptr[0] == 0 && h.indptr[nv] == nnz;
+    for (Py_ssize_t j = 0; j < nv && pattern_ok; j++) pattern_ok = h.indptr[j + 1] >= h.indptr[j];
+    for (Py_ssize_t p = 0; p < nnz && pattern_ok; p++)
+        pattern_ok = h.indices[p] >= 0 && h.indices[p] < m;
+    if (!pattern_ok) {
+        PyErr_SetString(PyExc_ValueError, "solve_tier: A's pattern does not fit its values");
+        goto done;
+    }
+    {
+        const npy_intp sizes[QA_COUNT] = {nv, m, m, nnz, m, m, nv, m};
+        for (int i = 0; i < QA_COUNT; i++) {
+            npy_intp size = sizes[i];
+            qa[i] = PyArray_SimpleNew(1, &size, NPY_DOUBLE);
+            if (qa[i] == NULL) goto done;
+        }
+    }
+    st.a_last = b[0].buf;
+    h.v_guess = b[2].buf;
+    h.brake_s = b[7].buf;
+    h.brake_v = b[8].buf;
+    h.path_s = b[9].buf;
+    h.env = b[10].buf;
+    h.follow_base = b[11].buf;
+    SpeedTemplates tp = {b[12].buf, b[13].buf, b[14].buf, b[15].buf, b[16].buf, m, nnz};
+    h.tp = tp;
+    h.n1 = n1;
+    h.kp = kp;
+    h.m = m;
+    h.nnz = nnz;
+    h.nv = nv;
+    /* work: holds_loop's (8 n1 + nv + m), v_bound (n1), the solution before reintegration
+     * (3 n1). */
+    work = malloc(sizeof(double) * (size_t)(12 * n1 + nv + m));
+    following = malloc((size_t)n1);
+    if (work == NULL || following == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    for (Py_ssize_t k = 0; k < n1; k++) following[k] = (uint8_t)isfinite(h.follow_base[k]);
+    h.following = following;
+    double *v_bound = work + 8 * n1 + nv + m, *sq = v_bound + n1, *vq = sq + n1, *aq = vq + n1;
+    const double *s_hold = b[4].buf, *box_hold = boxed ? b[5].buf : NULL;
+    const double *contact = b[6].buf;
+    int holding_box = boxed && box_hold == s_hold;
+    double solve_time = 0.0;
+    long iterations = 0;
+    int found = 0;
+    double *x0 = PyArray_DATA((PyArrayObject *)qa[QA_X0]);
+    for (int attempt = 0; attempt < 2; attempt++) {
+        start_from_guess(b[1].buf, b[2].buf, b[3].buf, s_hold, h.brake_s, h.brake_v, h.path_s,
+                         h.env, kp, h.path_ds, h.s0, n1, v_bound, x0);
+        if (holds_loop(&st, &h, s_hold, v_bound, qa, work, sq, vq, aq, &found, &solve_time,
+                       &iterations) < 0)
+            goto done;
+        if (!found || !boxed || holding_box) break;
+        int runs_in = 0;
+        for (Py_ssize_t k = 0; k < n1 && !runs_in; k++) runs_in = sq[k] > box_hold[k] + h.tol;
+        if (!runs_in) break;
+        if (comfortable && touching) {
+            /* Only a harder stop could stay behind the box: the next tier. */
+            int harder = 0;
+            for (Py_ssize_t k = 0; k < n1 && !harder; k++)
+                harder = h.brake_s[k] > contact[k] + 1.0e-6;
+            if (harder) {
+                found = 0;
+                break;
+            }
+        }
+        s_hold = box_hold;
+        holding_box = 1;
+    }
+    if (found)
+        reintegrated(aq, n1, h.s0, h.v0, h.a0, min_accel, max_accel, jerk_lo, jerk_hi, dt,
+                     b[19].buf, b[20].buf, ob.buf);
     result = Py_BuildValue("(OdlO)", found ? Py_True : Py_False, solve_time, iterations,
                            st.rho_changed ? Py_True : Py_False);
 done:
-    for (int i = 0; i < NQ; i++) Py_XDECREF(qa[i]);
+    for (int i = 0; i < QA_COUNT; i++) Py_XDECREF(qa[i]);
     free(work);
-    release_buffers(ob, 3);
+    free(following);
+    release_buffers(&ob, 1);
     release_buffers(b, NB);
     return result;
 }
@@ -2863,8 +3007,10 @@ static PyMethodDef methods[] = {
      "The speed QP's vectors and follow-row values for one problem (planner.speed_qp)."},
     {"follow_speed_qp", follow_speed_qp, METH_VARARGS,
      "One speed solve's follow rows and QP vectors (planner.planner)."},
-    {"solve_under_holds", solve_under_holds, METH_VARARGS,
-     "A speed solve's bound iteration on a cached OSQP solver (planner.planner)."},
+    {"tier_holds", tier_holds, METH_VARARGS,
+     "A speed tier's checks of its hardest stop and its box hold (planner.planner)."},
+    {"solve_tier", solve_tier, METH_VARARGS,
+     "One speed tier's solves on a cached OSQP solver (planner.planner)."},
     {"pass_decisions", pass_decisions, METH_VARARGS,
      "Objects' decisions against a speed plan's continued timing (planner.planner)."},
     {"object_decisions", object_decisions, METH_VARARGS,

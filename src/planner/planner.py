@@ -576,11 +576,16 @@ def solve_speed(
     v0: float,
     config: PlannerConfig,
     constraints: ObstacleConstraints | None = None,
+    compiled: bool = True,
 ) -> SpeedSolution:
-    """The tiered speed QP (module docstring, step 4) with the objects' constraints, if any."""
+    """The tiered speed QP (module docstring, step 4) with the objects' constraints, if any.
+
+    On a cached OSQP solver each tier past its checks is solved in one compiled call,
+    planner._kernels.solve_tier, which makes the same solves with the same values as the
+    Python form (_python_tier; not `compiled`: that form always; tests/planner compares the
+    two)."""
     path, s0 = road.path, road.s0
     n = config.horizon.steps
-    t = np.arange(n + 1) * config.horizon.dt
     a0 = 0.0
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
@@ -598,70 +603,64 @@ def solve_speed(
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
-        decel = -lim.min_accel
         start = tier_start(road, v0, config, tier.name)
-        brake_full, brake = start.brake_full, start.brake
         # The tier's hardest stop must keep to the road's own limits (unless the tier raises
         # the speed bound) and stop before s_stop.
         if not (tier.raise_speed_bound or start.keeps_road_limit):
             continue
-        if not brake_full.s[-1] <= s_stop + 1.0e-6:
+        if not start.brake_full.s[-1] <= s_stop + 1.0e-6:
             continue
-        # Position bounds must hold even for the hardest stop, or the tier cannot work.
-        if (brake.s > s_max + 1.0e-6).any():
+        # Position bounds must hold even for the hardest stop, or the tier cannot work. A
+        # followed object's box bounds the ego like a wall, but never tighter than the hardest
+        # stop: where even that stop meets it the collision is unavoidable (and reported), and
+        # the ego brakes as the tier allows. (One compiled call.)
+        box_hold = np.empty(n + 1)
+        fits, rss_short, boxed = _kernels.tier_holds(
+            start.brake.s,
+            start.brake_rss,
+            s_max,
+            follow_base,
+            _NO_BOUND if contact is None else contact,
+            _CONTACT_MARGIN,
+            box_hold,
+        )
+        if not fits:
             continue
         # The RSS distance is a safety distance, not a wall: when even the hard limits cannot
         # keep it (a lead already too close, as SUMO traffic often leaves it), the ego brakes
         # as the hard limits allow (the follow rows are never tighter than the hardest stop)
         # and the plan says so.
         relaxed = tier.relaxed
-        s_hold = s_max
-        # A followed object's box bounds the ego like a wall, but never tighter than the
-        # hardest stop: where even that stop meets it the collision is unavoidable (and
-        # reported), and the ego brakes as the tier allows.
-        box_hold = (
-            None
-            if contact is None
-            else np.minimum(s_max, np.maximum(contact, brake.s + _CONTACT_MARGIN))
-        )
-        if (start.brake_rss > follow_base + 1.0e-6).any():
+        s_hold, hold = s_max, (box_hold if boxed else None)
+        if rss_short:
             if tier.name == "comfortable":
                 continue
             relaxed = (*relaxed, "rss")
             # Given up the RSS distance, the box holds from the start.
-            if box_hold is not None:
-                s_hold = box_hold
+            if hold is not None:
+                s_hold = hold
         if math.isinf(stop_at):
-            envelope = road.envelopes[decel]
-            guess = start.guess
+            envelope, guess = road.envelopes[-lim.min_accel], start.guess
         else:
             envelope, guess = stopping_start(road, v0, config, tier.name, stop_at)
-        # Keeping the RSS distance usually keeps the ego behind the box too; not always (a car
-        # that cuts in beside its front from a side road, its speed making the RSS distance
-        # small): a plan that runs into the box is made again with the box as a hold.
-        for _attempt in range(2):
-            solution, spent, count = _solve_under_holds(
-                road, envelope, guess, s_hold, brake, follow_base, v0, lim, config
+        parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
+        entry = cached_osqp(parts.template, config.solver) if compiled else None
+        if entry is None:
+            solution, spent, count = _python_tier(
+                road, tier, start, envelope, guess, s_hold, hold, contact, follow_base, v0, config
             )
-            solve_time += spent
-            iterations += count
-            if (
-                solution is None
-                or box_hold is None
-                or s_hold is box_hold
-                or not (solution[0] > box_hold + _BOUND_TOLERANCE).any()
-            ):
-                break
-            assert contact is not None
-            if tier.name == "comfortable" and (brake.s > contact + 1.0e-6).any():
-                # Only a harder stop could stay behind the box: the next tier.
-                solution = None
-                break
-            s_hold = box_hold
+        else:
+            solution, spent, count = _compiled_tier(
+                entry, parts, road, tier, start, envelope, guess, s_hold, hold, contact,
+                follow_base, v0, config,
+            )  # fmt: skip
+        solve_time += spent
+        iterations += count
         if solution is not None:
-            s_r, v_r, a_r = _reintegrate(solution[2], s0, v0, a0, lim, config.horizon.dt)
+            s_r, v_r, a_r = solution
             return SpeedSolution(s_r, v_r, a_r, PlanStatus.OK, relaxed, solve_time, iterations)
     hard = config.limits
+    t = np.arange(n + 1) * config.horizon.dt
     last_resort = emergency_stop(t, s0, v0, a0, hard.hard_min_accel, hard.hard_max_jerk)
     return SpeedSolution(
         np.minimum(last_resort.s, path.s[-1]),
@@ -674,6 +673,111 @@ def solve_speed(
     )
 
 
+# (0,): no bound (planner._kernels.tier_holds, solve_tier).
+_NO_BOUND = np.empty(0)
+_NO_BOUND.setflags(write=False)
+
+Arrays3 = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def _python_tier(
+    road: RoadContext,
+    tier: Tier,
+    start: TierStart,
+    envelope: np.ndarray,
+    guess: Arrays3,
+    s_hold: np.ndarray,
+    box_hold: np.ndarray | None,
+    contact: np.ndarray | None,
+    follow_base: np.ndarray,
+    v0: float,
+    config: PlannerConfig,
+) -> tuple[Arrays3 | None, float, int]:
+    """A tier past its checks: its QP under the holds s_hold (N+1,) [m] (the box's box_hold,
+    if any, where the plan runs into it), from the guess (s, v, a) under the envelope (K,)
+    [m/s], reintegrated; None where no solution came. With the solver time [s] and
+    iterations."""
+    brake, lim = start.brake, tier.limits
+    solution: Arrays3 | None = None
+    solve_time, iterations = 0.0, 0
+    # Keeping the RSS distance usually keeps the ego behind the box too; not always (a car
+    # that cuts in beside its front from a side road, its speed making the RSS distance
+    # small): a plan that runs into the box is made again with the box as a hold.
+    for _attempt in range(2):
+        solution, spent, count = _solve_under_holds(
+            road, envelope, guess, s_hold, brake, follow_base, v0, lim, config
+        )
+        solve_time += spent
+        iterations += count
+        if (
+            solution is None
+            or box_hold is None
+            or s_hold is box_hold
+            or not (solution[0] > box_hold + _BOUND_TOLERANCE).any()
+        ):
+            break
+        assert contact is not None
+        if tier.name == "comfortable" and (brake.s > contact + 1.0e-6).any():
+            # Only a harder stop could stay behind the box: the next tier.
+            solution = None
+            break
+        s_hold = box_hold
+    if solution is None:
+        return None, solve_time, iterations
+    dt = config.horizon.dt
+    return _reintegrate(solution[2], road.s0, v0, 0.0, lim, dt), solve_time, iterations
+
+
+def _compiled_tier(
+    entry: CachedOsqp,
+    parts: SpeedQPParts,
+    road: RoadContext,
+    tier: Tier,
+    start: TierStart,
+    envelope: np.ndarray,
+    guess: Arrays3,
+    s_hold: np.ndarray,
+    box_hold: np.ndarray | None,
+    contact: np.ndarray | None,
+    follow_base: np.ndarray,
+    v0: float,
+    config: PlannerConfig,
+) -> tuple[Arrays3 | None, float, int]:
+    """_python_tier in one compiled call on the cached OSQP solver `entry`: the same
+    result."""
+    n1, dt, lim, path = s_hold.size, config.horizon.dt, tier.limits, road.path
+    s, v, a = np.empty(n1), np.empty(n1), np.empty(n1)
+    found, solve_time, iterations, rho_changed = _kernels.solve_tier(
+        entry.loop_state(config.solver),
+        (_MAX_BOUND_ITERATIONS, _BOUND_TOLERANCE, _USABLE_VIOLATION, tier.name == "comfortable"),
+        (
+            *guess,
+            s_hold,
+            _NO_BOUND if box_hold is None else box_hold,
+            _NO_BOUND if contact is None else contact,
+            start.brake.s,
+            start.brake.v,
+            path.s,
+            envelope,
+            path.ds,
+            road.s0,
+        ),
+        (
+            follow_base,
+            config.obstacles.idle_time,
+            -config.obstacles.ego_min_accel,
+            _INTERIOR_MARGIN,
+            v0,
+            0.0,
+        ),
+        (lim.min_accel, lim.max_accel, lim.min_jerk * dt, lim.max_jerk * dt, dt),
+        loop_templates(parts),
+        (s, v, a),
+    )
+    entry.rho_changed = rho_changed
+    return ((s, v, a) if found else None), solve_time, iterations
+
+
 def _solve_under_holds(
     road: RoadContext,
     envelope: np.ndarray,
@@ -684,18 +788,13 @@ def _solve_under_holds(
     v0: float,
     lim: MotionLimits,
     config: PlannerConfig,
-    compiled: bool = True,
 ) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
     """One tier's QP under the position holds s_hold (N+1,) [m] and the RSS rows of
     follow_base (N+1,) [m], from its guess (s, v, a) under the speed envelope (K,) [m/s] along
     the path, with the speed bounds re-placed at the solution's positions and the RSS rows
     iterated to the exact distance (up to _MAX_BOUND_ITERATIONS solves). Returns the solution
     (s, v, a) [m, m/s, m/s^2] before reintegration, or None when a solve fails; the solver
-    time [s] and iterations it took.
-
-    On a cached OSQP solver the loop runs in one compiled call,
-    planner._kernels.solve_under_holds, which makes the same solves with the same values as
-    the loop here (not `compiled`: this loop always; tests/planner compares the two)."""
+    time [s] and iterations it took. (planner._kernels.solve_tier runs the same loop.)"""
     path, s0, a0 = road.path, road.s0, 0.0
     follow_time = config.obstacles.idle_time
     rss_decel = -config.obstacles.ego_min_accel
@@ -714,24 +813,6 @@ def _solve_under_holds(
     y0: np.ndarray | None = None
     following = np.isfinite(follow_base)
     parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
-    # On a cached OSQP solver, the loop below in one compiled call.
-    entry = cached_osqp(parts.template, config.solver) if compiled else None
-    if entry is not None:
-        return _compiled_holds(
-            entry,
-            parts,
-            v_g,
-            v_bound,
-            x0,
-            s_hold,
-            brake,
-            following,
-            follow_base,
-            road,
-            envelope,
-            v0,
-            config,
-        )
     # One QP whose vectors and follow coefficients each solve fills anew (nothing keeps it
     # beyond the solve: the OSQP layer copies what it is given).
     qp = empty_speed_qp(parts)
@@ -805,47 +886,6 @@ def _solve_under_holds(
         v_bound, v_hat = own, v_q
         x0, y0 = result.x.copy(), result.y.copy()
     return solution, solve_time, iterations
-
-
-def _compiled_holds(
-    entry: CachedOsqp,
-    parts: SpeedQPParts,
-    v_guess: np.ndarray,
-    v_bound: np.ndarray,
-    x0: np.ndarray,
-    s_hold: np.ndarray,
-    brake: JerkLimitedProfile,
-    following: np.ndarray,
-    follow_base: np.ndarray,
-    road: RoadContext,
-    envelope: np.ndarray,
-    v0: float,
-    config: PlannerConfig,
-) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
-    """_solve_under_holds' loop in one compiled call on the cached OSQP solver `entry`, from
-    the speed bounds v_bound (N+1,) [m/s] and warm start x0 (3 (N+1),) guess_start made of the
-    guess with speeds v_guess (N+1,) [m/s]: the same result."""
-    n1 = s_hold.size
-    s, v, a = np.empty(n1), np.empty(n1), np.empty(n1)
-    path = road.path
-    found, solve_time, iterations, rho_changed = _kernels.solve_under_holds(
-        entry.loop_state(config.solver),
-        (_MAX_BOUND_ITERATIONS, _BOUND_TOLERANCE, _USABLE_VIOLATION),
-        (v_guess, v_bound, x0, brake.s, brake.v, s_hold, path.s, envelope, path.ds, road.s0),
-        (
-            following,
-            follow_base,
-            config.obstacles.idle_time,
-            -config.obstacles.ego_min_accel,
-            _INTERIOR_MARGIN,
-            v0,
-            0.0,
-        ),
-        loop_templates(parts),
-        (s, v, a),
-    )
-    entry.rho_changed = rho_changed
-    return ((s, v, a) if found else None), solve_time, iterations
 
 
 @functools.lru_cache(maxsize=4096)

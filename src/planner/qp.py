@@ -118,7 +118,7 @@ class CachedOsqp:
         self, settings: SolverConfig
     ) -> tuple[Any, np.ndarray, bool, float, float, dict[str, str]]:
         """What a compiled loop that makes this solver's solves itself reads of it, in its
-        order (planner._kernels.solve_under_holds): the extension object, A's last values
+        order (planner._kernels.solve_tier): the extension object, A's last values
         (updated there in place), whether rho must be reset, the initial rho, OSQP's
         infinity and the map from OSQP's status text (lower case) to this layer's status.
         The loop hands back rho_changed after its last solve."""

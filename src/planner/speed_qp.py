@@ -469,7 +469,7 @@ def loop_templates(
 ) -> tuple[
     float, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
 ]:
-    """What the compiled speed solve (planner._kernels.solve_under_holds) reads of the parts:
+    """What the compiled speed solve (planner._kernels.solve_tier) reads of the parts:
     the filling kernels' templates, then A's pattern (int64)."""
     return (*_fill_templates(parts), *parts.a_pattern)
 

@@ -4,6 +4,7 @@ stop, holds and RSS bases, some unbounded)."""
 
 from __future__ import annotations
 
+import collections
 import json
 from pathlib import Path
 
@@ -14,7 +15,7 @@ import planner.planner as planner_module
 from planner import PlannerConfig, Scenario, _kernels, plan
 from planner.config import CostConfig, SolverConfig
 from planner.planner import clear_caches
-from planner.qp import QuadraticProgram, cached_osqp
+from planner.qp import QuadraticProgram
 from planner.speed_qp import (
     MotionLimits,
     SpeedProblem,
@@ -239,13 +240,13 @@ def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.json"))
 
 
-def _holds_calls(
+def _speed_calls(
     monkeypatch: pytest.MonkeyPatch, config: PlannerConfig
 ) -> list[tuple[object, ...]]:
-    """The arguments of every _solve_under_holds call the examples' plans make, and their
-    plans with the ego 30% slower and 15% faster."""
+    """The arguments of every solve_speed call the examples' plans make, and their plans with
+    the ego 30% slower and 15% faster."""
     calls: list[tuple[object, ...]] = []
-    original = planner_module._solve_under_holds
+    original = planner_module.solve_speed
 
     def record(*args: object, **kwargs: object) -> object:
         calls.append(args)
@@ -253,7 +254,7 @@ def _holds_calls(
 
     clear_caches()
     with monkeypatch.context() as patch:
-        patch.setattr(planner_module, "_solve_under_holds", record)
+        patch.setattr(planner_module, "solve_speed", record)
         for path in EXAMPLES:
             scene = json.loads(path.read_text())
             for factor in (1.0, 0.7, 1.15):
@@ -264,38 +265,58 @@ def _holds_calls(
 
 
 @pytest.mark.parametrize("max_iter", [SolverConfig().max_iter, 15])
-def test_the_compiled_bound_iteration_is_the_python_loop_bit_for_bit(
+def test_the_compiled_tiers_are_the_python_tiers_bit_for_bit(
     monkeypatch: pytest.MonkeyPatch, max_iter: int
 ) -> None:
-    """The speed solve's loop in one compiled call (planner._kernels.solve_under_holds, on a
-    cached OSQP solver) against the same loop through planner.qp.solve, on every solve the
-    examples' plans make: the same solutions, or none, and the same iterations. At 15
-    iterations some solves stop at the limit: their iterates are used or not (the violation)
-    as the loop decides."""
+    """The speed solve's tiers in one compiled call each (planner._kernels.solve_tier, on a
+    cached OSQP solver) against the same tiers through planner.qp.solve, on every speed solve
+    of the examples' plans and their variants: the same plans, statuses, relaxations and
+    iterations. At 15 iterations many solves stop at the limit: their iterates are used or
+    not (the violation) as the loop decides, and tiers fail over to the next or to the
+    emergency stop."""
     config = PlannerConfig(solver=SolverConfig(max_iter=max_iter))
-    calls = _holds_calls(monkeypatch, config)
+    calls = _speed_calls(monkeypatch, config)
     assert len(calls) >= 40
-    found = failed = 0
+    statuses: collections.Counter[str] = collections.Counter()
     for args in calls:
-        expected = planner_module._solve_under_holds(*args, compiled=False)  # type: ignore[arg-type]
-        parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, args[7])  # type: ignore[arg-type]
-        assert cached_osqp(parts.template, config.solver) is not None
-        got = planner_module._solve_under_holds(*args)  # type: ignore[arg-type]
-        assert got[2] == expected[2] and got[1] > 0.0
-        if expected[0] is None:
-            assert got[0] is None
-            failed += 1
-            continue
-        assert got[0] is not None
-        found += 1
-        for g, e in zip(got[0], expected[0], strict=True):
-            np.testing.assert_array_equal(g, e)
-    assert found > 0
+        expected = planner_module.solve_speed(*args, compiled=False)  # type: ignore[arg-type]
+        got = planner_module.solve_speed(*args)  # type: ignore[arg-type]
+        for name in ("s", "v", "a"):
+            np.testing.assert_array_equal(getattr(got, name), getattr(expected, name))
+        assert (got.status, got.relaxed, got.iterations) == (
+            expected.status,
+            expected.relaxed,
+            expected.iterations,
+        )
+        assert (got.solve_time_s > 0.0) == (expected.solve_time_s > 0.0)
+        statuses[f"{got.status.value} {got.relaxed}"] += 1
+    assert statuses["ok ()"] > 0
     if max_iter == 15:
-        assert failed > 0
+        assert len(statuses) >= 3, statuses
 
 
-def test_the_compiled_bound_iteration_refuses_a_pattern_that_does_not_fit() -> None:
+@pytest.mark.parametrize("seed", range(20))
+def test_a_tiers_checks_are_their_numpy_form(seed: int) -> None:
+    """tier_holds against the numpy checks it replaced: the hardest stop within the holds,
+    short of the RSS distance, and the box's hold (with and without a contact bound)."""
+    rng = np.random.default_rng(seed)
+    x = _inputs(rng)
+    brake_s = x["brake_s"]
+    brake_rss = brake_s + rng.uniform(0.0, 30.0, brake_s.size)
+    s_max = np.where(rng.random(brake_s.size) < 0.8, brake_s + rng.uniform(-0.5, 60.0), np.inf)
+    contact = brake_s + rng.uniform(-5.0, 40.0, brake_s.size)
+    contact[rng.random(brake_s.size) < 0.5] = np.inf
+    for bound in (contact, np.empty(0)):
+        box = np.empty(brake_s.size)
+        got = _kernels.tier_holds(brake_s, brake_rss, s_max, x["follow_base"], bound, 0.1, box)
+        fits = not (brake_s > s_max + 1.0e-6).any()
+        short = bool((brake_rss > x["follow_base"] + 1.0e-6).any())
+        assert got == (fits, short, bound.size > 0)
+        if bound.size:
+            np.testing.assert_array_equal(box, np.minimum(s_max, np.maximum(bound, brake_s + 0.1)))
+
+
+def test_a_compiled_tier_refuses_a_pattern_that_does_not_fit() -> None:
     """A's row indices beyond its rows are a ValueError before any solve."""
     n1 = 6
     parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
@@ -307,10 +328,18 @@ def test_the_compiled_bound_iteration_refuses_a_pattern_that_does_not_fit() -> N
     x = _inputs(np.random.default_rng(0), n1)
     path_s = np.arange(100.0)
     out = (np.empty(n1), np.empty(n1), np.empty(n1))
-    start = (x["v_hat"], x["v_bound"], np.zeros(3 * n1), x["brake_s"], x["brake_v"])
-    start += (x["s_hold"], path_s, np.full(100, 10.0), 1.0, x["s0"])
-    rows = (np.isfinite(x["follow_base"]), x["follow_base"], 2.0, 1.0, 0.3, 5.0, 0.0)
+    guess = (x["brake_s"], x["v_hat"], np.zeros(n1))
+    start = (*guess, x["s_hold"], np.empty(0), np.empty(0), x["brake_s"], x["brake_v"])
+    start += (path_s, np.full(100, 10.0), 1.0, x["s0"])
+    rows = (x["follow_base"], 2.0, 1.0, 0.3, 5.0, 0.0)
+    motion = (-1.0, 1.0, -0.1, 0.1, DT)
     with pytest.raises(ValueError, match="A's pattern"):
-        _kernels.solve_under_holds(
-            (object(), a_last, False, 0.1, 1e30, {}), (3, 0.1, 0.05), start, rows, templates, out
+        _kernels.solve_tier(
+            (object(), a_last, False, 0.1, 1e30, {}),
+            (3, 0.1, 0.05, True),
+            start,
+            rows,
+            motion,
+            templates,
+            out,
         )
