@@ -248,12 +248,13 @@ def occupancy(
     aligned = np.empty((n, steps), dtype=bool)
     speed_along = np.empty((n, steps))
     if n:
+        knots, heading, length, width, traj_dt = objects.kernel_arrays
         _kernels.object_occupancy(
-            np.ascontiguousarray(objects.knots, dtype=float),
-            np.ascontiguousarray(objects.heading, dtype=float),
-            np.ascontiguousarray(objects.length, dtype=float),
-            np.ascontiguousarray(objects.width, dtype=float),
-            np.ascontiguousarray(objects.traj_dt, dtype=float),
+            knots,
+            heading,
+            length,
+            width,
+            traj_dt,
             np.ascontiguousarray(t, dtype=float),
             *path.projection_arrays(),
             float(half_width),
@@ -425,20 +426,19 @@ def analyse(
         s_end: The ego's front never goes beyond this [m] (its goal): occupancy past it is
             ignored.
     """
-    dt_an = config.analysis_dt
-    t_an = np.arange(round(config.analysis_horizon / dt_an) + 1) * dt_an
+    t_an = analysis_times(config.analysis_horizon, config.analysis_dt)
     half_width = 0.5 * ego.width + config.lateral_margin
     occ = occupancy(path, objects, t_an, half_width, config)
     ignored = ignored_objects(occ, s0, 0.5 * ego.length, s_end, config.behind_tolerance)
     n1 = t_plan.size
     parts: list[ObjectConstraint] = []
     rows: list[int] = []
-    for i, oid in enumerate(objects.ids):
+    for i, (oid, skip) in enumerate(zip(objects.ids, ignored.tolist(), strict=True)):
         if oid in nudged:
-            parts.append(_nudged_part(oid, n1))
+            parts.append(nudged_part(oid, n1))
         else:
             parts.append(_ignored_part(oid, n1))
-            if not ignored[i]:
+            if not skip:
                 rows.append(i)
     # The objects that may matter are decided in one compiled call.
     if rows:
@@ -450,6 +450,14 @@ def analyse(
         for i, part in zip(rows, decided, strict=True):
             parts[i] = part
     return SceneAnalysis(occupancy=occ, parts=tuple(parts), t_analysis=t_an, t_plan=t_plan)
+
+
+@functools.lru_cache(maxsize=8)
+def analysis_times(horizon: float, dt: float) -> np.ndarray:
+    """(T,) the analysis grid k dt [s], k = 0..round(horizon / dt) (read-only; cached)."""
+    times = np.arange(round(horizon / dt) + 1) * dt
+    times.setflags(write=False)
+    return times
 
 
 @functools.lru_cache(maxsize=8)
@@ -583,14 +591,14 @@ def object_constraint(
     calls it for many objects); tests/planner/reference_decisions.py is the same in Python,
     and the tests compare the two bit for bit."""
     if nudged:
-        return _nudged_part(oid, t_plan.size)
+        return nudged_part(oid, t_plan.size)
     decided, bounds = _decide_rows(
         lane_map, path, occ, [i], ego, s0, t_plan, config, [force_yield], s_end
     )
     return _constraint_of(oid, decided[0], bounds[0])
 
 
-def _nudged_part(object_id: str, size: int) -> ObjectConstraint:
+def nudged_part(object_id: str, size: int) -> ObjectConstraint:
     """A nudged object's part: passed laterally, it bounds nothing (the shared unbounded
     array of `size`)."""
     none = _unbounded(size)

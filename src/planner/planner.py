@@ -26,7 +26,7 @@ import functools
 import math
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from enum import StrEnum
 
 import numpy as np
@@ -46,7 +46,8 @@ from planner.obstacles import (
     analyse,
     combine,
     continued_pass_decisions,
-    object_constraint,
+    nudged_part,
+    object_constraints,
     object_decisions,
 )
 from planner.profiles import (
@@ -1129,12 +1130,13 @@ def _box_collisions(
     if not len(objects):
         return ()
     hit = np.empty(len(objects), dtype=bool)
+    knots, heading, length, width, traj_dt = objects.kernel_arrays
     _kernels.box_collisions(
-        np.ascontiguousarray(objects.knots, dtype=float),
-        np.ascontiguousarray(objects.traj_dt, dtype=float),
-        np.ascontiguousarray(objects.heading, dtype=float),
-        np.ascontiguousarray(objects.length, dtype=float),
-        np.ascontiguousarray(objects.width, dtype=float),
+        knots,
+        traj_dt,
+        heading,
+        length,
+        width,
         np.ascontiguousarray(trajectory.t, dtype=float),
         np.ascontiguousarray(trajectory.x, dtype=float),
         np.ascontiguousarray(trajectory.y, dtype=float),
@@ -1203,27 +1205,29 @@ def _decide_again(
     prepared: PreparedScene,
     analysis: SceneAnalysis,
     objects: ObjectTracks,
-    j: int,
+    rows: Sequence[int],
     timing: EgoTiming,
-    force_yield: bool = False,
-    nudged: bool = False,
-) -> ObjectConstraint:
-    """Object j of `analysis` (at index j of `objects`) decided again as analyse decides it,
-    with the ego's `timing`, forced to yield or nudged if asked."""
+    change: str,
+) -> list[ObjectConstraint]:
+    """The objects at `rows` of `analysis` (and of `objects`) decided again as analyse decides
+    them, with the ego's `timing`: forced to yield ('force_yield', in one compiled call) or
+    nudged ('nudged')."""
     road, ego = prepared.road, prepared.scenario.ego
-    return object_constraint(
+    if change == "nudged":
+        return [nudged_part(objects.ids[j], prepared.t.size) for j in rows]
+    assert change == "force_yield", change
+    return object_constraints(
         prepared.lane_map,
         road.path,
         analysis.occupancy,
-        j,
-        objects.ids[j],
+        rows,
+        [objects.ids[j] for j in rows],
         timing,
         road.s0,
         prepared.t,
         prepared.config.obstacles,
+        [True] * len(rows),
         s_end=road.s_goal + 0.5 * ego.length,
-        force_yield=force_yield,
-        nudged=nudged,
     )
 
 
@@ -1290,7 +1294,13 @@ def plan_prepared(
 ) -> PlanResult:
     """Plans a prepared scene with all its objects, or only those at the indices `objects`
     (a counterfactual: the scene itself is not changed)."""
-    start = time.perf_counter()
+    return _plan_prepared(prepared, objects, time.perf_counter())
+
+
+def _plan_prepared(
+    prepared: PreparedScene, objects: Sequence[int] | np.ndarray | None, start: float
+) -> PlanResult:
+    """plan_prepared, its plan_time_s counted from `start` (time.perf_counter) [s]."""
     road, t = prepared.road, prepared.t
     ego = prepared.scenario.ego
     solution = prepared.free
@@ -1337,8 +1347,7 @@ def plan(scenario: Scenario, config: PlannerConfig | None = None) -> PlanResult:
         a jerk-limited emergency stop with status `fallback`, never an exception.
     """
     start = time.perf_counter()
-    result = plan_prepared(prepare(scenario, config))
-    return replace(result, plan_time_s=time.perf_counter() - start)
+    return _plan_prepared(prepare(scenario, config), None, start)
 
 
 def _plan_with_objects(
@@ -1352,26 +1361,20 @@ def _plan_with_objects(
     ego = prepared.scenario.ego
     analysis = prepared.analysis if index is None else prepared.analysis.subset(index)
 
-    def redo(changes: dict[int, str]) -> SceneAnalysis:
-        """The analysis with some objects decided again: forced to yield ('force_yield') or
-        nudged ('nudged')."""
+    def redo(rows: Sequence[int], change: str) -> SceneAnalysis:
+        """The analysis with the objects at `rows` decided again: forced to yield
+        ('force_yield') or nudged ('nudged')."""
         parts = list(analysis.parts)
-        for j, change in changes.items():
-            parts[j] = _decide_again(
-                prepared,
-                analysis,
-                objects,
-                j,
-                timing,
-                force_yield=change == "force_yield",
-                nudged=change == "nudged",
-            )
-        return replace(analysis, parts=tuple(parts))
+        for j, part in zip(
+            rows, _decide_again(prepared, analysis, objects, rows, timing, change), strict=True
+        ):
+            parts[j] = part
+        return SceneAnalysis(analysis.occupancy, tuple(parts), analysis.t_analysis, analysis.t_plan)
 
     constraints = combine(analysis)
     lateral, nudged = _nudge(objects, ego, road, constraints, prepared.lane_map, cfg)
     if nudged:
-        analysis = redo(dict.fromkeys(nudged, "nudged"))
+        analysis = redo(nudged, "nudged")
         constraints = combine(analysis)
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
@@ -1393,7 +1396,7 @@ def _plan_with_objects(
         failed = _failed_passes(prepared, analysis, objects, solution)
         if not failed:
             break
-        analysis = redo(dict.fromkeys(failed, "force_yield"))
+        analysis = redo(failed, "force_yield")
         before, constraints = constraints, combine(analysis)
         if _same_speed_problem(before, constraints):
             break
@@ -1401,7 +1404,9 @@ def _plan_with_objects(
         spent, iterations = spent + solution.solve_time_s, iterations + solution.iterations
         solved_again = True
     if solved_again:
-        solution = replace(solution, solve_time_s=spent, iterations=iterations)
+        solution = SpeedSolution(
+            solution.s, solution.v, solution.a, solution.status, solution.relaxed, spent, iterations
+        )
     return solution, constraints.decisions, lateral
 
 

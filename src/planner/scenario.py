@@ -222,6 +222,17 @@ class ObjectTracks:
         out.setflags(write=False)
         return out
 
+    @functools.cached_property
+    def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """knots, heading, length, width and traj_dt as contiguous float64 arrays, as the
+        compiled kernels read them (planner.obstacles.occupancy, the planner's collision
+        check); computed once per tracks object."""
+        arrays = (self.knots, self.heading, self.length, self.width, self.traj_dt)
+        knots, heading, length, width, traj_dt = (
+            np.ascontiguousarray(a, dtype=float) for a in arrays
+        )
+        return knots, heading, length, width, traj_dt
+
     def headings_at(self, positions: np.ndarray) -> np.ndarray:
         """Headings (N, T) [rad] from the tangent of positions (N, T, 2): sample k takes the
         heading of the step k -> k + 1 (the last sample that of the step before it); where an
