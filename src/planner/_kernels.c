@@ -2368,6 +2368,83 @@ done:
     return result;
 }
 
+/* ---------------------------------------------------------------- combining the objects */
+
+/* combine_parts(parts, none, s_max_out, follow_base_out, contact_out) -> (stops, decisions):
+ * planner.obstacles.combine of the parts (a tuple of ObjectConstraint): the element-wise
+ * minimum of their s_max, follow_base and contact (N+1,) each into the outputs, which start
+ * at inf (a part's array that is `none`, the shared unbounded one, is skipped: it changes
+ * nothing), their stop_s joined in order and their decisions. */
+/* The attribute names combine_parts reads, interned once (at the module's import). */
+static PyObject *part_fields[5]; /* s_max, follow_base, contact, stop_s, decision */
+
+static PyObject *combine_parts(PyObject *self, PyObject *args) {
+    (void)self;
+    static const char *fields[3] = {"s_max", "follow_base", "contact"};
+    PyObject *parts, *none, *outs[3];
+    Py_buffer ob[3];
+    memset(ob, 0, sizeof(ob));
+    if (!PyArg_ParseTuple(args, "O!OOOO", &PyTuple_Type, &parts, &none, &outs[0], &outs[1],
+                          &outs[2]))
+        return NULL;
+    PyObject *result = NULL, *stops = NULL, *decisions = NULL;
+    Py_ssize_t n1 = item_count(outs[0]);
+    if (n1 < 0) return NULL;
+    for (int f = 0; f < 3; f++) {
+        if (get_buffer(outs[f], &ob[f], 'd', n1, 1, fields[f]) < 0) goto done;
+        double *out = ob[f].buf;
+        for (Py_ssize_t k = 0; k < n1; k++) out[k] = INFINITY;
+    }
+    Py_ssize_t count = PyTuple_GET_SIZE(parts);
+    stops = PyList_New(0);
+    decisions = PyTuple_New(count);
+    if (stops == NULL || decisions == NULL) goto done;
+    for (Py_ssize_t i = 0; i < count; i++) {
+        PyObject *part = PyTuple_GET_ITEM(parts, i);
+        for (int f = 0; f < 3; f++) {
+            PyObject *bound = PyObject_GetAttr(part, part_fields[f]);
+            if (bound == NULL) goto done;
+            if (bound != none) {
+                Py_buffer b;
+                memset(&b, 0, sizeof(b));
+                if (get_buffer(bound, &b, 'd', n1, 0, fields[f]) < 0) {
+                    Py_DECREF(bound);
+                    goto done;
+                }
+                const double *v = b.buf;
+                double *out = ob[f].buf;
+                for (Py_ssize_t k = 0; k < n1; k++) out[k] = np_minimum(out[k], v[k]);
+                release_buffers(&b, 1);
+            }
+            Py_DECREF(bound);
+        }
+        PyObject *part_stops = PyObject_GetAttr(part, part_fields[3]);
+        if (part_stops == NULL) goto done;
+        PyObject *items = PySequence_Fast(part_stops, "combine_parts: stop_s is not a sequence");
+        Py_DECREF(part_stops);
+        if (items == NULL) goto done;
+        int bad = 0;
+        for (Py_ssize_t j = 0; j < PySequence_Fast_GET_SIZE(items) && !bad; j++)
+            bad = PyList_Append(stops, PySequence_Fast_GET_ITEM(items, j)) < 0;
+        Py_DECREF(items);
+        if (bad) goto done;
+        PyObject *decision = PyObject_GetAttr(part, part_fields[4]);
+        if (decision == NULL) goto done;
+        PyTuple_SET_ITEM(decisions, i, decision);
+    }
+    {
+        PyObject *stop_tuple = PyList_AsTuple(stops);
+        if (stop_tuple == NULL) goto done;
+        result = PyTuple_Pack(2, stop_tuple, decisions);
+        Py_DECREF(stop_tuple);
+    }
+done:
+    Py_XDECREF(stops);
+    Py_XDECREF(decisions);
+    release_buffers(ob, 3);
+    return result;
+}
+
 /* ---------------------------------------------------------------- object decisions */
 
 /* One object's occupancy of the corridor on the analysis grid, T steps. */
@@ -2735,8 +2812,20 @@ static PyObject *decided_tuple(const Decided *d) {
         }
         PyTuple_SET_ITEM(stop_tuple, i, value);
     }
-    return Py_BuildValue("(idddddiiN)", d->code, d->zone_in, d->zone_out, d->w_in, d->w_out,
-                         d->block_s, d->merging, d->set, stop_tuple);
+    PyObject *zone = isnan(d->zone_in) ? Py_NewRef(Py_None)
+                                       : Py_BuildValue("(dd)", d->zone_in, d->zone_out);
+    PyObject *window = isnan(d->w_in) ? Py_NewRef(Py_None)
+                                      : Py_BuildValue("(dd)", d->w_in, d->w_out);
+    PyObject *block = isnan(d->block_s) ? Py_NewRef(Py_None) : PyFloat_FromDouble(d->block_s);
+    if (zone == NULL || window == NULL || block == NULL) {
+        Py_XDECREF(zone);
+        Py_XDECREF(window);
+        Py_XDECREF(block);
+        Py_DECREF(stop_tuple);
+        return NULL;
+    }
+    return Py_BuildValue("(iNNNOiN)", d->code, zone, window, block,
+                         d->merging ? Py_True : Py_False, d->set, stop_tuple);
 }
 
 /* The inputs of the decisions but the ego's timing (object_decisions, pass_decisions): an
@@ -2823,8 +2912,8 @@ static void decide_rows(const DecisionArgs *a, const double *timing_s, const dou
  * planner.obstacles.object_constraint of the objects at the rows of `decision` (the inputs of
  * decision_args), each forced to yield where its `force` says so, with the ego's timing
  * (timing_s, timing_t (m,) and the finite samples pos_t, pos_s (f,) positions_at
- * interpolates). Returns a list of M tuples (decision, zone_in, zone_out, t_in, t_out,
- * block_s, merging, set, stops), NaN zone, window or block_s for None; writes each object's
+ * interpolates). Returns a list of M tuples (decision, zone, window, block_s, merging, set,
+ * stops), zone (s_in, s_out), window (t_in, t_out) and block_s None where unset; writes each object's
  * (3, N+1) rows of bounds_out (M, 3, N+1), s_max, follow_base, contact, where bit 0, 1, 2 of
  * `set` says so. */
 static PyObject *object_decisions(PyObject *self, PyObject *args) {
@@ -3011,6 +3100,8 @@ static PyMethodDef methods[] = {
      "A speed tier's checks of its hardest stop and its box hold (planner.planner)."},
     {"solve_tier", solve_tier, METH_VARARGS,
      "One speed tier's solves on a cached OSQP solver (planner.planner)."},
+    {"combine_parts", combine_parts, METH_VARARGS,
+     "The objects' constraints combined, the tightest of each (planner.obstacles)."},
     {"pass_decisions", pass_decisions, METH_VARARGS,
      "Objects' decisions against a speed plan's continued timing (planner.planner)."},
     {"object_decisions", object_decisions, METH_VARARGS,
@@ -3023,5 +3114,10 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__kernels(void) {
     import_array();
+    static const char *names[5] = {"s_max", "follow_base", "contact", "stop_s", "decision"};
+    for (int i = 0; i < 5; i++) {
+        part_fields[i] = PyUnicode_InternFromString(names[i]);
+        if (part_fields[i] == NULL) return NULL;
+    }
     return PyModule_Create(&module);
 }

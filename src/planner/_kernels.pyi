@@ -322,6 +322,14 @@ def object_decisions(
     bounds_out: np.ndarray,
     /,
 ) -> list[tuple[Any, ...]]: ...
+def combine_parts(
+    parts: tuple[Any, ...],
+    none: np.ndarray,
+    s_max_out: np.ndarray,
+    follow_base_out: np.ndarray,
+    contact_out: np.ndarray,
+    /,
+) -> tuple[tuple[float, ...], tuple[Any, ...]]: ...
 def pass_decisions(decision: tuple[Any, ...], continuation: tuple[Any, ...], /) -> list[int]: ...
 def speed_qp_vectors(
     v_ref: np.ndarray,

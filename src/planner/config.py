@@ -30,11 +30,12 @@ def _hashed_once(cls: type[_T]) -> type[_T]:
     the fields' tuple). It is not pickled: a str's hash differs from process to process."""
 
     def __hash__(self: Any) -> int:
-        cached = self.__dict__.get("_hash")
-        if cached is None:
-            cached = hash(tuple(getattr(self, f.name) for f in dataclasses.fields(self)))
-            object.__setattr__(self, "_hash", cached)
-        return typing.cast(int, cached)
+        try:
+            value: int = self.__dict__["_hash"]
+        except KeyError:
+            value = hash(tuple(getattr(self, f.name) for f in dataclasses.fields(self)))
+            object.__setattr__(self, "_hash", value)
+        return value
 
     def __getstate__(self: Any) -> dict[str, Any]:
         state = dict(self.__dict__)

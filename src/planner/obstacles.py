@@ -89,6 +89,14 @@ class Occupancy:
     aligned: np.ndarray
     speed_along: np.ndarray
 
+    @functools.cached_property
+    def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """inside, s_lo, s_hi, aligned and speed_along as C-contiguous arrays, as the decision
+        kernels read them (computed once per occupancy)."""
+        arrays = (self.inside, self.s_lo, self.s_hi, self.aligned, self.speed_along)
+        inside, s_lo, s_hi, aligned, speed = (np.ascontiguousarray(a) for a in arrays)
+        return inside, s_lo, s_hi, aligned, speed
+
 
 @dataclass(frozen=True)
 class ObjectDecision:
@@ -372,7 +380,25 @@ class SceneAnalysis:
 
 
 def combine(analysis: SceneAnalysis) -> ObstacleConstraints:
-    """The constraints of all the analysed objects together (the tightest of each)."""
+    """The constraints of all the analysed objects together (the tightest of each), in one
+    compiled call (planner._kernels.combine_parts; combine_numpy is the same in numpy)."""
+    n1 = analysis.t_plan.size
+    s_max, follow_base, contact = np.empty(n1), np.empty(n1), np.empty(n1)
+    stops, decisions = _kernels.combine_parts(
+        analysis.parts, _unbounded(n1), s_max, follow_base, contact
+    )
+    return ObstacleConstraints(
+        s_max=s_max,
+        follow_base=follow_base,
+        contact=contact,
+        stop_s=stops,
+        decisions=decisions,
+        occupancy=analysis.occupancy,
+    )
+
+
+def combine_numpy(analysis: SceneAnalysis) -> ObstacleConstraints:
+    """combine in numpy."""
     n1 = analysis.t_plan.size
     s_max = np.full(n1, np.inf)
     follow_base = np.full(n1, np.inf)
@@ -699,11 +725,7 @@ def _decision_arguments(
     (empty arrays: not known), the path's lanes, the parameters, s0, s_end, the ego's length
     and the analysis step."""
     return (
-        np.ascontiguousarray(occ.inside),
-        np.ascontiguousarray(occ.s_lo),
-        np.ascontiguousarray(occ.s_hi),
-        np.ascontiguousarray(occ.aligned),
-        np.ascontiguousarray(occ.speed_along),
+        *occ.kernel_arrays,
         np.asarray(rows, dtype=np.int64),
         np.asarray(force_yield, dtype=bool),
         occ.t,
@@ -755,19 +777,12 @@ def continued_pass_decisions(
 def _constraint_of(oid: str, decided: tuple[Any, ...], bounds: np.ndarray) -> ObjectConstraint:
     """The ObjectConstraint of object `oid` from the decision kernel's result and its bounds
     (3, N+1)."""
-    code, zone_in, zone_out, t_in, t_out, block_s, merging, which, stops = decided
+    code, zone, window, block_s, merging, which, stops = decided
     n1 = bounds.shape[1]
     if code == 0:
         return _ignored_part(oid, n1)
     none = _unbounded(n1)
-    decision = ObjectDecision(
-        oid,
-        _DECISIONS[code],
-        None if math.isnan(zone_in) else (zone_in, zone_out),
-        None if math.isnan(t_in) else (t_in, t_out),
-        None if math.isnan(block_s) else block_s,
-        bool(merging),
-    )
+    decision = ObjectDecision(oid, _DECISIONS[code], zone, window, block_s, merging)
     s_max = bounds[0] if which & 1 else none
     follow_base = bounds[1] if which & 2 else none
     contact = bounds[2] if which & 4 else none

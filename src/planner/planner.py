@@ -194,6 +194,7 @@ class RoadContext:
         envelopes: Jerk-aware backward envelopes (K,) of road_limit [m/s], keyed by the
             deceleration magnitude they were built with [m/s^2] (the comfortable and the hard
             one, each with its tier's jerk).
+        lane_map: The map the route was found on (for the objects' right of way).
     """
 
     path: ReferencePath
@@ -202,6 +203,7 @@ class RoadContext:
     s_goal: float
     road_limit: np.ndarray
     envelopes: Mapping[float, np.ndarray]
+    lane_map: LaneMap
 
 
 @dataclass(frozen=True)
@@ -282,6 +284,7 @@ def road_context(
         s_goal=s_goal,
         road_limit=road,
         envelopes=envelopes,
+        lane_map=lane_map,
     )
 
 
@@ -1273,7 +1276,7 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     free = free_plan(road, ego.speed, cfg)
     timing: EgoTiming | None = None
     analysis: SceneAnalysis | None = None
-    lane_map = load_map(scenario.map)
+    lane_map = road.lane_map
     if len(scenario.objects):
         timing = ego_timing(road, ego.speed, cfg, ego.length, ego.width)
         analysis = analyse(

@@ -12,6 +12,7 @@ not on OSQP's default timing-based rule, so the result depends on the input alon
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import time
 from collections import OrderedDict
@@ -45,6 +46,11 @@ class QuadraticProgram:
     l: np.ndarray
     u: np.ndarray
     pattern_key: bytes | None = None
+
+    @functools.cached_property
+    def shapes(self) -> tuple[tuple[int, int], tuple[int, int]]:
+        """The shapes of P and A (kept: scipy's shape property is slow for a solver's key)."""
+        return self.P.shape, self.A.shape
 
     @property
     def num_variables(self) -> int:
@@ -170,7 +176,7 @@ def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[obj
         ):
             h.update(np.ascontiguousarray(array).tobytes())
         pattern = h.digest()
-    return (pattern, problem.P.shape, problem.A.shape, settings)
+    return (pattern, *problem.shapes, settings)
 
 
 def _extension(solver: Any) -> Any | None:

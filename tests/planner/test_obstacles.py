@@ -23,6 +23,8 @@ from planner.obstacles import (
     _valid_occupancy,
     analyse,
     clip_boxes_to_band,
+    combine,
+    combine_numpy,
     ignored_objects,
     object_constraint,
     object_constraints,
@@ -486,3 +488,36 @@ def test_the_compiled_ignore_rule_is_its_numpy_form() -> None:
                 np.testing.assert_array_equal(got, want)
                 counts.update(want.tolist())
     assert counts[True] > 100 and counts[False] > 100, counts
+
+
+def test_the_compiled_combination_is_its_numpy_form() -> None:
+    """combine (one compiled call) against combine_numpy: the examples' analyses, 30 random
+    subsets of each, and each with every object forced to yield (more bounds and stops): the
+    same bounds, stops and decisions."""
+    rng = np.random.default_rng(3)
+    bounded = 0
+    for path in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(path))
+        analysis = prepared.analysis
+        if analysis is None:
+            continue
+        road, cfg = prepared.road, prepared.config.obstacles
+        assert prepared.timing is not None
+        rows = list(range(len(analysis.parts)))
+        forced = object_constraints(
+            prepared.lane_map, road.path, analysis.occupancy, rows,
+            [p.decision.object_id for p in analysis.parts], prepared.timing, road.s0,
+            prepared.t, cfg, [True] * len(rows),
+        )  # fmt: skip
+        variants = [analysis, replace(analysis, parts=tuple(forced))]
+        for base in list(variants):
+            for _ in range(30):
+                size = int(rng.integers(0, len(rows) + 1))
+                variants.append(base.subset(rng.choice(len(rows), size, replace=False)))
+        for variant in variants:
+            got, want = combine(variant), combine_numpy(variant)
+            for name in ("s_max", "follow_base", "contact"):
+                np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
+            assert got.stop_s == want.stop_s and got.decisions == want.decisions
+            bounded += int(np.isfinite(want.s_max).any()) + len(want.stop_s)
+    assert bounded > 100, bounded
