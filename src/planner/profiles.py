@@ -10,6 +10,7 @@ still be met is  v(s_i)^2 = min_k (v_k^2 + 2 b (s_k - s_i)),  a reversed cumulat
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -188,8 +189,9 @@ def velocity_trajectory(
     max_jerk: float,
 ) -> ruckig.Trajectory | None:
     """Ruckig's trajectory of velocity_profile (same arguments, without the times), None where
-    Ruckig raises."""
-    inp = ruckig.InputParameter(1)
+    Ruckig raises. (The thread's Ruckig object and input are reused: every field of the input
+    that this sets is set on each call, the others keep Ruckig's defaults.)"""
+    otg, inp = _ruckig_solver()
     inp.control_interface = ruckig.ControlInterface.Velocity
     inp.current_position = [s0]
     inp.current_velocity = [v0]
@@ -202,10 +204,23 @@ def velocity_trajectory(
     inp.max_jerk = [max_jerk]
     traj = ruckig.Trajectory(1)
     try:
-        ruckig.Ruckig(1).calculate(inp, traj)
+        otg.calculate(inp, traj)
     except ruckig.RuckigError:
         return None
     return traj
+
+
+_RUCKIG = threading.local()
+
+
+def _ruckig_solver() -> tuple[ruckig.Ruckig, ruckig.InputParameter]:
+    """This thread's one-DoF Ruckig object and input parameter, made on first use: making them
+    took more than half of a velocity profile's 4 us."""
+    solver = getattr(_RUCKIG, "solver", None)
+    if solver is None:
+        solver = (ruckig.Ruckig(1), ruckig.InputParameter(1))
+        _RUCKIG.solver = solver
+    return solver
 
 
 def sample_trajectory(

@@ -12,6 +12,7 @@ from planner.profiles import (
     envelope_with_stop,
     sample_trajectory,
     time_parameterise,
+    velocity_trajectory,
 )
 
 
@@ -115,3 +116,56 @@ def test_sampled_ruckig_profiles_match_ruckig_at_time(seed: int) -> None:
         np.testing.assert_allclose(s, at[:, 0] + at[:, 1] * beyond, atol=1e-9)
         np.testing.assert_allclose(v, at[:, 1], atol=1e-9)
         np.testing.assert_allclose(a, np.where(beyond > 0.0, 0.0, at[:, 2]), atol=1e-9)
+
+
+def _fresh_velocity_trajectory(
+    s0: float, v0: float, a0: float, v_target: float, amax: float, amin: float, jmax: float
+) -> ruckig.Trajectory | None:
+    """velocity_trajectory with new Ruckig objects each call."""
+    inp = ruckig.InputParameter(1)
+    inp.control_interface = ruckig.ControlInterface.Velocity
+    inp.current_position = [s0]
+    inp.current_velocity = [v0]
+    inp.current_acceleration = [min(max(float(a0), amin), amax)]
+    inp.target_velocity = [v_target]
+    inp.target_acceleration = [0.0]
+    inp.max_velocity = [max(v0, v_target) + 1.0]
+    inp.max_acceleration = [amax]
+    inp.min_acceleration = [amin]
+    inp.max_jerk = [jmax]
+    traj = ruckig.Trajectory(1)
+    try:
+        ruckig.Ruckig(1).calculate(inp, traj)
+    except ruckig.RuckigError:
+        return None
+    return traj
+
+
+def test_reused_ruckig_objects_give_what_new_ones_give() -> None:
+    """velocity_trajectory keeps one Ruckig object and input per thread: 600 random speed
+    changes (some that Ruckig refuses, invalid jerk limits) give the phases and durations new
+    objects give, bit for bit, whatever came before."""
+    rng = np.random.default_rng(9)
+    refused = 0
+    for _ in range(600):
+        amax, amin = float(rng.uniform(0.5, 3.0)), -float(rng.uniform(0.5, 4.0))
+        jmax = float(rng.choice([rng.uniform(0.5, 3.0), 0.0, -1.0], p=[0.9, 0.05, 0.05]))
+        args = (
+            float(rng.uniform(0.0, 500.0)),
+            float(rng.uniform(0.0, 20.0)),
+            float(rng.uniform(-4.0, 3.0)),
+            float(rng.uniform(0.0, 20.0)),
+            amax,
+            amin,
+            jmax,
+        )
+        got, want = velocity_trajectory(*args), _fresh_velocity_trajectory(*args)
+        if want is None:
+            assert got is None
+            refused += 1
+            continue
+        assert got is not None and got.duration == want.duration
+        g, w = got.profiles[0][0], want.profiles[0][0]
+        assert (g.t, g.p, g.v, g.a, g.j) == (w.t, w.p, w.v, w.a, w.j)
+        assert g.brake.duration == w.brake.duration
+    assert refused > 0
