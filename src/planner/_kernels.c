@@ -935,12 +935,40 @@ static PyObject *box_collisions(PyObject *self, PyObject *args) {
     }
     double ego_diag = hypot(ego_length, ego_width);
     Py_ssize_t segments = k1 - 1;
+    /* The ego's planned centres' bounding box: an object whose knots' bounding box (its
+     * positions lie between its knots) stays farther from it than the two boxes' reach on
+     * either axis meets the ego at no step. */
+    double ex0 = INFINITY, ex1 = -INFINITY, ey0 = INFINITY, ey1 = -INFINITY;
+    int ego_finite = 1;
+    for (Py_ssize_t j = 0; j < nt; j++) {
+        if (!(isfinite(ex[j]) && isfinite(ey[j]))) ego_finite = 0;
+        if (ex[j] < ex0) ex0 = ex[j];
+        if (ex[j] > ex1) ex1 = ex[j];
+        if (ey[j] < ey0) ey0 = ey[j];
+        if (ey[j] > ey1) ey1 = ey[j];
+    }
     for (Py_ssize_t i = 0; i < r; i++) {
         const double *kn = knots + 2 * i * k1;
         hit[i] = 0;
         if (!(knot_dt[i] > 0.0) && segments > 0) {
             PyErr_SetString(PyExc_ValueError, "box_collisions: knot_dt must be > 0");
             goto done;
+        }
+        if (ego_finite && nt > 0) {
+            double kx0 = INFINITY, kx1 = -INFINITY, ky0 = INFINITY, ky1 = -INFINITY;
+            int finite = 1;
+            for (Py_ssize_t j = 0; j < k1; j++) {
+                double x = kn[2 * j], y = kn[2 * j + 1];
+                if (!(isfinite(x) && isfinite(y))) finite = 0;
+                if (x < kx0) kx0 = x;
+                if (x > kx1) kx1 = x;
+                if (y < ky0) ky0 = y;
+                if (y > ky1) ky1 = y;
+            }
+            double gap = 0.5 * (ego_diag + hypot(len[i], wid[i])) + 1.0;
+            if (finite && (kx0 > ex1 + gap || kx1 < ex0 - gap || ky0 > ey1 + gap ||
+                           ky1 < ey0 - gap))
+                continue;
         }
         /* Positions at 0, t_1, ..., t_T (ObjectTracks.positions_at). */
         for (Py_ssize_t j = 0; j <= nt; j++) {
