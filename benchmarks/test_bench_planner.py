@@ -73,8 +73,11 @@ def test_plan_dense_scenes_of_20_objects(benchmark, record_target) -> None:
     results = [plan(scenario) for scenario in scenes * 4]
     solves = [r.solve_time_s for r in results]
     record_target("  of which QP solve (median, no target)", float(np.median(solves)), inf, "ms")
-    share = sum(solves) / sum(r.plan_time_s for r in results)
-    record_target("  QP share of planning time (no target)", share, inf, "%")
+    planning = sum(r.plan_time_s for r in results)
+    record_target("  QP share of planning time (no target)", sum(solves) / planning, inf, "%")
+    # What the planner adds to the QP: its own time (all but OSQP's calls) over OSQP's.
+    own = (planning - sum(solves)) / sum(solves)
+    record_target("  planner's own time over the QP's (no target)", own, inf, "x")
 
 
 def test_plan_one_dense_scene_again(benchmark, record_target) -> None:
