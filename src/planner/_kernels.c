@@ -7,6 +7,10 @@
  * callers (planner.frenet, planner.obstacles, planner.planner, planner.profiles,
  * planner.speed_qp, planner.scenario) own the documentation and the shapes.
  *
+ * solve_tier, one tier of the speed QP, also makes OSQP's calls itself, through the Python C
+ * API on the cached solver's extension object (osqp 1.x's OSQPSolver): the calls, with the
+ * values, that planner.qp makes, so that the Python loop it replaced stays its reference.
+ *
  * Arrays come in as numpy arrays, read from their headers (numpy's C API), or as other
  * objects through the buffer protocol: C-contiguous, native and aligned float64, int64, int32
  * or bool, each checked here for its type and its length against the counts the others imply
