@@ -1479,8 +1479,9 @@ def clear_ego_caches() -> None:
 
 
 def clear_caches() -> None:
-    """Empties the planner's caches (road contexts, per-ego plans, OSQP objects). Plans do not
-    depend on them: the same input gives the same output with or without."""
+    """Empties the planner's caches (road contexts, per-ego plans, and this thread's OSQP
+    objects). Plans do not depend on them: the same input gives the same output with or
+    without."""
     road_context.cache_clear()
     clear_ego_caches()
     clear_qp_cache()

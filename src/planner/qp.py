@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import threading
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -142,9 +143,19 @@ class CachedOsqp:
 # values of A (the follow rows' coefficients change with every problem) are updated in place:
 # with OSQP's scaling off that is a numeric refactorisation of the same KKT pattern, which
 # gives bit for bit the solver a fresh set-up would (tests/planner/test_qp.py), at a third of
-# its cost.
-_osqp_cache: OrderedDict[tuple[object, ...], CachedOsqp] = OrderedDict()
+# its cost. One cache per thread: OSQP's extension releases the GIL while it works, and two
+# threads updating and solving one solver object corrupt its memory.
 _OSQP_CACHE_SIZE = 64
+_threads = threading.local()
+
+
+def _osqp_cache() -> OrderedDict[tuple[object, ...], CachedOsqp]:
+    """This thread's cached OSQP objects (made on first use)."""
+    cache: OrderedDict[tuple[object, ...], CachedOsqp] | None = getattr(_threads, "cache", None)
+    if cache is None:
+        cache = OrderedDict()
+        _threads.cache = cache
+    return cache
 
 
 def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
@@ -157,8 +168,8 @@ def constraint_violation(problem: QuadraticProgram, x: np.ndarray) -> float:
 
 
 def clear_qp_cache() -> None:
-    """Drops the cached OSQP objects."""
-    _osqp_cache.clear()
+    """Drops this thread's cached OSQP objects."""
+    _osqp_cache().clear()
 
 
 def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[object, ...]:
@@ -254,7 +265,8 @@ def solve_osqp(
     warm start and the solve."""
     key = _problem_key(problem, settings)
     y_start = np.zeros(problem.num_constraints) if y0 is None else y0
-    entry = _osqp_cache.get(key)
+    cache = _osqp_cache()
+    entry = cache.get(key)
     if entry is None:
         start = time.perf_counter()
         solver = osqp.OSQP()
@@ -278,11 +290,11 @@ def solve_osqp(
         )
         spent = time.perf_counter() - start
         entry = CachedOsqp(solver, _extension(solver), np.array(problem.A.data, dtype=float))
-        _osqp_cache[key] = entry
-        if len(_osqp_cache) > _OSQP_CACHE_SIZE:
-            _osqp_cache.popitem(last=False)
+        cache[key] = entry
+        if len(cache) > _OSQP_CACHE_SIZE:
+            cache.popitem(last=False)
     else:
-        _osqp_cache.move_to_end(key)
+        cache.move_to_end(key)
         spent = _update_osqp(entry, problem, settings.rho)
     text, iterations, x_out, y_out, solving = _run_osqp(entry, x0, y_start)
     elapsed = spent + solving
@@ -304,10 +316,11 @@ def cached_osqp(problem: QuadraticProgram, settings: SolverConfig) -> CachedOsqp
     if settings.name != "osqp":
         return None
     key = _problem_key(problem, settings)
-    entry = _osqp_cache.get(key)
+    cache = _osqp_cache()
+    entry = cache.get(key)
     if entry is None or entry.ext is None:
         return None
-    _osqp_cache.move_to_end(key)
+    cache.move_to_end(key)
     return entry
 
 

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import collections
+import json
 import math
+import threading
 from dataclasses import replace
 from pathlib import Path
 
@@ -445,3 +447,36 @@ def test_the_trajectory_is_its_numpy_form_bit_for_bit() -> None:
             assert got.t[0] == prepared.t[1] and got.s.size == n1 - 1
             sloped += int((np.diff(d) != 0.0).sum())
     assert sloped > 1_000
+
+
+def test_plans_made_in_threads_at_once_are_the_plans_made_one_by_one() -> None:
+    """Four threads plan the examples at once, in different orders, with the ego at three
+    speeds: each plan is bit for bit the one planned alone. (OSQP's extension releases the
+    GIL while it works; one solver object shared by two threads corrupted its memory, so each
+    thread keeps its own.)"""
+    scenes = []
+    for example in sorted(EXAMPLES.glob("*.json")):
+        data = json.loads(example.read_text())
+        for factor in (1.0, 0.6, 1.2):
+            data["ego"]["speed"] *= factor
+            scenes.append(Scenario.from_dict(data))
+            data["ego"]["speed"] /= factor
+    alone = [plan(scene).trajectory for scene in scenes]
+    differ: list[int] = []
+
+    def work(order: list[int]) -> None:
+        for _ in range(3):
+            for k in order:
+                got = plan(scenes[k]).trajectory
+                if not (
+                    np.array_equal(got.x, alone[k].x) and np.array_equal(got.speed, alone[k].speed)
+                ):
+                    differ.append(k)
+
+    orders = [list(range(len(scenes)))[::step] for step in (1, -1, 1, -1)]
+    threads = [threading.Thread(target=work, args=(order,)) for order in orders]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert not differ

@@ -27,10 +27,10 @@ def test_a_solver_updated_in_place_plans_as_a_fresh_one_bit_for_bit() -> None:
     # get the target's matrix values in place.
     clear_caches()
     first = plan(other)
-    solvers = len(qp_module._osqp_cache)
+    solvers = len(qp_module._osqp_cache())
     clear_ego_caches()
     again = plan(target)
-    assert len(qp_module._osqp_cache) == solvers  # no new set-up: updated in place
+    assert len(qp_module._osqp_cache()) == solvers  # no new set-up: updated in place
     assert not identical(first, fresh)
     assert identical(again, fresh)
     assert again.iterations == fresh.iterations
