@@ -154,6 +154,37 @@ def overlapping_boxes(
     out: np.ndarray,
     /,
 ) -> None: ...
+def stopped_phases(
+    durations: Sequence[float],
+    p: Sequence[float],
+    v: Sequence[float],
+    a: Sequence[float],
+    j: Sequence[float],
+    t: np.ndarray,
+    s_out: np.ndarray,
+    v_out: np.ndarray,
+    a_out: np.ndarray,
+    /,
+) -> None: ...
+def stop_envelope_cap(
+    envelope: np.ndarray,
+    s: np.ndarray,
+    j: int,
+    ramp: float,
+    ramp2: float,
+    decel: float,
+    out: np.ndarray,
+    /,
+) -> None: ...
+def exceeds_limit(
+    v: np.ndarray,
+    s: np.ndarray,
+    path_s: np.ndarray,
+    limit: np.ndarray,
+    path_ds: float,
+    tolerance: float,
+    /,
+) -> bool: ...
 def sample_phases(
     durations: Sequence[float],
     p: Sequence[float],

@@ -424,9 +424,16 @@ def _keeps_road_limit(
     along the path (within _RAMP_TOLERANCE). With that stop ending before the plan's stop point
     (solve_speed checks it), this decides whether the tier can work: if even this stop breaks
     the limits, no trajectory with the tier's limits keeps them; if it keeps them, the QP is
-    feasible, since its speed bound is never below this stop's speed."""
-    over = brake.v - np.interp(brake.s, path.s, road_limit)
-    return not bool((over > _RAMP_TOLERANCE).any())
+    feasible, since its speed bound is never below this stop's speed. (One compiled call:
+    the stop's speeds against np.interp of the limits at its positions.)"""
+    return not _kernels.exceeds_limit(
+        np.ascontiguousarray(brake.v, dtype=float),
+        np.ascontiguousarray(brake.s, dtype=float),
+        path.s,
+        np.ascontiguousarray(road_limit, dtype=float),
+        path.ds,
+        _RAMP_TOLERANCE,
+    )
 
 
 def _bounds_at(envelope: np.ndarray, path: ReferencePath, s: np.ndarray) -> np.ndarray:

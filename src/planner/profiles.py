@@ -92,6 +92,27 @@ def envelope_with_stop(
     if j == s.size:
         return envelope.copy()
     ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
+    out = np.empty(envelope.size)
+    _kernels.stop_envelope_cap(
+        np.ascontiguousarray(envelope, dtype=float),
+        np.ascontiguousarray(s, dtype=float),
+        j,
+        ramp,
+        ramp**2,
+        decel,
+        out,
+    )
+    return out
+
+
+def envelope_with_stop_numpy(
+    envelope: np.ndarray, s: np.ndarray, stop: float, decel: float, jerk: float | None = None
+) -> np.ndarray:
+    """envelope_with_stop in numpy (the compiled form's reference)."""
+    j = int(np.searchsorted(s, stop, side="left"))
+    if j == s.size:
+        return envelope.copy()
+    ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
     out = np.zeros_like(envelope)
     budget = np.maximum(s[j] - s[:j], 0.0)
     out[:j] = np.minimum(envelope[:j], decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel)))
@@ -278,6 +299,20 @@ def emergency_stop(
     Returns:
         The sampled profile, speed clipped at 0 once stopped.
     """
+    traj = velocity_trajectory(s0, v0, a0, 0.0, max(a0, 1.0), min_accel, max_jerk)
+    phases = None if traj is None else trajectory_phases(traj)
+    if phases is not None:
+        # Sampled, clipped at 0 and held once stopped in one compiled call.
+        s, v, a = np.empty(t.size), np.empty(t.size), np.empty(t.size)
+        _kernels.stopped_phases(*phases, np.ascontiguousarray(t, dtype=float), s, v, a)
+        return JerkLimitedProfile(t, s, v, a)
+    return emergency_stop_numpy(t, s0, v0, a0, min_accel, max_jerk)
+
+
+def emergency_stop_numpy(
+    t: np.ndarray, s0: float, v0: float, a0: float, min_accel: float, max_jerk: float
+) -> JerkLimitedProfile:
+    """emergency_stop in numpy, for any Ruckig profile (the compiled form's reference)."""
     prof = velocity_profile(t, s0, v0, a0, 0.0, max(a0, 1.0), min_accel, max_jerk)
     stopped = np.flatnonzero(prof.v <= 1.0e-9)
     if stopped.size:

@@ -22,6 +22,7 @@ from planner.planner import (
     SpeedSolution,
     _box_collisions,
     _continuation,
+    _keeps_road_limit,
     _trajectory,
     continued_positions,
     guess_ramp,
@@ -480,3 +481,28 @@ def test_plans_made_in_threads_at_once_are_the_plans_made_one_by_one() -> None:
     for thread in threads:
         thread.join()
     assert not differ
+
+
+def test_the_road_limit_check_is_its_numpy_form() -> None:
+    """_keeps_road_limit (one compiled call) against the numpy check it replaced: the hardest
+    stops of the examples' egos at 0.3 to 1.5 times their speed, against their roads' limits
+    and those limits scaled down, kept or broken."""
+    rng = np.random.default_rng(21)
+    seen: collections.Counter[bool] = collections.Counter()
+    for example in sorted(EXAMPLES.glob("*.json")):
+        prepared = prepare(Scenario.load(example))
+        road, cfg = prepared.road, prepared.config
+        for factor in (0.3, 0.8, 1.5):
+            for tier in ("comfortable", "hard"):
+                brake = hardest_stop(
+                    road,
+                    factor * prepared.scenario.ego.speed,
+                    cfg,
+                    tier_named(cfg.limits, tier).limits,
+                )
+                for scale in (1.0, float(rng.uniform(0.2, 1.0))):
+                    limit = road.road_limit * scale
+                    want = not bool((brake.v - np.interp(brake.s, road.path.s, limit) > 0.5).any())
+                    assert _keeps_road_limit(brake, limit, road.path) == want
+                    seen[want] += 1
+    assert seen[True] > 10 and seen[False] > 10, seen

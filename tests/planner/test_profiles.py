@@ -9,7 +9,10 @@ import ruckig
 
 from planner.profiles import (
     backward_envelope,
+    emergency_stop,
+    emergency_stop_numpy,
     envelope_with_stop,
+    envelope_with_stop_numpy,
     sample_trajectory,
     time_parameterise,
     velocity_trajectory,
@@ -169,3 +172,40 @@ def test_reused_ruckig_objects_give_what_new_ones_give() -> None:
         assert (g.t, g.p, g.v, g.a, g.j) == (w.t, w.p, w.v, w.a, w.j)
         assert g.brake.duration == w.brake.duration
     assert refused > 0
+
+
+def test_the_compiled_emergency_stop_is_its_numpy_form() -> None:
+    """emergency_stop (sampled, clipped and held in one compiled call) against its numpy form
+    on 400 random initial states and limits, over horizons that end before and after the stop:
+    bit for bit."""
+    rng = np.random.default_rng(13)
+    held = 0
+    for _ in range(400):
+        t = np.arange(int(rng.integers(2, 120))) * 0.1
+        args = (
+            float(rng.uniform(0.0, 300.0)),
+            float(rng.uniform(0.0, 20.0)),
+            float(rng.uniform(-3.0, 2.0)),
+            -float(rng.uniform(1.0, 5.0)),
+            float(rng.uniform(0.5, 3.0)),
+        )
+        got, want = emergency_stop(t, *args), emergency_stop_numpy(t, *args)
+        for name in ("t", "s", "v", "a"):
+            np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
+        held += bool((want.v[-3:] == 0.0).all())
+    assert 50 < held < 400, held
+
+
+def test_the_compiled_stop_envelope_is_its_numpy_form() -> None:
+    """envelope_with_stop (one compiled call past the search) against its numpy form: random
+    limits, decelerations and jerks (or none), stops before, inside and beyond the path."""
+    rng = np.random.default_rng(17)
+    s = np.arange(0.0, 300.5, 0.5)
+    for _ in range(200):
+        limit = rng.uniform(3.0, 20.0, s.size)
+        decel, jerk = float(rng.uniform(0.5, 4.0)), float(rng.choice([rng.uniform(0.5, 3.0), 0]))
+        envelope = backward_envelope(s, limit, decel, jerk or None)
+        stop = float(rng.uniform(-20.0, 320.0))
+        got = envelope_with_stop(envelope, s, stop, decel, jerk or None)
+        want = envelope_with_stop_numpy(envelope, s, stop, decel, jerk or None)
+        np.testing.assert_array_equal(got, want)
