@@ -1645,56 +1645,91 @@ static Py_ssize_t continue_timing(const Phases *ph, const double *ramp_t, Py_ssi
     return m;
 }
 
-/* continued_timing(durations, p, v, a, j, ramp_t, plan_s, dt, t_ext, path_s, envelope, ds,
- *                  v_end, v_target, s_out, t_out) -> M:
+/* A speed plan's continuation beyond its end (planner.planner._continuation): Ruckig's
+ * phases (durations, p, v, a, j), ramp_t (T,), plan_s (n,), dt, t_ext (T,), path_s and the
+ * envelope (K,), ds, v_end, v_target; parsed and checked by continuation_args. */
+typedef struct {
+    Phases ph;
+    Py_buffer b[5]; /* ramp_t, plan_s, t_ext, path_s, envelope */
+    double dt, ds, v_end, v_target;
+    Py_ssize_t nt, n, kp;
+} Continuation;
+
+/* Parses the continuation tuple into *c: 0, or -1 with an error set (release c->b with
+ * release_buffers either way). */
+static int continuation_args(PyObject *tuple, Continuation *c, const char *kernel) {
+    PyObject *seq[5], *o[5];
+    memset(c->b, 0, sizeof(c->b));
+    if (!PyTuple_Check(tuple)) {
+        PyErr_Format(PyExc_TypeError, "%s: the continuation must be a tuple", kernel);
+        return -1;
+    }
+    if (!PyArg_ParseTuple(tuple, "OOOOOOOdOOOddd", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4],
+                          &o[0], &o[1], &c->dt, &o[2], &o[3], &o[4], &c->ds, &c->v_end,
+                          &c->v_target))
+        return -1;
+    if (get_phases(seq, &c->ph) < 0) return -1;
+    c->nt = item_count(o[0]);
+    c->n = item_count(o[1]);
+    c->kp = item_count(o[3]);
+    if (c->nt < 0 || c->n < 0 || c->kp < 0) return -1;
+    if (c->nt < 1 || c->n < 1 || c->kp < 1) {
+        PyErr_Format(PyExc_ValueError, "%s: need >= 1 ramp time, plan sample and path sample",
+                     kernel);
+        return -1;
+    }
+    static const char *names[5] = {"ramp_t", "plan_s", "t_ext", "path_s", "envelope"};
+    const Py_ssize_t counts[5] = {c->nt, c->n, c->nt, c->kp, c->kp};
+    for (int i = 0; i < 5; i++)
+        if (get_buffer(o[i], &c->b[i], 'd', counts[i], 0, names[i]) < 0) return -1;
+    return 0;
+}
+
+/* continue_timing of a parsed continuation (its outputs n + T - 1 at most; work:
+ * continue_scratch(T, K) doubles). */
+static Py_ssize_t continue_plan(const Continuation *c, double *s_out, double *t_out,
+                                double *work) {
+    return continue_timing(&c->ph, c->b[0].buf, c->nt, c->b[1].buf, c->n, c->dt, c->b[2].buf,
+                           c->b[3].buf, c->b[4].buf, c->kp, c->ds, c->v_end, c->v_target, s_out,
+                           t_out, work);
+}
+
+/* continued_timing(continuation, s_out, t_out) -> M:
  * planner.planner.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
  * continued by the initial guess (planner.planner.initial_guess) from its last state: the
  * Ruckig ramp (its phases, from the plan's last state with v_end [m/s] its speed) sampled at
  * ramp_t (T,) [s] towards v_target [m/s], as a speed along the path (K samples path_s, spacing
  * ds [m]) on the stretch it reaches over ramp_t[T-1], capped by the envelope (K,) [m/s], in time
- * at t_ext (T,) [s] and within the path. Writes the positions [m] and times [s] of the plan and
- * of the continuation after its first sample (n + T - 1 at most), only where s rose by more
- * than 1e-9 m (planner.planner._timing), to s_out and t_out; returns how many. */
+ * at t_ext (T,) [s] and within the path (the continuation: see Continuation). Writes the
+ * positions [m] and times [s] of the plan and of the continuation after its first sample
+ * (n + T - 1 at most), only where s rose by more than 1e-9 m (planner.planner._timing), to
+ * s_out and t_out; returns how many. */
 static PyObject *continued_timing(PyObject *self, PyObject *args) {
     (void)self;
-    enum { NB = 7 };
-    PyObject *seq[5], *o[NB];
-    Py_buffer b[NB];
-    double dt, ds, v_end, v_target;
+    PyObject *tuple, *o[2];
+    Py_buffer b[2];
+    Continuation c;
     memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOdOOOdddOO", &seq[0], &seq[1], &seq[2], &seq[3], &seq[4],
-                          &o[0], &o[1], &dt, &o[2], &o[3], &o[4], &ds, &v_end, &v_target, &o[5],
-                          &o[6]))
-        return NULL;
-    Phases ph;
-    if (get_phases(seq, &ph) < 0) return NULL;
+    memset(c.b, 0, sizeof(c.b));
+    if (!PyArg_ParseTuple(args, "OOO", &tuple, &o[0], &o[1])) return NULL;
     PyObject *result = NULL;
     double *work = NULL;
-    Py_ssize_t nt = item_count(o[0]), n = item_count(o[1]), kp = item_count(o[3]);
-    if (nt < 0 || n < 0 || kp < 0) return NULL;
-    if (nt < 1 || n < 1 || kp < 1) {
-        PyErr_SetString(PyExc_ValueError,
-                        "continued_timing: need >= 1 ramp time, plan sample and path sample");
-        return NULL;
-    }
+    if (continuation_args(tuple, &c, "continued_timing") < 0) goto done;
     {
-        static const char *names[NB] = {"ramp_t", "plan_s", "t_ext", "path_s",
-                                        "envelope", "s_out", "t_out"};
-        Py_ssize_t counts[NB] = {nt, n, nt, kp, kp, n + nt - 1, n + nt - 1};
-        for (int i = 0; i < NB; i++)
-            if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 5, names[i]) < 0) goto done;
+        static const char *names[2] = {"s_out", "t_out"};
+        for (int i = 0; i < 2; i++)
+            if (get_buffer(o[i], &b[i], 'd', c.n + c.nt - 1, 1, names[i]) < 0) goto done;
     }
-    work = malloc(sizeof(double) * (size_t)continue_scratch(nt, kp));
+    work = malloc(sizeof(double) * (size_t)continue_scratch(c.nt, c.kp));
     if (work == NULL) {
         PyErr_NoMemory();
         goto done;
     }
-    result = PyLong_FromSsize_t(continue_timing(&ph, b[0].buf, nt, b[1].buf, n, dt, b[2].buf,
-                                                b[3].buf, b[4].buf, kp, ds, v_end, v_target,
-                                                b[5].buf, b[6].buf, work));
+    result = PyLong_FromSsize_t(continue_plan(&c, b[0].buf, b[1].buf, work));
 done:
     free(work);
-    release_buffers(b, NB);
+    release_buffers(b, 2);
+    release_buffers(c.b, 5);
     return result;
 }
 
@@ -1760,6 +1795,28 @@ done:
     return result;
 }
 
+/* replace_speed_bounds' loop (see there) on a solution x (3 n,): writes s, v, acc and the
+ * re-placed bounds out (n,); returns whether a bound or a followed row's speed moved. */
+static int replaced_bounds(const double *x, Py_ssize_t n, double s0, const double *v_hat,
+                           const double *v_bound, const double *brake_v, const double *fmax,
+                           const double *path_s, const double *env, Py_ssize_t kp,
+                           double inv_ds, double tol, double *s, double *v, double *acc,
+                           double *out) {
+    int changed = 0;
+    for (Py_ssize_t k = 0; k < n; k++) {
+        s[k] = x[k] + s0;
+        v[k] = np_maximum(x[n + k], 0.0);
+        acc[k] = x[2 * n + k];
+        double own = interp(s[k], path_s, env, kp, inv_ds);
+        int violated = v[k] > np_maximum(own, brake_v[k]) + tol;
+        int tight = v[k] >= v_bound[k] - tol && own > v_bound[k] + tol;
+        int moved = violated || tight;
+        out[k] = moved ? own : v_bound[k];
+        if (moved || (isfinite(fmax[k]) && fabs(v[k] - v_hat[k]) > tol)) changed = 1;
+    }
+    return changed;
+}
+
 /* replace_speed_bounds(x, s0, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
  *                      tolerance, s_out, v_out, a_out, v_bound_out) -> bool:
  * after a solve (planner.planner._solve_under_holds), its solution x (3 (N+1),: s relative to
@@ -1794,20 +1851,8 @@ static PyObject *replace_speed_bounds(PyObject *self, PyObject *args) {
         if (get_buffer(o[i], &b[i], 'd', counts[i], i >= 7, names[i]) < 0) goto done;
     const double *x = b[0].buf, *v_hat = b[1].buf, *v_bound = b[2].buf, *brake_v = b[3].buf;
     const double *fmax = b[4].buf, *path_s = b[5].buf, *env = b[6].buf;
-    double *s = b[7].buf, *v = b[8].buf, *acc = b[9].buf, *out = b[10].buf;
-    int changed = 0;
-    double inv_ds = 1.0 / path_ds;
-    for (Py_ssize_t k = 0; k < n; k++) {
-        s[k] = x[k] + s0;
-        v[k] = np_maximum(x[n + k], 0.0);
-        acc[k] = x[2 * n + k];
-        double own = interp(s[k], path_s, env, kp, inv_ds);
-        int violated = v[k] > np_maximum(own, brake_v[k]) + tol;
-        int tight = v[k] >= v_bound[k] - tol && own > v_bound[k] + tol;
-        int moved = violated || tight;
-        out[k] = moved ? own : v_bound[k];
-        if (moved || (isfinite(fmax[k]) && fabs(v[k] - v_hat[k]) > tol)) changed = 1;
-    }
+    int changed = replaced_bounds(x, n, s0, v_hat, v_bound, brake_v, fmax, path_s, env, kp,
+                                  1.0 / path_ds, tol, b[7].buf, b[8].buf, b[9].buf, b[10].buf);
     result = PyBool_FromLong(changed);
 done:
     release_buffers(b, NB);
@@ -1972,6 +2017,26 @@ done:
     return result;
 }
 
+/* follow_speed_qp's fill (see there): fill_follow_rows, then fill_speed_qp of the problem
+ * they make, positions relative to s0. work: 4 n1 doubles. 0, or -1 with an error set. */
+static int fill_follow_qp(const uint8_t *following, const double *base, const double *v_hat,
+                          const double *v_bound, const double *brake_s, const double *brake_v,
+                          const double *s_hold, Py_ssize_t n1, double follow_time,
+                          double rss_decel, double interior, double s0, double v0, double a0,
+                          double q_scale, double norm, const SpeedTemplates *tp, double *work,
+                          double *q, double *lower, double *upper, double *a_data,
+                          double *follow_max) {
+    double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
+    fill_follow_rows(following, base, v_hat, v_bound, brake_s, brake_v, s_hold, n1, follow_time,
+                     rss_decel, interior, s0, coef, follow_max, v_max);
+    for (Py_ssize_t k = 0; k < n1; k++) {
+        s_max[k] = s_hold[k] - s0;
+        s_min[k] = -INFINITY;
+    }
+    return fill_speed_qp(v_bound, v_max, s_max, s_min, coef, follow_max, n1, 0.0, v0, a0,
+                         q_scale, norm, tp, q, lower, upper, a_data);
+}
+
 /* follow_speed_qp(following, follow_base, v_hat, v_bound, brake_s, brake_v, s_hold,
  *                 follow_time, rss_decel, interior, s0, v0, a0, q_scale, row_norm,
  *                 lower_template, upper_template, a_template, position_index, coef_index, q,
@@ -2018,18 +2083,10 @@ static PyObject *follow_speed_qp(PyObject *self, PyObject *args) {
         PyErr_NoMemory();
         goto done;
     }
-    double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
-    const double *s_hold = b[6].buf;
-    double *follow_max = b[16].buf;
-    fill_follow_rows(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, s_hold, n1,
-                     follow_time, rss_decel, interior, s0, coef, follow_max, v_max);
-    for (Py_ssize_t k = 0; k < n1; k++) {
-        s_max[k] = s_hold[k] - s0;
-        s_min[k] = -INFINITY;
-    }
     SpeedTemplates tp = {b[7].buf, b[8].buf, b[9].buf, b[10].buf, b[11].buf, m, nnz};
-    if (fill_speed_qp(b[3].buf, v_max, s_max, s_min, coef, follow_max, n1, 0.0, v0, a0, q_scale,
-                      norm, &tp, b[12].buf, b[13].buf, b[14].buf, b[15].buf) < 0)
+    if (fill_follow_qp(b[0].buf, b[1].buf, b[2].buf, b[3].buf, b[4].buf, b[5].buf, b[6].buf, n1,
+                       follow_time, rss_decel, interior, s0, v0, a0, q_scale, norm, &tp, work,
+                       b[12].buf, b[13].buf, b[14].buf, b[15].buf, b[16].buf) < 0)
         goto done;
     result = Py_NewRef(Py_None);
 done:
@@ -2241,23 +2298,18 @@ static int holds_loop(Osqp *st, const Holds *h, const double *s_hold, double *v_
     double *a_data = PyArray_DATA((PyArrayObject *)qa[QA_A]);
     double *x0 = PyArray_DATA((PyArrayObject *)qa[QA_X0]);
     double *y0 = PyArray_DATA((PyArrayObject *)qa[QA_Y0]);
-    double *coef = work, *v_max = work + n1, *s_max = work + 2 * n1, *s_min = work + 3 * n1;
+    /* work: fill_follow_qp's (4 n1), follow_max, v_hat, own (n1 each), x (nv), ax (m). */
     double *follow_max = work + 4 * n1, *v_hat = work + 5 * n1, *own = work + 6 * n1;
     double *x = work + 7 * n1, *ax = work + 7 * n1 + nv;
     memcpy(v_hat, h->v_guess, sizeof(double) * (size_t)n1);
     for (Py_ssize_t i = 0; i < m; i++) y0[i] = 0.0;
-    for (Py_ssize_t k = 0; k < n1; k++) {
-        s_max[k] = s_hold[k] - h->s0;
-        s_min[k] = -INFINITY;
-    }
     double inv_ds = 1.0 / h->path_ds;
     *found = 0;
     for (Py_ssize_t solve = 0; solve < h->max_solves; solve++) {
-        fill_follow_rows(h->following, h->follow_base, v_hat, v_bound, h->brake_s, h->brake_v,
-                         s_hold, n1, h->follow_time, h->rss_decel, h->interior, h->s0, coef,
-                         follow_max, v_max);
-        if (fill_speed_qp(v_bound, v_max, s_max, s_min, coef, follow_max, n1, 0.0, h->v0, h->a0,
-                          h->q_scale, h->norm, &h->tp, q, lower, upper, a_data) < 0)
+        if (fill_follow_qp(h->following, h->follow_base, v_hat, v_bound, h->brake_s, h->brake_v,
+                           s_hold, n1, h->follow_time, h->rss_decel, h->interior, h->s0, h->v0,
+                           h->a0, h->q_scale, h->norm, &h->tp, work, q, lower, upper, a_data,
+                           follow_max) < 0)
             return -1;
         int status;
         long iters;
@@ -2275,21 +2327,10 @@ static int holds_loop(Osqp *st, const Holds *h, const double *s_hold, double *v_
             return 0;
         }
         *found = 1;
-        /* replace_speed_bounds of this solution (see there). */
-        int changed = 0;
-        for (Py_ssize_t k = 0; k < n1; k++) {
-            s_out[k] = x[k] + h->s0;
-            v_out[k] = np_maximum(x[n1 + k], 0.0);
-            a_out[k] = x[2 * n1 + k];
-            double bound = interp(s_out[k], h->path_s, h->env, h->kp, inv_ds);
-            int violated = v_out[k] > np_maximum(bound, h->brake_v[k]) + h->tol;
-            int tight = v_out[k] >= v_bound[k] - h->tol && bound > v_bound[k] + h->tol;
-            int moved = violated || tight;
-            own[k] = moved ? bound : v_bound[k];
-            if (moved || (isfinite(follow_max[k]) && fabs(v_out[k] - v_hat[k]) > h->tol))
-                changed = 1;
-        }
-        if (!changed) break;
+        /* replace_speed_bounds of this solution. */
+        if (!replaced_bounds(x, n1, h->s0, v_hat, v_bound, h->brake_v, follow_max, h->path_s,
+                             h->env, h->kp, inv_ds, h->tol, s_out, v_out, a_out, own))
+            break;
         memcpy(v_bound, own, sizeof(double) * (size_t)n1);
         memcpy(v_hat, v_out, sizeof(double) * (size_t)n1);
         memcpy(x0, x, sizeof(double) * (size_t)nv);
@@ -3113,46 +3154,26 @@ done:
 /* pass_decisions(decision, continuation) -> list of int:
  * the decisions (planner.obstacles.Decision codes: ignore, stop, follow, yield, pass) of the
  * rows of `decision` against the timing of a speed plan continued beyond its end:
- * continuation = continued_timing's arguments but its outputs (durations, p, v, a, j, ramp_t,
- * plan_s, dt, t_ext, path_s, envelope, ds, v_end, v_target). Its decisions are
+ * continuation as continued_timing takes it (see Continuation). Its decisions are
  * object_decisions' with the EgoTiming planner.planner.timing_of gives (the plan's pass
  * re-check, planner.planner._failed_passes). */
 static PyObject *pass_decisions(PyObject *self, PyObject *args) {
     (void)self;
-    enum { NB = 5 };
-    PyObject *seq[5], *o[NB], *decision, *continuation;
-    Py_buffer b[NB];
+    PyObject *decision, *tuple;
     DecisionArgs da;
-    double dt, ds, v_end, v_target;
-    memset(b, 0, sizeof(b));
+    Continuation c;
     memset(da.b, 0, sizeof(da.b));
-    if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &decision, &PyTuple_Type, &continuation))
+    memset(c.b, 0, sizeof(c.b));
+    if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &decision, &PyTuple_Type, &tuple))
         return NULL;
-    if (!PyArg_ParseTuple(continuation, "OOOOOOOdOOOddd", &seq[0], &seq[1], &seq[2], &seq[3],
-                          &seq[4], &o[0], &o[1], &dt, &o[2], &o[3], &o[4], &ds, &v_end,
-                          &v_target))
-        return NULL;
-    Phases ph;
-    if (get_phases(seq, &ph) < 0) return NULL;
     PyObject *result = NULL, *list = NULL;
     double *work = NULL, *bounds = NULL;
     uint8_t *valid = NULL;
     Decided *decided = NULL;
+    if (continuation_args(tuple, &c, "pass_decisions") < 0) goto done;
     if (decision_args(decision, &da, "pass_decisions") < 0) goto done;
-    Py_ssize_t nt = item_count(o[0]), n = item_count(o[1]), kp = item_count(o[3]);
-    if (nt < 0 || n < 0 || kp < 0) goto done;
-    if (nt < 1 || n < 1 || kp < 1) {
-        PyErr_SetString(PyExc_ValueError,
-                        "pass_decisions: need >= 1 ramp time, plan sample and path sample");
-        goto done;
-    }
-    {
-        static const char *names[NB] = {"ramp_t", "plan_s", "t_ext", "path_s", "envelope"};
-        const Py_ssize_t counts[NB] = {nt, n, nt, kp, kp};
-        for (int i = 0; i < NB; i++)
-            if (get_buffer(o[i], &b[i], 'd', counts[i], 0, names[i]) < 0) goto done;
-    }
-    Py_ssize_t size = n + nt - 1;
+    Py_ssize_t nt = c.nt, kp = c.kp;
+    Py_ssize_t size = c.n + nt - 1;
     /* work: continue_timing's scratch, its s and t (size each), the finite samples (size
      * each). */
     work = malloc(sizeof(double) * (size_t)(continue_scratch(nt, kp) + 4 * size));
@@ -3165,8 +3186,7 @@ static PyObject *pass_decisions(PyObject *self, PyObject *args) {
     }
     double *ts = work + continue_scratch(nt, kp), *tt = ts + size, *ps = tt + size,
            *pt = ps + size;
-    Py_ssize_t m = continue_timing(&ph, b[0].buf, nt, b[1].buf, n, dt, b[2].buf, b[3].buf,
-                                   b[4].buf, kp, ds, v_end, v_target, ts, tt, work);
+    Py_ssize_t m = continue_plan(&c, ts, tt, work);
     /* EgoTiming.kernel_arrays: the samples with a finite time. */
     Py_ssize_t f = 0;
     for (Py_ssize_t i = 0; i < m; i++)
@@ -3195,7 +3215,7 @@ done:
     free(bounds);
     free(valid);
     free(decided);
-    release_buffers(b, NB);
+    release_buffers(c.b, 5);
     release_buffers(da.b, DA_NB);
     return result;
 }

@@ -235,23 +235,7 @@ def guess_profile(
     /,
 ) -> None: ...
 def continued_timing(
-    durations: Sequence[float],
-    p: Sequence[float],
-    v: Sequence[float],
-    a: Sequence[float],
-    j: Sequence[float],
-    ramp_t: np.ndarray,
-    plan_s: np.ndarray,
-    dt: float,
-    t_ext: np.ndarray,
-    path_s: np.ndarray,
-    envelope: np.ndarray,
-    ds: float,
-    v_end: float,
-    v_target: float,
-    s_out: np.ndarray,
-    t_out: np.ndarray,
-    /,
+    continuation: tuple[Any, ...], s_out: np.ndarray, t_out: np.ndarray, /
 ) -> int: ...
 def follow_speed_qp(
     following: np.ndarray,

@@ -754,7 +754,7 @@ def continued_pass_decisions(
     s_end: float = math.inf,
 ) -> list[Decision]:
     """object_decisions of the objects at `rows` against a speed plan continued beyond its end
-    (`continuation`: the arguments of planner._kernels.continued_timing but its outputs), with
+    (`continuation`: as planner._kernels.continued_timing takes it), with
     the ego's hardest stop (t, s) and length [m], in one compiled call
     (planner._kernels.pass_decisions): the decisions object_decisions gives with the EgoTiming
     planner.planner.timing_of makes of them."""

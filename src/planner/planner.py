@@ -940,7 +940,7 @@ def timing_of(
         return _timing(road, v0, s_all, t_all, config, length, width)
     size = plan.s.size + continuation[8].size - 1
     s_all, t_all = np.empty(size), np.empty(size)
-    kept = _kernels.continued_timing(*continuation, s_all, t_all)
+    kept = _kernels.continued_timing(continuation, s_all, t_all)
     return _kept_timing(road, v0, s_all[:kept], t_all[:kept], config, length, width)
 
 
@@ -976,7 +976,7 @@ def _continuation(
     road: RoadContext, plan: SpeedSolution, config: PlannerConfig
 ) -> Continuation | None:
     """timing_of's continuation of a plan beyond its end as planner._kernels.continued_timing
-    reads it (its arguments but the outputs): initial_guess from the plan's last state under
+    reads it (its first argument): initial_guess from the plan's last state under
     the comfortable limits and their envelope, in its usual case, a Ruckig profile of seven
     phases; None for a profile with a braking pre-phase, or none (continued_positions then
     gives the same bit for bit)."""
