@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo reproduce test lint typecheck pytest map benchmark clean
+.PHONY: demo reproduce test lint typecheck pytest fuzz map map-town01 benchmark clean
 
 $(STAMP): pyproject.toml setup.py src/planner/_kernels.c
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml setup.py src/planner/_kernels.c
 demo: $(STAMP)
 	$(BIN)/python -m model.demo --out artifacts
 
-# The paper's experiment at its size (10,000 scenarios; at most 30 minutes on 2 cores):
+# The paper's experiment at its size (10,000 scenarios; about 3 minutes on 2 cores):
 # artifacts/reproduce/report.md. Re-running resumes the dataset (anew after a planner change).
 reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce
@@ -33,6 +33,12 @@ typecheck: $(STAMP)
 pytest: $(STAMP)
 	$(BIN)/pytest -q
 
+# A longer fuzz run of the inputs (tests/fuzz, docs/inputs.md): RELEVANCE_FUZZ_CASES is a
+# percentage of the CI run's cases (1000: ten times as many, some 10 minutes on 2 cores).
+RELEVANCE_FUZZ_CASES ?= 1000
+fuzz: $(STAMP)
+	RELEVANCE_FUZZ_CASES=$(RELEVANCE_FUZZ_CASES) $(BIN)/pytest tests/fuzz -q -s
+
 benchmark: $(STAMP)
 	$(BIN)/pytest benchmarks --benchmark -q
 
@@ -42,6 +48,11 @@ map: $(STAMP)
 	    --edge-files town01_t.edg.xml -o town01_t.net.xml --no-turnarounds true \
 	    --offset.disable-normalization true --junctions.internal-link-detail 20 \
 	    --output.street-names false --no-warnings true
+
+# Re-import CARLA's Town01 (maps/town01/Town01.xodr, MIT, see maps/town01/LICENSE) into the
+# committed maps/town01/town01.net.xml; the import writes the same bytes every time.
+map-town01: $(STAMP)
+	$(BIN)/python -m planner.maps import-opendrive maps/town01/Town01.xodr --out maps/town01
 
 clean:
 	rm -rf $(VENV) artifacts .pytest_cache .mypy_cache .ruff_cache

@@ -129,6 +129,7 @@ def test_learned_model_against_online_counterfactuals(benchmark, record_target, 
     online = time.perf_counter() - start
 
     def learned() -> None:
+        model.ego_cache.clear()  # each scene's first call: its route and plan are computed
         for scene in scenes:
             model.predict(scene)
 

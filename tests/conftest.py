@@ -1,6 +1,6 @@
 """Shared fixtures: the built-in map, a small generated two-lane crossing, and CARLA's real
-Town01 imported into a temporary folder with a small dataset at the paper's junction (both
-skipped when ../shared/maps is absent; nothing derived from Town01 is kept)."""
+Town01 as committed in maps/town01 with a small dataset at the paper's junction (generated
+into a temporary folder)."""
 
 import os
 import shutil
@@ -12,7 +12,7 @@ import pyarrow as pa
 import pytest
 from hypothesis import settings
 
-from carla_support import CARLA_TOWN01_XODR, PAPER_JUNCTION_ID
+from carla_support import CARLA_TOWN01_NET, CARLA_TOWN01_XODR, PAPER_JUNCTION_ID
 from planner.lanemap import LaneMap, load_map
 
 # CI runs the same hypothesis examples every time (no flaky red builds); locally each run
@@ -60,18 +60,14 @@ def crossing(tmp_path_factory: pytest.TempPathFactory) -> LaneMap:
 
 @pytest.fixture(scope="session")
 def carla_town01_xodr() -> Path:
-    """CARLA's Town01 OpenDRIVE file; skips the test when ../shared/maps is absent."""
-    if not CARLA_TOWN01_XODR.is_file():
-        pytest.skip(f"{CARLA_TOWN01_XODR} is absent")
+    """CARLA's Town01 OpenDRIVE file, maps/town01/Town01.xodr."""
     return CARLA_TOWN01_XODR
 
 
 @pytest.fixture(scope="session")
-def carla_town01(carla_town01_xodr: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """Town01 imported with planner.maps into a temporary map folder: its .net.xml."""
-    from planner.maps import import_opendrive
-
-    return import_opendrive(carla_town01_xodr, tmp_path_factory.mktemp("carla") / "town01")
+def carla_town01() -> Path:
+    """Town01's committed netconvert import, maps/town01/town01.net.xml (the map "town01")."""
+    return CARLA_TOWN01_NET
 
 
 @pytest.fixture(scope="session")

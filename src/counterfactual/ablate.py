@@ -28,8 +28,8 @@ import numpy as np
 from counterfactual.compare import markdown_table
 from counterfactual.config import GenerateConfig, LabelConfig
 from counterfactual.dataset import DatasetError, generate_dataset
-from counterfactual.shards import read_dataset
-from planner.cli import fail
+from counterfactual.shards import manifest_path, read_dataset
+from planner.cli import DefaultsHelpFormatter, fail
 from planner.config import ConfigError, PlannerConfig
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -71,7 +71,7 @@ class AblationResult:
 def labels_of(directory: Path) -> tuple[dict[tuple[int, str], float], dict[str, Any]]:
     """{(scenario_id, object_id): add-one relevance} and the manifest of a dataset."""
     table = read_dataset(directory).to_pydict()
-    manifest = json.loads((directory / "manifest.json").read_text())
+    manifest = json.loads(manifest_path(directory).read_text())
     keys = zip(table["scenario_id"], table["object_id"], strict=True)
     relevance = dict(zip(keys, table["relevance"], strict=True))
     return relevance, manifest
@@ -221,6 +221,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m counterfactual.ablate",
         description="Label the same scenarios with differently configured planners; compare.",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument(
         "--configs",
@@ -228,12 +229,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         default=None,
         help="planner TOML files (default: ablations/*.toml of the repository)",
     )
-    parser.add_argument("--scenarios", type=int, required=True)
-    parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--out", required=True, type=Path)
-    parser.add_argument("--workers", type=int, default=1)
-    parser.add_argument("--features", choices=["paper", "extended"], default="paper")
-    parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None)
+    parser.add_argument("--scenarios", type=int, required=True, help="dataset size [scenarios]")
+    parser.add_argument("--seed", type=int, required=True, help="seed of the datasets")
+    parser.add_argument("--out", required=True, type=Path, help="folder of the datasets")
+    parser.add_argument("--workers", type=int, default=1, help="parallel processes")
+    parser.add_argument(
+        "--features",
+        choices=["paper", "extended"],
+        default="paper",
+        help="feature set of the models trained on each dataset",
+    )
+    parser.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bars on stderr (default: on a terminal outside CI)",
+    )
     args = parser.parse_args(argv)
     if args.scenarios < 3:
         fail(f"--scenarios must be >= 3 (the model needs a split), got {args.scenarios}")

@@ -1,6 +1,8 @@
-"""The label distribution of a dataset, side by side with the authors' released labels.
+"""The label distribution of a dataset, side by side with the authors' released labels; or
+the authors' rows relabelled by our planner.
 
     python -m counterfactual.compare DIR [--reference CSV] [--density LOW HIGH]
+    python -m counterfactual.compare --relabel AUTHORS.csv [--map town01 --junction 278] [--json]
 
 prints a markdown table: share of objects with relevance exactly 0, > 0.1 m and > 1 m; the
 median, 90th percentile and maximum of the non-zero relevance; the share of relevant objects
@@ -8,12 +10,22 @@ median, 90th percentile and maximum of the non-zero relevance; the share of rele
 by ego speed. --density adds a column for the runs whose drawn density [veh/km^2] lies in
 [LOW, HIGH). Distances here are Euclidean from the junction centre, as in the authors'
 polar coordinates (their `obj_initial_distance`, `ego_speed`, `relevance` columns).
+
+--relabel rebuilds each row of a CSV in the authors' format as a one-object scene at the
+paper's junction (counterfactual.authors; docs/counterfactual.md, "Relabelling the authors'
+rows"), labels it with counterfactual.relevance (mode add) and prints how far the labels
+agree: rows rebuilt and skipped (with the reasons), precision, recall and F1 of relevant
+(> 0.1 m), Spearman's rank correlation and the RMSE [m], over all rows, beyond 12.5 m of the
+centre, per ego side, per object side and heading, per object distance bin. --json adds one
+JSON object with the overall numbers (keys n, skipped, precision, recall, f1, spearman, rmse,
+f1_beyond_12_5m, ...) as the last line.
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
+import json
 import math
 import sys
 from collections.abc import Sequence
@@ -24,8 +36,19 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.csv as pcsv
 
+from counterfactual.authors import (
+    NEAR_CENTRE,
+    Agreement,
+    AuthorsError,
+    RebuildConfig,
+    Relabelled,
+    agreement_groups,
+    read_authors_csv,
+    relabel,
+)
 from counterfactual.shards import read_dataset
-from planner.cli import fail
+from planner.cli import DefaultsHelpFormatter, fail
+from planner.lanemap import MapError
 
 RELEVANT = 0.1  # [m] an object counts as relevant above this ADE
 DISTANCE_BINS = (0.0, 20.0, 40.0, 80.0, math.inf)  # [m] from the junction centre
@@ -216,13 +239,86 @@ def markdown(columns: dict[str, LabelSummary]) -> str:
     return "\n".join(table)
 
 
+def relabel_report(result: Relabelled) -> tuple[str, dict[str, object]]:
+    """The markdown report of a relabelling and its JSON summary."""
+    groups = agreement_groups(result)
+    skipped: dict[str, int] = {}
+    for reason in result.reasons:
+        if reason:
+            skipped[reason] = skipped.get(reason, 0) + 1
+
+    def num(x: float) -> str:
+        return "-" if math.isnan(x) else f"{x:.2f}"
+
+    def cells(a: Agreement) -> list[object]:
+        rel = f"{a.relevant_theirs} / {a.relevant_ours} / {a.relevant_both}"
+        return [a.n, rel, num(a.precision), num(a.recall), num(a.f1), num(a.spearman)]
+
+    head = ["rows", "n", "relevant theirs / ours / both", "precision", "recall", "F1"]
+    head += ["Spearman"]
+    rows = [[name, *cells(a)] for name, a in groups.items()]
+    total = len(result.reasons)
+    lines = [f"rebuilt {groups['all'].n} of {total} rows; skipped {total - groups['all'].n}:"]
+    lines += [f"- {reason}: {count}" for reason, count in sorted(skipped.items())]
+    lines += ["", f"RMSE {num(groups['all'].rmse)} m over the rebuilt rows", ""]
+    lines += markdown_table(head, rows)
+    overall = groups["all"]
+    beyond = groups[f"object beyond {NEAR_CENTRE:g} m"]
+
+    def finite(x: float) -> float | None:
+        return None if math.isnan(x) else round(x, 6)
+
+    summary: dict[str, object] = {
+        "n": overall.n,
+        "skipped": total - overall.n,
+        "skipped_reasons": dict(sorted(skipped.items())),
+        "relevant_theirs": overall.relevant_theirs,
+        "relevant_ours": overall.relevant_ours,
+        "relevant_both": overall.relevant_both,
+        "precision": finite(overall.precision),
+        "recall": finite(overall.recall),
+        "f1": finite(overall.f1),
+        "spearman": finite(overall.spearman),
+        "rmse": finite(overall.rmse),
+        "n_beyond_12_5m": beyond.n,
+        "f1_beyond_12_5m": finite(beyond.f1),
+        "spearman_beyond_12_5m": finite(beyond.spearman),
+    }
+    return "\n".join(lines), summary
+
+
+def relabel_main(args: argparse.Namespace) -> int:
+    """--relabel: rebuild, label and compare the rows of an authors' CSV."""
+    if args.dataset or args.reference or args.density:
+        fail("--relabel takes no dataset, --reference or --density")
+    try:
+        rows = read_authors_csv(args.relabel)
+    except AuthorsError as e:
+        fail(f"--relabel: {e}")
+    if len(rows) == 0:
+        fail(f"--relabel {args.relabel}: no rows")
+    config = RebuildConfig(map=args.map, junction=args.junction)
+    try:
+        result = relabel(rows, config, progress=args.progress)
+    except (MapError, AuthorsError) as e:
+        fail(f"--map {args.map} --junction {args.junction}: {e}")
+    text, summary = relabel_report(result)
+    sys.stdout.write(text + "\n")
+    if args.json:
+        sys.stdout.write(json.dumps(summary) + "\n")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
     parser = argparse.ArgumentParser(
         prog="python -m counterfactual.compare",
         description="Label distribution of a dataset, optionally beside the authors' CSV.",
+        formatter_class=DefaultsHelpFormatter,
     )
-    parser.add_argument("dataset", help="dataset directory (python -m counterfactual.generate)")
+    parser.add_argument(
+        "dataset", nargs="?", help="dataset directory (python -m counterfactual.generate)"
+    )
     parser.add_argument("--reference", help="the authors' released CSV")
     parser.add_argument(
         "--density",
@@ -231,7 +327,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         metavar=("LOW", "HIGH"),
         help="also summarise the runs with a density [veh/km^2] in [LOW, HIGH)",
     )
+    parser.add_argument(
+        "--relabel", metavar="CSV", help="relabel the rows of a CSV in the authors' format"
+    )
+    parser.add_argument("--map", default="town01", help="--relabel: the map (default town01)")
+    parser.add_argument(
+        "--junction", default="278", help="--relabel: the paper's junction on it (default 278)"
+    )
+    parser.add_argument("--json", action="store_true", help="--relabel: also a JSON summary")
+    parser.add_argument(
+        "--progress", action="store_true", help="--relabel: a progress bar on stderr"
+    )
     args = parser.parse_args(argv)
+    if args.relabel:
+        return relabel_main(args)
+    if args.dataset is None:
+        fail("give a dataset directory, or --relabel CSV")
     table = read_dataset(args.dataset)
     if table.num_rows == 0:
         fail(f"{args.dataset}: no rows")

@@ -244,6 +244,12 @@ class LabelConfig:
     prune: bool = True
 
 
+# Bounds of a dataset's size: 10 million scenarios is 1,000 times the paper's experiment (its
+# work units and manifest fit in memory); a run holds all of its rows until its shard is written.
+MAX_SCENARIOS = 10_000_000
+MAX_SCENARIOS_PER_RUN = 10_000
+
+
 @dataclass(frozen=True)
 class GenerateConfig:
     """A whole causal dataset. Everything here determines the rows; how the work is run
@@ -251,10 +257,11 @@ class GenerateConfig:
 
     Attributes:
         map: Map name under maps/ or a path to a SUMO .net.xml.
-        scenarios: Number of scenarios (snapshots), failed ones included.
+        scenarios: Number of scenarios (snapshots), failed ones included; at most
+            MAX_SCENARIOS.
         seed: Seed of the whole dataset.
         scenarios_per_run: Snapshots taken from one simulation run; a run is one work unit
-            and one shard.
+            and one shard; at most MAX_SCENARIOS_PER_RUN.
         traffic: The SUMO traffic.
         ego: The ego's placement.
         labels: The labeller.
@@ -269,10 +276,13 @@ class GenerateConfig:
     labels: LabelConfig = field(default_factory=LabelConfig)
 
     def __post_init__(self) -> None:
-        if self.scenarios < 1:
-            raise ConfigError(f"scenarios must be >= 1, got {self.scenarios}")
-        if self.scenarios_per_run < 1:
-            raise ConfigError(f"scenarios_per_run must be >= 1, got {self.scenarios_per_run}")
+        if not 1 <= self.scenarios <= MAX_SCENARIOS:
+            raise ConfigError(f"scenarios must be in [1, {MAX_SCENARIOS}], got {self.scenarios}")
+        if not 1 <= self.scenarios_per_run <= MAX_SCENARIOS_PER_RUN:
+            raise ConfigError(
+                f"scenarios_per_run must be in [1, {MAX_SCENARIOS_PER_RUN}], "
+                f"got {self.scenarios_per_run}"
+            )
         if self.seed < 0:
             raise ConfigError(f"seed must be >= 0, got {self.seed}")
         self.traffic.validate()

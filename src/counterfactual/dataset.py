@@ -30,15 +30,17 @@ from collections import Counter, defaultdict
 from collections.abc import Callable, Generator, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 import pyarrow as pa
 
 from counterfactual import shards
 from counterfactual.config import ExecutorKind, GenerateConfig
+from counterfactual.files import SHARDS_KEY, shard_record, verified_shards
 from counterfactual.labels import Labels, label
 from counterfactual.network import edge_graph, map_area_km2, road_graph
+from counterfactual.processes import pool_worker_init
 from counterfactual.sampling import (
     EgoSample,
     SamplingError,
@@ -53,6 +55,10 @@ from planner.lanemap import load_map, resolve_map_path
 from planner.scenario import EgoState, ObjectTracks, Scenario
 
 FORMAT_VERSION = 1
+
+# A work unit and its result, for the executors (this module's and counterfactual.closed_loop's).
+U = TypeVar("U")
+R = TypeVar("R")
 
 
 class WorkerError(RuntimeError):
@@ -357,11 +363,13 @@ def run_unit(config: GenerateConfig, unit: WorkUnit) -> UnitResult:
 
 
 def local_executor(
-    fn: Callable[[WorkUnit], UnitResult], units: Sequence[WorkUnit], workers: int
-) -> Generator[UnitResult, None, None]:
+    fn: Callable[[U], R], units: Sequence[U], workers: int
+) -> Generator[R, None, None]:
     """In this process for one worker, else a pool of processes (spawned: each holds its own
     libsumo simulation); results in completion order. A worker that dies (a crash inside SUMO)
-    stops the run with WorkerError; the same command then resumes it."""
+    stops the run with WorkerError; the same command then resumes it. Workers die with this
+    process (processes.pool_worker_init) and ignore SIGINT: on Ctrl-C (or any early exit) this
+    process kills them at once; every shard written so far is kept."""
     if workers <= 1 or len(units) <= 1:
         for unit in units:
             yield fn(unit)
@@ -371,28 +379,38 @@ def local_executor(
     from concurrent.futures.process import BrokenProcessPool
 
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(min(workers, len(units)), mp_context=context) as pool:
+    before = set(multiprocessing.active_children())
+    pool = ProcessPoolExecutor(
+        min(workers, len(units)),
+        mp_context=context,
+        initializer=pool_worker_init,
+        initargs=(os.getpid(),),
+    )
+    finished = False
+    try:
         futures = [pool.submit(fn, unit) for unit in units]
-        try:
-            for future in as_completed(futures):
-                yield future.result()
-        except BrokenProcessPool as e:
-            raise WorkerError(f"a worker process died ({e}); run again to resume") from None
-        finally:
-            for future in futures:
-                future.cancel()
+        for future in as_completed(futures):
+            yield future.result()
+        finished = True
+    except BrokenProcessPool as e:
+        raise WorkerError(f"a worker process died ({e}); run again to resume") from None
+    finally:
+        if not finished:  # Ctrl-C, the generator closed early, an error: stop at once
+            for worker in set(multiprocessing.active_children()) - before:
+                worker.kill()
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _call(fn: Callable[[WorkUnit], UnitResult], unit: WorkUnit) -> UnitResult:
+def _call(fn: Callable[[U], R], unit: U) -> R:
     return fn(unit)
 
 
 def ray_executor(
-    fn: Callable[[WorkUnit], UnitResult],
-    units: Sequence[WorkUnit],
+    fn: Callable[[U], R],
+    units: Sequence[U],
     workers: int,
     address: str | None,
-) -> Generator[UnitResult, None, None]:
+) -> Generator[R, None, None]:
     """Ray tasks, one per unit (one CPU each), on a local Ray instance with `workers` CPUs or
     on the cluster at `address`; results in completion order."""
     try:
@@ -423,7 +441,7 @@ def ray_executor(
             where = f"the Ray cluster at {address}" if address else "a local Ray instance"
             raise DatasetError(f"cannot start {where}: {type(e).__name__}: {e}") from None
     try:
-        task = ray.remote(num_cpus=1)(_call)
+        task: Any = ray.remote(num_cpus=1)(_call)
         fn_ref = ray.put(fn)
         pending = [task.remote(fn_ref, unit) for unit in units]
         while pending:
@@ -508,7 +526,7 @@ def _identity(config: GenerateConfig) -> dict[str, Any]:
 
 
 def _check_directory(out: Path, identity: dict[str, Any]) -> None:
-    manifest = out / shards.MANIFEST
+    manifest = shards.manifest_path(out)
     if manifest.exists():
         existing = shards.read_json(manifest)
         old = {key: existing.get(key) for key in identity}
@@ -593,7 +611,7 @@ def generate_dataset(
         progress: A progress bar on stderr; None = only on a terminal outside CI.
 
     Returns:
-        The final manifest (also written to out/manifest.json).
+        The final manifest (also written to out/_manifest.json).
 
     Raises:
         DatasetError: out holds another dataset or is not a dataset directory; Ray is missing.
@@ -609,12 +627,17 @@ def generate_dataset(
     _check_directory(root, identity)
     root.mkdir(parents=True, exist_ok=True)
     manifest_path = root / shards.MANIFEST
-    if not manifest_path.exists():
-        shards.write_json(manifest_path, {**identity, "status": "incomplete"})
+    legacy = shards.manifest_path(root)
+    if legacy != manifest_path:  # a dataset written before the rename: resumed under the new name
+        os.replace(legacy, manifest_path)
+    previous = shards.read_json(manifest_path) if manifest_path.exists() else {}
     shards.remove_temporaries(root)
     units = work_units(config)
-    done = shards.existing_units(root)
+    records, damaged = verified_shards(root, _shard_records(previous))
+    done = {shards.shard_unit(Path(name)) for name in records}
     todo = [u for u in units if u.index not in done]
+    if todo or not previous:
+        _write_progress(manifest_path, identity, records)
     bar = _Progress(config.scenarios, sum(u.scenarios for u in units if u.index in done), progress)
     fn = functools.partial(run_unit, config)
     results = (
@@ -626,9 +649,10 @@ def generate_dataset(
     try:
         for result in results:
             t0 = time.perf_counter()
-            shards.write_shard(
-                shards.shard_path(root, result.unit.index), result.table, result.metadata()
-            )
+            path = shards.shard_path(root, result.unit.index)
+            shards.write_shard(path, result.table, result.metadata())
+            records[path.name] = shard_record(path)
+            _write_progress(manifest_path, identity, records)
             write_s += time.perf_counter() - t0
             bar.update(result.unit.scenarios, result.table.num_rows)
     finally:
@@ -646,10 +670,24 @@ def generate_dataset(
             "units_resumed": len(units) - len(todo),
             "wall_s": time.perf_counter() - started,
             "write_s": write_s,
+            "damaged_shards_regenerated": damaged,
         },
+        SHARDS_KEY: dict(sorted(records.items())),
     }
     shards.write_json(manifest_path, manifest)
     return manifest
+
+
+def _shard_records(manifest: dict[str, Any]) -> dict[str, Any]:
+    records = manifest.get(SHARDS_KEY)
+    return dict(records) if isinstance(records, dict) else {}
+
+
+def _write_progress(path: Path, identity: dict[str, Any], records: dict[str, Any]) -> None:
+    """The manifest of a run under way: its identity and the record of every shard written
+    (files.py: what a resume verifies)."""
+    progress = {**identity, "status": "incomplete", SHARDS_KEY: dict(sorted(records.items()))}
+    shards.write_json(path, progress)
 
 
 def summarise(root: Path, units: Sequence[WorkUnit]) -> dict[str, Any]:

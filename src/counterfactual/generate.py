@@ -4,16 +4,20 @@
         [--junction ID] [--workers K] [--executor local|ray] [--ray-address ADDR]
         [--scenarios-per-run R] [--progress | --no-progress]
 
-Writes DIR/shards/part-*.parquet and DIR/manifest.json (docs/counterfactual.md) and prints the
+Writes DIR/shards/part-*.parquet and DIR/_manifest.json (docs/counterfactual.md) and prints the
 manifest's counts as one JSON line on stdout. Run again with the same arguments after an
 interruption (SIGKILL included), it resumes and ends with exactly the rows of an uninterrupted
 run. --junction ID places every ego on the approaches of that junction (e.g. 278, the paper's T
 on CARLA's Town01); without it a junction is drawn per scenario. A --map path (a folder or a
 .net.xml) is recorded as an absolute path, a map name under maps/ as given. Invalid input
 (unknown map, a junction id that is not the map's or names a junction without a drivable
-approach, bad numbers, DIR holding another dataset, Ray missing or unreachable): one line
-`error: ...` on stderr, exit code 2; a worker process that died: one line, exit code 1 (run
-the same command again).
+approach, bad numbers (--scenarios above 10 million, --workers above 4 per CPU), DIR a file or
+not writable, DIR holding another dataset, Ray missing or unreachable): one line `error: ...`
+on stderr, nothing on stdout, exit code 2. A worker process that died, or every scenario
+failed: one line, exit code 1. Ctrl-C: the workers stop at once, the finished shards are kept,
+one line, exit code 130. In each case the same command resumes. Workers die with the process
+(kill -9 included). On resume every shard is checked against the manifest's record of it (rows,
+size, SHA-256; docs/counterfactual.md) and a damaged one is regenerated.
 """
 
 from __future__ import annotations
@@ -25,11 +29,15 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from counterfactual.arguments import OneLineParser
 from counterfactual.config import ConfigError, EgoConfig, ExecutorKind, GenerateConfig
 from counterfactual.dataset import WorkerError, generate_dataset
-from counterfactual.shards import DatasetError
-from planner.cli import fail
+from counterfactual.files import PathError, check_output_dir, one_line
+from counterfactual.shards import MANIFEST, DatasetError, existing_units
+from planner.cli import DefaultsHelpFormatter, fail
 from planner.lanemap import MapError, resolve_map_path
+
+MAX_WORKERS_PER_CPU = 4
 
 
 def map_argument(text: str) -> str:
@@ -49,9 +57,10 @@ def map_argument(text: str) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="python -m counterfactual.generate",
         description="SUMO traffic, random egos, counterfactual labels: the causal dataset.",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument(
         "--map",
@@ -90,11 +99,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="progress bar on stderr (default: on a terminal outside CI)",
     )
     args = parser.parse_args(argv)
-    if args.workers < 1:
-        fail(f"--workers must be >= 1, got {args.workers}")
+    max_workers = MAX_WORKERS_PER_CPU * (os.cpu_count() or 1)
+    if not 1 <= args.workers <= max_workers:
+        fail(f"--workers must be in [1, {max_workers}] (4 per CPU), got {args.workers}")
     if args.ray_address and args.executor != ExecutorKind.RAY.value:
         fail("--ray-address needs --executor ray")
     try:
+        check_output_dir(args.out)
         config = GenerateConfig(
             map=map_argument(args.map),
             scenarios=args.scenarios,
@@ -110,17 +121,27 @@ def main(argv: Sequence[str] | None = None) -> int:
             ray_address=args.ray_address,
             progress=args.progress,
         )
-    except (ConfigError, DatasetError, MapError) as e:
-        fail(str(e))
+    except (ConfigError, DatasetError, MapError, PathError) as e:
+        fail(one_line(e))
     except WorkerError as e:
-        fail(str(e), code=1)
+        fail(one_line(e), code=1)
+    except KeyboardInterrupt:
+        kept = len(existing_units(Path(args.out)))
+        fail(f"interrupted: {kept} shards kept in {args.out}; run the same command to resume", 130)
     counts = manifest["counts"]
+    if counts["scenarios"] and counts["failed"] == counts["scenarios"]:
+        first = manifest["failures"][0]
+        fail(
+            f"all {counts['scenarios']} scenarios failed, no rows (the first at stage "
+            f"{first['stage']}: {one_line(first['error'])}); see {args.out}/{MANIFEST}",
+            code=1,
+        )
     json.dump({"out": str(args.out), **counts}, sys.stdout)
     sys.stdout.write("\n")
     if counts["failed"]:
         sys.stderr.write(
             f"warning: {counts['failed']} of {counts['scenarios']} scenarios failed "
-            f"(see {args.out}/manifest.json)\n"
+            f"(see {args.out}/{MANIFEST})\n"
         )
     return 0
 

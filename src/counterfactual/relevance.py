@@ -10,24 +10,29 @@ nothing on stdout, exit code 2 (as `python -m planner.plan`).
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 import types
 from collections.abc import Sequence
 
 from counterfactual.config import LabelConfig, Mode
-from counterfactual.labels import label
+from counterfactual.labels import Planner, label
 from counterfactual.labels import relevance as _relevance
-from planner.cli import load_config, load_scenario
+from planner.cli import (
+    ArgumentParser,
+    DefaultsHelpFormatter,
+    load_config,
+    load_scenario,
+    print_json,
+)
 from planner.scenario import Scenario
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="python -m counterfactual.relevance",
         description="Counterfactual relevance (ADE [m]) of each object of a scenario (JSON).",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument("scenario", help="scenario JSON file")
     parser.add_argument(
@@ -48,9 +53,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "relevance": labels.relevance(mode),
         "reference_status": reference or labels.reference_status,
     }
-    json.dump(out, sys.stdout)
-    sys.stdout.write("\n")
-    return 0
+    return print_json(out)
 
 
 class _CallableModule(types.ModuleType):
@@ -60,9 +63,13 @@ class _CallableModule(types.ModuleType):
     was bound last."""
 
     def __call__(
-        self, scenario: Scenario, mode: Mode | str = Mode.ADD, config: LabelConfig | None = None
+        self,
+        scenario: Scenario,
+        mode: Mode | str = Mode.ADD,
+        config: LabelConfig | None = None,
+        planner: Planner | None = None,
     ) -> dict[str, float]:
-        return _relevance(scenario, mode, config)
+        return _relevance(scenario, mode, config, planner)
 
 
 sys.modules[__name__].__class__ = _CallableModule

@@ -2,8 +2,13 @@
 
 Layout of a dataset directory::
 
-    DIR/manifest.json             configuration, seed, counts, package versions, timings
+    DIR/_manifest.json            configuration, seed, counts, package versions, timings
     DIR/shards/part-00000.parquet one shard per work unit (simulation run), rows in order
+
+The folder is one Parquet dataset: Parquet readers skip files whose names start with ``_`` or
+``.`` (the manifest, temporary files), so ``pandas.read_parquet(DIR)`` and
+``pyarrow.dataset.dataset(DIR)`` read the rows with no options. Datasets written before the
+manifest's rename hold ``manifest.json``; they are still read, and resuming one renames it.
 
 A shard is written to a temporary file in the same directory, flushed to disk and renamed over
 its final name (``os.replace``, atomic on POSIX), so a shard either exists complete or not at
@@ -24,7 +29,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 SHARD_DIR = "shards"
-MANIFEST = "manifest.json"
+MANIFEST = "_manifest.json"
+LEGACY_MANIFEST = "manifest.json"  # the manifest's name before it was hidden from Parquet readers
 METADATA_KEY = b"counterfactual"
 _TMP_SUFFIX = ".tmp"
 
@@ -100,6 +106,13 @@ class StaleDatasetError(DatasetError):
     labeller code (its manifest's code_sha256 differs)."""
 
 
+def manifest_path(root: Path) -> Path:
+    """The manifest of a dataset directory: DIR/_manifest.json, or DIR/manifest.json when only
+    that exists (a dataset written before the rename)."""
+    legacy = root / LEGACY_MANIFEST
+    return legacy if legacy.is_file() and not (root / MANIFEST).exists() else root / MANIFEST
+
+
 def shard_path(root: Path, unit: int) -> Path:
     """Path of a work unit's shard."""
     return root / SHARD_DIR / f"part-{unit:05d}.parquet"
@@ -136,8 +149,13 @@ def _temporary(final: Path) -> Path:
 
 def write_shard(path: Path, table: pa.Table, metadata: Mapping[str, Any]) -> None:
     """Writes a shard atomically (temporary file, fsync, rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
     table = table.cast(SCHEMA).replace_schema_metadata({METADATA_KEY: json.dumps(metadata)})
+    write_parquet(path, table)
+
+
+def write_parquet(path: Path, table: pa.Table) -> None:
+    """Writes any table to a Parquet file atomically (temporary file, fsync, rename)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = _temporary(path)
     try:
         pq.write_table(table, tmp, compression="zstd")
@@ -179,7 +197,9 @@ def remove_dataset(root: Path) -> None:
         return p.name.startswith(".") and p.name.endswith(_TMP_SUFFIX)
 
     others = [
-        p.name for p in root.iterdir() if p.name not in (MANIFEST, SHARD_DIR) and not temporary(p)
+        p.name
+        for p in root.iterdir()
+        if p.name not in (MANIFEST, LEGACY_MANIFEST, SHARD_DIR) and not temporary(p)
     ]
     if folder.is_dir():
         others += [
@@ -198,6 +218,7 @@ def remove_dataset(root: Path) -> None:
             shard.unlink()
         folder.rmdir()
     (root / MANIFEST).unlink(missing_ok=True)
+    (root / LEGACY_MANIFEST).unlink(missing_ok=True)
     root.rmdir()
 
 
@@ -237,6 +258,9 @@ def read_dataset(root: str | Path) -> pa.Table:
 
     Returns:
         One table with SCHEMA (no shard metadata).
+
+    Raises:
+        DatasetError: a shard is unreadable or not of SCHEMA (one line).
     """
     root = Path(root)
     folder = root / SHARD_DIR if (root / SHARD_DIR).is_dir() else root
@@ -244,7 +268,26 @@ def read_dataset(root: str | Path) -> pa.Table:
         (p for p in folder.glob("part-*.parquet") if shard_unit(p) is not None),
         key=lambda p: shard_unit(p) or 0,
     )
-    tables = [pq.read_table(p).replace_schema_metadata(None) for p in paths]
+    tables = [read_shard(p) for p in paths]
     if not tables:
         return SCHEMA.empty_table()
     return pa.concat_tables(tables)
+
+
+def read_shard(path: Path) -> pa.Table:
+    """A shard's rows (no metadata).
+
+    Raises:
+        DatasetError: it is unreadable (truncated, not Parquet) or its columns are not
+            SCHEMA's (one line naming the missing or other columns).
+    """
+    from counterfactual.files import one_line, schema_problem
+
+    try:
+        table = pq.read_table(path)
+    except (OSError, pa.ArrowException) as e:
+        raise DatasetError(f"{path}: unreadable shard: {one_line(e)}") from None
+    problem = schema_problem(table.schema)
+    if problem:
+        raise DatasetError(f"{path}: not a shard of this dataset ({problem})")
+    return table.replace_schema_metadata(None)

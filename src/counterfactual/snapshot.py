@@ -64,3 +64,59 @@ class Snapshot:
             raise ValueError(f"Snapshot.future_xy must have shape ({n}, K, 2)")
         if self.future_valid.shape != self.future_xy.shape[:2]:
             raise ValueError("Snapshot.future_valid must have shape (N, K)")
+
+
+@dataclass(frozen=True)
+class VehicleStates:
+    """The SUMO vehicles but the ego at one time (centres, radians), N vehicles.
+
+    Attributes:
+        time: Simulation time [s].
+        ids: (N,) vehicle ids.
+        lane_ids: (N,) the lane each is on (internal lanes included).
+        lane_s: (N,) the centre's arc length along that lane [m] (front position minus half the
+            length: < 0 just after the front entered the lane).
+        x: (N,) centre x [m].
+        y: (N,) centre y [m].
+        heading: (N,) [rad], 0 = +x, counter-clockwise.
+        speed: (N,) [m/s] >= 0.
+        length: (N,) [m].
+        width: (N,) [m].
+        route_ahead: (N,) the edges of each vehicle's route after the one it is on (or, on an
+            internal lane, after the one it came from).
+    """
+
+    time: float
+    ids: tuple[str, ...]
+    lane_ids: tuple[str, ...]
+    lane_s: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    route_ahead: tuple[tuple[str, ...], ...]
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def snapshot(self, object_class: str) -> Snapshot:
+        """These states as a Snapshot without futures (K = 0), for ego sampling."""
+        n = len(self.ids)
+        return Snapshot(
+            time=self.time,
+            ids=self.ids,
+            classes=(object_class,) * n,
+            lane_ids=self.lane_ids,
+            lane_s=self.lane_s,
+            x=self.x,
+            y=self.y,
+            heading=self.heading,
+            speed=self.speed,
+            length=self.length,
+            width=self.width,
+            future_dt=0.5,
+            future_xy=np.zeros((n, 0, 2)),
+            future_valid=np.zeros((n, 0), dtype=bool),
+        )

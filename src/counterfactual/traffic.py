@@ -47,7 +47,7 @@ import numpy as np
 
 from counterfactual.config import TrafficConfig, VehicleType
 from counterfactual.network import EdgeGraph
-from counterfactual.snapshot import Snapshot
+from counterfactual.snapshot import Snapshot, VehicleStates
 
 # libsumo prints a warning about the installed pyarrow version on import (harmless: we do not
 # use SUMO's Parquet output).
@@ -323,3 +323,215 @@ class _Run:
             future_xy=future,
             future_valid=valid,
         )
+
+
+# ---------------------------------------------------------------------------------------------
+# Closed loop: the simulation stepped one SUMO step at a time, with the ego as a SUMO vehicle
+# (counterfactual.closed_loop). Everything it hands out is numpy and frozen dataclasses.
+
+EGO_ID = "ego"
+EGO_TYPE = "ego_car"
+
+
+@dataclass(frozen=True)
+class ScriptedVehicle:
+    """A vehicle placed by hand (tests and hand-made scenes) instead of random traffic.
+
+    Attributes:
+        id: Its SUMO id.
+        route: The edges it drives.
+        depart_pos: Front-bumper position on the first edge's lane 0 [m].
+        depart_speed: [m/s].
+    """
+
+    id: str
+    route: tuple[str, ...]
+    depart_pos: float
+    depart_speed: float
+
+
+@dataclass(frozen=True)
+class EgoVehicle:
+    """The ego as SUMO sees it.
+
+    Attributes:
+        route: The normal edges of its planned route.
+        lane_index: Index of its start lane within the first edge.
+        length: Box length [m].
+        width: Box width [m].
+    """
+
+    route: tuple[str, ...]
+    lane_index: int
+    length: float
+    width: float
+
+
+def _sumo_pose(x: float, y: float, heading: float, length: float) -> tuple[float, float, float]:
+    """A box centre (x, y) [m] and heading [rad] as SUMO's front bumper and compass angle
+    [deg] (the inverse of the conversion in the module docstring)."""
+    fx = x + 0.5 * length * math.cos(heading)
+    fy = y + 0.5 * length * math.sin(heading)
+    return fx, fy, (90.0 - math.degrees(heading)) % 360.0
+
+
+class LiveTraffic:
+    """One simulation run stepped by hand, with the ego as a SUMO vehicle that the other
+    vehicles see and react to (a context manager: SUMO is closed on exit).
+
+    Random traffic as `simulate` makes it (fill, top-up at the entries every sample period,
+    warm-up), or none and only `scripted` vehicles. The ego is moved by `move_ego`
+    (libsumo's moveToXY onto its route, its speed set, SUMO's own safety checks and lane
+    changes off), so its position is the planner's.
+    """
+
+    def __init__(
+        self,
+        net_path: Path,
+        edges: EdgeGraph,
+        config: TrafficConfig,
+        vehicles: int,
+        seed: int,
+        rng: np.random.Generator,
+    ) -> None:
+        config.validate()
+        self.net_path = net_path
+        self.edges = edges
+        self.config = config
+        self.vehicles = vehicles
+        self.seed = seed
+        self.rng = rng
+        self.steps = 0
+        self.ego: EgoVehicle | None = None
+        self._run: _Run | None = None
+
+    def __enter__(self) -> LiveTraffic:
+        try:
+            libsumo.start(sumo_command(self.net_path, self.config, self.seed))
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO did not start: {e}") from e
+        try:
+            self._run = _Run(self.edges, self.config, self.rng, self.vehicles)
+        except _SUMO_ERRORS as e:
+            self.close()
+            raise TrafficError(f"SUMO failed at set-up: {e}") from e
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Closes SUMO (again: harmless)."""
+        with contextlib.suppress(*_SUMO_ERRORS):
+            libsumo.close()
+
+    @property
+    def run(self) -> _Run:
+        if self._run is None:
+            raise TrafficError("the simulation is not running (use LiveTraffic as a context)")
+        return self._run
+
+    def warm_up(self) -> None:
+        """Random traffic: fill and warm up as `simulate` does (nothing with 0 vehicles but
+        one sample period)."""
+        try:
+            self.run.warm_up()
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO failed at t = {_time():.1f} s: {e}") from e
+
+    def add_scripted(self, vehicles: tuple[ScriptedVehicle, ...]) -> None:
+        """Adds hand-placed vehicles (inserted at the next step)."""
+        run = self.run
+        try:
+            for v in vehicles:
+                libsumo.route.add(f"r_{v.id}", list(v.route))
+                libsumo.vehicle.add(
+                    v.id,
+                    f"r_{v.id}",
+                    typeID=run.config.vehicle.id,
+                    departLane="0",
+                    departPos=repr(v.depart_pos),
+                    departSpeed=repr(v.depart_speed),
+                )
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO refused a scripted vehicle: {e}") from e
+
+    def insert_ego(self, ego: EgoVehicle) -> None:
+        """Adds the ego on its route; its first `move_ego` places it."""
+        vt = libsumo.vehicletype
+        try:
+            vt.copy(self.config.vehicle.id, EGO_TYPE)
+            vt.setLength(EGO_TYPE, ego.length)
+            vt.setWidth(EGO_TYPE, ego.width)
+            libsumo.route.add(f"r_{EGO_ID}", list(ego.route))
+            libsumo.vehicle.add(
+                EGO_ID,
+                f"r_{EGO_ID}",
+                typeID=EGO_TYPE,
+                departLane=str(ego.lane_index),
+                departPos="0",
+                departSpeed="0",
+            )
+            libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO refused the ego: {e}") from e
+        self.ego = ego
+
+    def move_ego(self, x: float, y: float, heading: float, speed: float) -> None:
+        """Places the ego's box centre at (x, y) [m] with heading [rad] and speed [m/s] at the
+        next step (onto its route: keepRoute=1)."""
+        if self.ego is None:
+            raise TrafficError("move_ego before insert_ego")
+        fx, fy, angle = _sumo_pose(x, y, heading, self.ego.length)
+        try:
+            libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=1)
+            libsumo.vehicle.setSpeed(EGO_ID, max(speed, 0.0))
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO could not move the ego at t = {_time():.1f} s: {e}") from e
+
+    def step(self) -> None:
+        """One SUMO step (TrafficConfig.step_length); the random traffic is topped up at every
+        sample period."""
+        try:
+            libsumo.simulationStep()
+            self.steps += 1
+            if self.steps % self.config.steps_per_sample == 0:
+                self.run.top_up()
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO failed at t = {_time():.1f} s: {e}") from e
+
+    def states(self) -> VehicleStates:
+        """Every vehicle but the ego now."""
+        try:
+            sample = self.run.sample()
+            v = libsumo.vehicle
+            keep = [i for i, vid in enumerate(sample.ids) if vid != EGO_ID]
+            ahead = []
+            for i in keep:
+                vid = sample.ids[i]
+                route = v.getRoute(vid)
+                ahead.append(tuple(route[v.getRouteIndex(vid) + 1 :]))
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO failed at t = {_time():.1f} s: {e}") from e
+        idx = np.array(keep, dtype=int)
+        return VehicleStates(
+            time=sample.time,
+            ids=tuple(sample.ids[i] for i in keep),
+            lane_ids=tuple(sample.lane_ids[i] for i in keep),
+            lane_s=sample.lane_s[idx],
+            x=sample.x[idx],
+            y=sample.y[idx],
+            heading=sample.heading[idx],
+            speed=sample.speed[idx],
+            length=sample.length[idx],
+            width=sample.width[idx],
+            route_ahead=tuple(ahead),
+        )
+
+    def ego_in_network(self) -> bool:
+        """Whether SUMO has the ego on the road."""
+        try:
+            return EGO_ID in libsumo.vehicle.getIDList()
+        except _SUMO_ERRORS as e:
+            raise TrafficError(f"SUMO failed at t = {_time():.1f} s: {e}") from e

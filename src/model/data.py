@@ -3,8 +3,9 @@ matrix, the labels, and the 80/20 split grouped by scenario.
 
 Two sources:
 
-- a dataset directory written by `python -m counterfactual.generate` (manifest.json and
-  shards/): rows become ObjectRows, any feature set can be computed;
+- a dataset directory written by `python -m counterfactual.generate` (_manifest.json, or
+  manifest.json before the rename, and shards/): rows become ObjectRows, any feature set can
+  be computed;
 - a CSV with the authors' released column names (PAPER_FEATURES plus `relevance`, e.g. their
   `data/Town01_intersection.csv`): the paper's features are the columns themselves. The CSV has
   no scenario id; rows with the same ego and goal columns are one scenario.
@@ -13,7 +14,7 @@ Two sources:
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -53,6 +54,9 @@ class LabelledData:
         ego_speed: (N,) [m/s].
         source: 'dataset' or 'authors_csv'.
         manifest: The dataset's manifest (config, counts, versions), or None for a CSV.
+        baseline_columns: What the trivial predictors of model.ranking score by, those the
+            source holds: "obj_junction_distance_m", "ego_object_distance_m" [m] and
+            "relevance_remove" (the remove-one labels [m]), each (N,).
     """
 
     features: np.ndarray
@@ -65,6 +69,7 @@ class LabelledData:
     ego_speed: np.ndarray
     source: str
     manifest: dict[str, Any] | None
+    baseline_columns: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return len(self.relevance)
@@ -82,6 +87,7 @@ class LabelledData:
             ego_speed=self.ego_speed[mask],
             source=self.source,
             manifest=self.manifest,
+            baseline_columns={k: v[mask] for k, v in self.baseline_columns.items()},
         )
 
 
@@ -91,7 +97,7 @@ def load_data(
     """Reads a dataset directory or an authors'-columns CSV and computes the features.
 
     Args:
-        path: Dataset directory (manifest.json, shards/) or a .csv file.
+        path: Dataset directory (_manifest.json, shards/) or a .csv file.
         feature_set: paper or extended (a CSV supports only paper).
         cfg: Feature extraction settings.
 
@@ -112,18 +118,31 @@ def load_data(
 def read_rows(path: Path) -> tuple[pa.Table, dict[str, Any]]:
     """The rows and manifest of a dataset directory (DataError when it is not one)."""
     from counterfactual import DatasetError, read_dataset
+    from counterfactual.files import check_recorded_shards, one_line
+    from counterfactual.shards import MANIFEST
+    from counterfactual.shards import manifest_path as find_manifest
 
-    manifest_path = path / "manifest.json"
+    manifest_path = find_manifest(path)
     if not manifest_path.is_file():
-        raise DataError(f"{path}: no manifest.json (not a dataset of counterfactual.generate)")
+        raise DataError(f"{path}: no {MANIFEST} (not a dataset of counterfactual.generate)")
     try:
         manifest = json.loads(manifest_path.read_text())
+        if not isinstance(manifest, dict):
+            raise DatasetError(f"{manifest_path} is not a JSON object")
+        check_recorded_shards(path, _shard_records(manifest))
         table = read_dataset(path)
     except (OSError, ValueError, DatasetError, pa.ArrowException) as e:
-        raise DataError(f"{path}: cannot read the dataset: {e}") from None
+        raise DataError(f"{path}: cannot read the dataset: {one_line(e)}") from None
     if table.num_rows == 0:
         raise DataError(f"{path}: the dataset has no rows")
     return table, manifest
+
+
+def _shard_records(manifest: dict[str, Any]) -> dict[str, Any]:
+    from counterfactual.files import SHARDS_KEY
+
+    records = manifest.get(SHARDS_KEY)
+    return records if isinstance(records, dict) else {}
 
 
 def _load_dataset(path: Path, kind: FeatureSet, cfg: FeatureConfig) -> LabelledData:
@@ -140,6 +159,12 @@ def _load_dataset(path: Path, kind: FeatureSet, cfg: FeatureConfig) -> LabelledD
     side_o = features[:, names.index("obj_initial_angle")]
     provenance = ("config", "counts", "versions", "map_sha256", "code_sha256")
     kept = {k: manifest[k] for k in provenance if k in manifest}
+    baselines = {
+        "obj_junction_distance_m": features[:, names.index("obj_initial_distance")],
+        "ego_object_distance_m": np.hypot(*(rows.obj_xy - rows.ego_xy).T),
+    }
+    if "relevance_remove" in table.column_names:
+        baselines["relevance_remove"] = np.asarray(table["relevance_remove"].to_numpy(), float)
     return LabelledData(
         features=features,
         names=names,
@@ -151,6 +176,7 @@ def _load_dataset(path: Path, kind: FeatureSet, cfg: FeatureConfig) -> LabelledD
         ego_speed=rows.ego_speed,
         source="dataset",
         manifest={"path": str(path.resolve()), **kept},
+        baseline_columns=baselines,
     )
 
 
@@ -188,7 +214,29 @@ def _load_csv(path: Path, kind: FeatureSet) -> LabelledData:
         ego_speed=columns["ego_speed"],
         source="authors_csv",
         manifest=None,
+        baseline_columns={"obj_junction_distance_m": columns["obj_initial_distance"]},
     )
+
+
+def check_labels(relevance: np.ndarray, what: str, learnable: bool = False) -> None:
+    """Labels [m] that can be scored (all finite) or learnt from (also not all equal).
+
+    Args:
+        relevance: (N,) labels.
+        what: The data's name in the message.
+        learnable: Also refuse constant labels (training: nothing to learn).
+
+    Raises:
+        DataError: one line saying how many labels are NaN or infinite, or that all are equal.
+    """
+    bad = int(np.count_nonzero(~np.isfinite(relevance)))
+    if bad:
+        raise DataError(f"{what}: {bad} of {len(relevance)} relevance labels are NaN or infinite")
+    if learnable and len(relevance) and float(np.ptp(relevance)) == 0.0:
+        raise DataError(
+            f"{what}: all {len(relevance)} relevance labels are {float(relevance[0]):g} m: "
+            "nothing to learn"
+        )
 
 
 def grouped_split(

@@ -1,6 +1,7 @@
 """`make demo`: the whole pipeline at a small size, everything under one folder.
 
     python -m model.demo [--out artifacts] [--scenarios 300] [--seed 0] [--workers K]
+        [--map town01_t] [--junction ID]
 
 1. generates a causal dataset (SUMO traffic, counterfactual labels): OUT/dataset;
 2. trains the paper's and our extended features on the same split: OUT/models/{paper,extended}
@@ -8,7 +9,15 @@
 3. evaluates both on the held-out scenarios: OUT/evaluation.json and
    OUT/predictions/{paper,extended}.parquet;
 4. plans the examples (planner.demo): OUT/plans;
-5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states: OUT/heatmaps.
+5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states: OUT/heatmaps (on the
+   built-in map only: their ego states are its; skipped on another --map);
+6. drives the ego in closed loop through SUMO traffic on the built-in map, 2 episodes of 10 s
+   each with all objects and with those the paper-feature model or a distance keeps
+   (counterfactual.closed_loop.tiny_run): OUT/closed_loop/report.md.
+
+--map names the map (default the built-in town01_t; `--map town01 --junction 278` is CARLA's
+Town01 at the paper's T) and --junction the junction every ego approaches (default: drawn per
+scenario).
 
 Re-running with the same arguments resumes the dataset (generated anew when another version
 of the planner or labeller made it) and redoes the rest. Prints where everything is; a
@@ -34,16 +43,25 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 MAP = "town01_t"
 
 
-def run_demo(out: Path, scenarios: int, seed: int, workers: int) -> dict[str, Any]:
-    """Runs the pipeline (module doc); returns a summary of what was written where."""
+def run_demo(
+    out: Path,
+    scenarios: int,
+    seed: int,
+    workers: int,
+    map_name: str = MAP,
+    junction: str | None = None,
+) -> dict[str, Any]:
+    """Runs the pipeline (module doc) on `map_name` (egos at `junction` when given); returns a
+    summary of what was written where."""
     from planner.demo import run_examples
 
     out.mkdir(parents=True, exist_ok=True)
     summary: dict[str, Any] = {}
 
-    t0 = step(f"1. causal dataset: {scenarios} scenarios on {MAP}")
+    at = f" at junction {junction}" if junction else ""
+    t0 = step(f"1. causal dataset: {scenarios} scenarios on {map_name}{at}")
     dataset = out / "dataset"
-    counts = generate_step(dataset, MAP, scenarios, seed, workers)["counts"]
+    counts = generate_step(dataset, map_name, scenarios, seed, workers, junction)["counts"]
     seconds = time.perf_counter() - t0
     print(f"{counts['rows']} objects in {counts['labelled']} scenarios, {seconds:.0f} s")
     summary["dataset"] = str(dataset)
@@ -66,25 +84,47 @@ def run_demo(out: Path, scenarios: int, seed: int, workers: int) -> dict[str, An
     run_examples(REPO_ROOT / "examples", out)
     summary["plans"] = str(out / "plans")
 
-    step("4. relevance heatmaps (the paper's Fig. 5 and 6)")
-    folder = out / "heatmaps"
-    draw_heatmaps(models[FeatureSet.EXTENDED], folder, MAP)
-    summary["heatmaps"] = str(folder)
+    if map_name == MAP:
+        step("4. relevance heatmaps (the paper's Fig. 5 and 6)")
+        folder = out / "heatmaps"
+        draw_heatmaps(models[FeatureSet.EXTENDED], folder, map_name)
+        summary["heatmaps"] = str(folder)
+    else:
+        step("4. relevance heatmaps: skipped (the Fig. 5 and 6 ego states are town01_t's)")
+
+    from counterfactual.closed_loop import tiny_run
+
+    step("5. closed loop: 2 episodes, all objects against the filtered ones")
+    folder = out / "closed_loop"
+    tiny_run(folder, str(summary["model_paper"]))
+    summary["closed_loop"] = str(folder / "report.md")
     return summary
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    from counterfactual import ConfigError, DatasetError
+    from counterfactual import ConfigError, DatasetError, EgoConfig
+    from counterfactual.sampling import ego_junctions
     from model.data import DataError
     from model.inference import ModelError
-    from planner.cli import fail
+    from planner.cli import DefaultsHelpFormatter, fail
+    from planner.lanemap import MapError, load_map
 
-    parser = argparse.ArgumentParser(prog="python -m model.demo", description=__doc__)
-    parser.add_argument("--out", default=str(REPO_ROOT / "artifacts"), type=Path)
-    parser.add_argument("--scenarios", type=int, default=300, help="dataset size")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser = argparse.ArgumentParser(
+        prog="python -m model.demo",
+        description=__doc__,
+        formatter_class=DefaultsHelpFormatter,
+    )
+    parser.add_argument("--out", default=REPO_ROOT / "artifacts", type=Path, help="folder")
+    parser.add_argument("--scenarios", type=int, default=300, help="dataset size [scenarios]")
+    parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    parser.add_argument(
+        "--workers", type=int, default=os.cpu_count() or 1, help="processes (default: the CPUs)"
+    )
+    parser.add_argument("--map", default=MAP, help="map name or .net.xml")
+    parser.add_argument(
+        "--junction", metavar="ID", help="junction every ego approaches (default: drawn)"
+    )
     args = parser.parse_args(argv)
     if args.scenarios < 10:
         fail(f"--scenarios must be >= 10, got {args.scenarios}")
@@ -92,9 +132,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         fail(f"--workers must be >= 1, got {args.workers}")
     if args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out} is not a directory")
+    try:
+        ego_junctions(load_map(args.map), args.map, EgoConfig(junction=args.junction))
+    except (MapError, ConfigError) as e:
+        fail(str(e))
     start = time.perf_counter()
     try:
-        summary = run_demo(args.out, args.scenarios, args.seed, args.workers)
+        summary = run_demo(
+            args.out, args.scenarios, args.seed, args.workers, args.map, args.junction
+        )
     except (DatasetError, ConfigError, DataError, ModelError) as e:
         fail(str(e))
     print(f"\n== done in {time.perf_counter() - start:.0f} s; everything is under {args.out}:")

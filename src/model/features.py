@@ -32,6 +32,7 @@ from model.config import FeatureConfig, FeatureSet
 from planner import EgoState, Scenario, plan
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap, load_map
+from planner.scenario import interpolate_knots
 
 PAPER_FEATURES: tuple[str, ...] = (
     "ego_distance",
@@ -439,6 +440,49 @@ def paper_features(
         "obj_final_distance": dist(final),
         "obj_final_angle": side(final),
     }
+
+
+def scene_paper_features(
+    scenario: Scenario, junction_xy: np.ndarray, arms: np.ndarray
+) -> np.ndarray:
+    """The paper's features of one scene's objects, as paper_features gives them for the
+    scene's rows (ObjectRows.from_scenario), in fewer steps: the per-frame call's form.
+
+    Args:
+        scenario: The scene (N objects).
+        junction_xy: (2,) centre [m] of the junction the features are centred on.
+        arms: Its arm directions [rad] (junction_arms).
+
+    Returns:
+        (N, 12) float64, columns PAPER_FEATURES.
+    """
+    ego, objs = scenario.ego, scenario.objects
+    n = len(objs)
+    t = np.array([TRAJ_STEPS * TRAJ_DT])  # the last point, 10 s
+    dt = np.asarray(objs.traj_dt, float)
+    if n and (dt == dt[0]).all():  # one step for all: positions_at's one interpolation
+        final = interpolate_knots(objs.knots, float(dt[0]), t)[0][:, 0]
+    else:
+        final = objs.positions_at(t)[:, 0]  # (N, 2)
+    points = np.empty((2 + 2 * n, 2))
+    points[0] = ego.x, ego.y
+    points[1] = ego.goal_x, ego.goal_y
+    points[2 : 2 + n, 0] = objs.x
+    points[2 : 2 + n, 1] = objs.y
+    points[2 + n :] = final
+    centre = np.asarray(junction_xy, float)
+    dist = np.asarray(np.hypot(*(points - centre).T))
+    side = side_index(points, centre, arms)
+    bins = heading_bin(np.concatenate([[ego.heading], np.asarray(objs.heading, float)]))
+    out = np.empty((n, len(PAPER_FEATURES)))
+    out[:, :6] = (dist[0], side[0], float(ego.speed), bins[0], dist[1], side[1])
+    out[:, 6] = dist[2 : 2 + n]
+    out[:, 7] = side[2 : 2 + n]
+    out[:, 8] = bins[1:]
+    out[:, 9] = objs.speed
+    out[:, 10] = dist[2 + n :]
+    out[:, 11] = side[2 + n :]
+    return out
 
 
 def _arms_per_row(

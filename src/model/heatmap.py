@@ -20,7 +20,11 @@ off the road and under the ego.
 The PNG draws the road, the ego and its goal, and the cells on a colour scale in metres. The
 grid file holds x_edges (NX+1,), y_edges (NY+1,) and relevance (NX, NY) for the cell
 [x_edges[i], x_edges[i+1]) x [y_edges[j], y_edges[j+1]). Prints one JSON line (files, cell and
-hypothetical counts, the maximum, build times). Invalid input: `error: ...` on stderr, exit 2.
+hypothetical counts, the maximum, build times; the files as written: matplotlib adds .png to a
+--out without a suffix, numpy .npz to a --grid without it). Invalid input (a grid of more than
+4 million cells, --out an existing directory or a suffix matplotlib cannot write, a folder
+that cannot be written: checked before any work): `error: ...` on stderr, nothing on
+stdout, exit 2.
 
 Speed: the hypothetical objects of a map window are built once (vectorised along the lanes'
 shapes) and kept by :class:`HeatmapBuilder`; their features are kept per ego pose, so that a
@@ -29,7 +33,6 @@ repeated heatmap of the same ego costs one batch prediction.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import sys
@@ -42,6 +45,8 @@ from typing import Any
 
 import numpy as np
 
+from counterfactual.arguments import OneLineParser
+from counterfactual.files import PathError, check_output_file, one_line
 from counterfactual.sampling import within_clearance
 from model.config import HeatmapConfig
 from model.features import ObjectRows, select_junction
@@ -50,6 +55,9 @@ from planner.lanemap import Lane, LaneMap, load_map
 from planner.scenario import EgoState
 
 _FEATURE_CACHE_SIZE = 16
+# Cells of a heatmap's window: 2,000 x 2,000 (e.g. 4 km square at 2 m); the window's centres,
+# road mask and values take ~100 MB, and a finer or wider grid is refused before any work.
+MAX_GRID_CELLS = 4_000_000
 _KMH = 1.0 / 3.6  # [m/s] per km/h
 
 # The ego states of the paper's Fig. 5 (from the top going straight at 50 and 20 km/h) and
@@ -139,6 +147,11 @@ def road_cells(lane_map: LaneMap, centre: np.ndarray, cfg: HeatmapConfig) -> Roa
     """The cells of the window around `centre` whose centre lies in a lane."""
     import shapely
 
+    if grid_cells(cfg.half_extent, cfg.cell) > MAX_GRID_CELLS:
+        raise ValueError(
+            f"a half-extent of {cfg.half_extent:g} m at {cfg.cell:g} m cells makes "
+            f"{grid_cells(cfg.half_extent, cfg.cell):,} cells, at most {MAX_GRID_CELLS:,}"
+        )
     n = max(1, math.ceil(cfg.half_extent / cfg.cell))
     x_edges = centre[0] + cfg.cell * np.arange(-n, n + 1)
     y_edges = centre[1] + cfg.cell * np.arange(-n, n + 1)
@@ -445,14 +458,59 @@ def draw_paper_figures(
     return report
 
 
+def grid_cells(half_extent: float, cell: float) -> int:
+    """Cells of the square window of half-size `half_extent` [m] in cells of `cell` [m]."""
+    return (2 * max(1, math.ceil(half_extent / cell))) ** 2
+
+
+def figure_path(out: str | Path) -> Path:
+    """The file a figure is written to (matplotlib adds '.png' to a name without a suffix),
+    checked before any work.
+
+    Raises:
+        ValueError: a suffix matplotlib cannot write.
+        counterfactual.files.PathError: a directory, or a folder that cannot be written.
+    """
+    path = Path(out)
+    if path.is_dir():
+        raise PathError(f"--out {path}: is a directory, expected a file name such as {path}.png")
+    if not path.suffix:
+        path = path.with_name(path.name + ".png")
+    from matplotlib.figure import Figure
+
+    formats = Figure().canvas.get_supported_filetypes()
+    if path.suffix.lower().lstrip(".") not in formats:
+        raise ValueError(
+            f"--out {out}: cannot write {path.suffix} figures (use one of "
+            f"{', '.join('.' + f for f in sorted(formats))})"
+        )
+    return check_output_file(path, "--out")
+
+
+def npz_path(out: str | Path) -> Path:
+    """The file numpy's savez writes for `out` (it adds '.npz' when missing), checked.
+
+    Raises:
+        counterfactual.files.PathError: a directory, or a folder that cannot be written.
+    """
+    path = Path(out)
+    if path.is_dir():
+        raise PathError(f"--grid {path}: is a directory, expected a file name such as {path}.npz")
+    if path.suffix != ".npz":
+        path = path.with_name(path.name + ".npz")
+    return check_output_file(path, "--grid")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
     from model.inference import ModelError
-    from planner.cli import fail, load_scenario
+    from planner.cli import DefaultsHelpFormatter, fail, load_scenario
     from planner.route import RouteError
 
-    parser = argparse.ArgumentParser(
-        prog="python -m model.heatmap", description="Relevance heatmap of one ego state."
+    parser = OneLineParser(
+        prog="python -m model.heatmap",
+        description="Relevance heatmap of one ego state.",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument("scenario", help="scenario JSON (the ego; its objects are ignored)")
     parser.add_argument("--model", required=True, help="model directory (model.train)")
@@ -474,6 +532,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         fail(f"--cell must be > 0, got {args.cell}")
     if not (math.isfinite(args.extent) and args.extent >= args.cell):
         fail(f"--extent must be >= --cell, got {args.extent}")
+    if grid_cells(args.extent, args.cell) > MAX_GRID_CELLS:
+        fail(
+            f"--extent {args.extent:g} at --cell {args.cell:g} makes "
+            f"{grid_cells(args.extent, args.cell):,} cells, at most {MAX_GRID_CELLS:,}"
+        )
+    try:
+        png = figure_path(args.out)
+        grid_file = npz_path(args.grid) if args.grid else None
+    except (PathError, ValueError) as e:
+        fail(one_line(e))
     scenario = load_scenario(args.scenario)
     try:
         model = RelevanceModel.load(args.model)
@@ -489,14 +557,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         t2 = time.perf_counter()
     except (RouteError, ValueError) as e:
         fail(str(e))
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    plot_heatmap(grid, scenario.map, scenario.ego, args.out, title=args.title)
-    if args.grid:
-        grid.save(args.grid)
+    try:
+        png.parent.mkdir(parents=True, exist_ok=True)
+        plot_heatmap(grid, scenario.map, scenario.ego, png, title=args.title)
+        if grid_file is not None:
+            grid_file.parent.mkdir(parents=True, exist_ok=True)
+            grid.save(grid_file)
+    except OSError as e:
+        fail(f"cannot write the heatmap: {e.strerror or one_line(e)}")
     road = np.isfinite(grid.relevance)
     out = {
-        "png": str(args.out),
-        "grid": args.grid,
+        "png": str(png),
+        "grid": None if grid_file is None else str(grid_file),
         "road_cells": int(road.sum()),
         "hypotheticals": grid.hypotheticals,
         "max_relevance_m": float(np.nanmax(grid.relevance)) if road.any() else 0.0,

@@ -8,7 +8,14 @@ A model directory holds:
     probe.npz       a few feature rows and LightGBM's own predictions for them
     metrics.json    test metrics (written by model.train)
     compiled-*.so   optional: the trees compiled to machine code by lleaves, for this CPU
-                    (inlined, or plain: a quicker compile, slower predictions)
+                    (inlined, or plain: a quicker compile, slower predictions), each with
+                    its record compiled-*.so.json (size, SHA-256, model) written at compile
+                    time
+
+Every file is trusted by its content, not its name (model/files.py): model.txt's SHA-256 and
+structure are checked before LightGBM parses it, the metadata's fields by type and range, the
+probe's array headers before they are read, and a compiled file is loaded only when it is the
+one its record describes; one that is not is deleted and compiled again.
 
 Predictions use the compiled trees when their file matches the model and the CPU (checked
 against the probe rows at load; the inlined file when both exist), else LightGBM's own
@@ -26,9 +33,28 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from counterfactual.files import one_line
 from model.config import FeatureConfig, FeatureSet
-from model.features import FeatureError, ObjectRows, compute_features, feature_names
+from model.ego_cache import EgoCache
+from model.features import (
+    FeatureError,
+    ObjectRows,
+    compute_features,
+    feature_names,
+    junction_arms,
+    scene_paper_features,
+)
+from model.files import (
+    ModelFileError,
+    check_metadata,
+    compiled_is_trusted,
+    read_model_text,
+    read_probe,
+    record_compiled,
+    remove_compiled,
+)
 from planner import Scenario
+from planner.lanemap import load_map
 
 MODEL_FILE = "model.txt"
 METADATA_FILE = "metadata.json"
@@ -37,6 +63,7 @@ METRICS_FILE = "metrics.json"
 FORMAT_VERSION = 1
 _PROBE_TOLERANCE = 1e-9  # [m] compiled vs LightGBM predictions
 _PARALLEL_ROWS = 4096  # batches at least this large use both cores
+_MAX_METADATA_BYTES = 64 << 20  # [bytes]
 
 
 class ModelError(ValueError):
@@ -111,23 +138,31 @@ def compile_model(model_dir: str | Path, inline: bool = True) -> Path:
     """
     folder = Path(model_dir)
     meta = _read_metadata(folder)
+    _check_model_file(folder, meta)
     try:
         import lleaves
     except ImportError:
         raise ModelError("compiling the trees needs lleaves: pip install lleaves") from None
     target = folder / compiled_name(meta["model_sha256"], inline)
     tmp = target.with_name(f".{target.name}.tmp")
+    tmp.unlink(missing_ok=True)
+    remove_compiled(target)
     compiled = lleaves.Model(model_file=str(folder / MODEL_FILE))
     compiled.compile(cache=str(tmp), finline=inline)
     tmp.replace(target)
-    predictor = CompiledPredictor(_load_compiled(folder, target))
-    _check_probe(folder, predictor, target.name)
+    record_compiled(target, meta["model_sha256"])
+    predictor = CompiledPredictor(_load_compiled(folder, target, meta["model_sha256"]))
+    _check_probe(folder, predictor, target.name, len(meta["feature_names"]))
     return target
 
 
-def _load_compiled(folder: Path, path: Path) -> Any:
+def _load_compiled(folder: Path, path: Path, model_sha256: str) -> Any:
+    """The compiled trees of `path`, loaded into this process only when the file is the one
+    recorded when it was compiled (files.compiled_is_trusted)."""
     import lleaves
 
+    if not compiled_is_trusted(path, model_sha256):
+        raise ModelError(f"{path}: not the compiled trees recorded for this model")
     compiled = lleaves.Model(model_file=str(folder / MODEL_FILE))
     compiled.compile(cache=str(path))
     return compiled
@@ -144,31 +179,66 @@ def _read_metadata(folder: Path) -> dict[str, Any]:
         raise ModelError(f"{folder}: no such model directory")
     path = folder / METADATA_FILE
     try:
-        meta = json.loads(path.read_text())
+        if path.stat().st_size > _MAX_METADATA_BYTES:
+            raise ModelError(f"{path}: corrupt metadata: larger than {_MAX_METADATA_BYTES} bytes")
+        meta = json.loads(path.read_bytes().decode("utf-8"))
     except OSError:
         raise ModelError(f"{folder}: no {METADATA_FILE} (not a model of model.train)") from None
-    except ValueError as e:
-        raise ModelError(f"{path}: corrupt metadata: {e}") from None
-    needed = ("format", "feature_set", "feature_names", "model_sha256", "relevant_threshold")
-    if not isinstance(meta, dict) or any(k not in meta for k in needed):
-        raise ModelError(f"{path}: metadata lacks one of {', '.join(needed)}")
-    if meta["format"] != FORMAT_VERSION:
-        raise ModelError(f"{path}: model format {meta['format']}, expected {FORMAT_VERSION}")
-    return meta
+    except (ValueError, RecursionError) as e:  # UnicodeDecodeError is a ValueError
+        raise ModelError(f"{path}: corrupt metadata: {one_line(e)}") from None
+    try:
+        check_metadata(meta, FORMAT_VERSION)
+    except ModelFileError as e:
+        raise ModelError(f"{path}: {e}") from None
+    return dict(meta)
 
 
-def _check_probe(folder: Path, predictor: Predictor, what: str) -> None:
+def _check_model_file(folder: Path, meta: dict[str, Any]) -> Path:
+    """model.txt checked by content before any parser reads it (files.read_model_text)."""
+    model_path = folder / MODEL_FILE
+    if not model_path.is_file():
+        raise ModelError(f"{folder}: no {MODEL_FILE}")
+    try:
+        read_model_text(model_path, meta["model_sha256"], len(meta["feature_names"]))
+    except ModelFileError as e:
+        raise ModelError(str(e)) from None
+    return model_path
+
+
+def _check_probe(folder: Path, predictor: Predictor, what: str, features: int) -> None:
     path = folder / PROBE_FILE
     if not path.is_file():
         return
     try:
-        with np.load(path) as probe:
-            features, expected = probe["features"], probe["predictions"]
-    except (OSError, ValueError, KeyError) as e:
-        raise ModelError(f"{path}: corrupt probe rows: {e}") from None
-    got = predictor.predict(features)
+        features_x, expected = read_probe(path, features)
+    except ModelFileError as e:
+        raise ModelError(str(e)) from None
+    got = predictor.predict(features_x)
     if got.shape != expected.shape or not np.allclose(got, expected, rtol=0, atol=1e-6):
         raise ModelError(f"{folder}: {what} does not reproduce the model's predictions")
+
+
+def _compiled_predictor(folder: Path, meta: dict[str, Any]) -> CompiledPredictor | None:
+    """The compiled trees of a model directory (the inlined file first, faster, else the
+    plain one), or None without any or without lleaves. A file that is not the one recorded
+    at compile time (truncated, overwritten, another model's) is never loaded: it is deleted
+    and compiled again (compile_model, which checks the new file against the probe rows)."""
+    import importlib.util
+
+    if importlib.util.find_spec("lleaves") is None:
+        return None
+    sha = meta["model_sha256"]
+    for inline in (True, False):
+        path = folder / compiled_name(sha, inline)
+        if not path.is_file():
+            continue
+        if not compiled_is_trusted(path, sha):
+            remove_compiled(path)
+            compile_model(folder, inline)
+        fast = CompiledPredictor(_load_compiled(folder, path, sha))
+        _check_probe(folder, fast, path.name, len(meta["feature_names"]))
+        return fast
+    return None
 
 
 class RelevanceModel:
@@ -185,6 +255,8 @@ class RelevanceModel:
         relevant_threshold: Predictions below this [m] are reported as 0.
         metadata: The model directory's metadata.
         compiled: Whether predictions use the compiled trees.
+        ego_cache: The egos' junctions and reference plans `predict` reuses from earlier
+            calls (model.ego_cache: bounded, and it never changes a prediction).
     """
 
     def __init__(
@@ -200,6 +272,7 @@ class RelevanceModel:
         self.feature_names = tuple(metadata["feature_names"])
         self.relevant_threshold = float(metadata["relevant_threshold"])
         self.compiled = compiled
+        self.ego_cache = EgoCache()
 
     @classmethod
     def load(cls, model_dir: str | Path, use_compiled: bool = True) -> RelevanceModel:
@@ -218,16 +291,10 @@ class RelevanceModel:
 
         folder = Path(model_dir)
         meta = _read_metadata(folder)
-        model_path = folder / MODEL_FILE
-        if not model_path.is_file():
-            raise ModelError(f"{folder}: no {MODEL_FILE}")
-        if sha256_of(model_path) != meta["model_sha256"]:
-            raise ModelError(
-                f"{model_path}: the model file does not match its metadata (SHA-256 differs)"
-            )
+        model_path = _check_model_file(folder, meta)
         try:
             booster = lgb.Booster(model_file=str(model_path))
-        except lgb.basic.LightGBMError as e:
+        except (lgb.basic.LightGBMError, ValueError) as e:  # ValueError: its parameters' JSON
             message = " ".join(str(e).split())
             raise ModelError(f"{model_path}: corrupt LightGBM model: {message}") from None
         names = tuple(meta["feature_names"])
@@ -248,20 +315,11 @@ class RelevanceModel:
                 f"the metadata names {len(names)}"
             )
         predictor: Predictor = LightGBMPredictor(booster)
-        _check_probe(folder, predictor, MODEL_FILE)
+        _check_probe(folder, predictor, MODEL_FILE, len(names))
         compiled = False
-        # The inlined file first (faster), else the plain one.
-        files = [folder / compiled_name(meta["model_sha256"], inline) for inline in (True, False)]
-        present = [path for path in files if path.is_file()]
-        if use_compiled and present:
-            compiled_path = present[0]
-            try:
-                fast = CompiledPredictor(_load_compiled(folder, compiled_path))
-            except ImportError:
-                fast = None
-            if fast is not None:
-                _check_probe(folder, fast, compiled_path.name)
-                predictor, compiled = fast, True
+        fast = _compiled_predictor(folder, meta) if use_compiled else None
+        if fast is not None:
+            predictor, compiled = fast, True
         return cls(predictor, meta, compiled)
 
     def predict_features(self, features: np.ndarray) -> np.ndarray:
@@ -294,6 +352,9 @@ class RelevanceModel:
     def predict(self, scenario: Scenario, junction: str | None = None) -> dict[str, float]:
         """{object id: predicted relevance [m]} of every object of a scenario.
 
+        The per-frame call: the ego's route (its junction) and, for the extended features, its
+        reference plan come from `ego_cache` when an earlier call had the same ego and goal.
+
         Args:
             scenario: The scene.
             junction: Id of the junction the features are centred on; None: the one the ego
@@ -302,6 +363,17 @@ class RelevanceModel:
         """
         if not len(scenario.objects):
             return {}
-        rows = ObjectRows.from_scenario(scenario, junction=junction)
-        values = self.predict_rows(rows)
-        return {str(oid): float(v) for oid, v in zip(rows.object_id, values, strict=True)}
+        found, centre = self.ego_cache.junction(scenario.map, scenario.ego, junction)
+        if self.feature_set is FeatureSet.PAPER:
+            arms = junction_arms(
+                load_map(scenario.map), found, self.feature_config.arm_probe_distance
+            )
+            features = scene_paper_features(scenario, centre, arms)
+            ids: Any = scenario.objects.ids
+        else:
+            rows = ObjectRows.from_scenario(scenario, junction=found)
+            motion = self.ego_cache.motion(scenario.map, scenario.ego, found)
+            features = compute_features(rows, self.feature_set, self.feature_config, motion)
+            ids = rows.object_id
+        values = self.predict_features(features)
+        return {str(oid): float(v) for oid, v in zip(ids, values, strict=True)}

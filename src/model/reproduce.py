@@ -162,6 +162,9 @@ def model_summary(result: Evaluated) -> dict[str, Any]:
         "near": regression_metrics(truth[near], predicted[near]),
         "test_ade_range_m": [float(truth.min()), float(truth.max())],
         "predicted_range_m": [float(predicted.min()), float(predicted.max())],
+        "ap_relevant": result.metrics["ap_relevant"],
+        "recall_at_1": result.metrics["recall_at_1"],
+        "recall_at_3": result.metrics["recall_at_3"],
         "num_trees": result.num_trees,
         "compiled": result.model.compiled,
         "train_s": result.train_s,
@@ -232,6 +235,7 @@ def measure_latency(
         x = np.ascontiguousarray(result.test.features[rows])
 
         def scenes_predicted(m: Any = model) -> None:
+            m.ego_cache.clear()  # each scene's first call: its route and plan are computed
             for scene in scenarios:
                 m.predict(scene)
 
@@ -420,6 +424,8 @@ def run_reproduce(
             models[FeatureSet.PAPER].test_scenarios, models[FeatureSet.EXTENDED].test_scenarios
         )
     )
+    # The trivial predictors on the same held-out rows (model.ranking).
+    report["baselines"] = models[FeatureSet.PAPER].metrics["baselines"]
 
     t0 = step(f"3. latency: model against online counterfactual analysis ({LATENCY_SCENES} scenes)")
     report["latency"] = measure_latency(table, models)
@@ -561,6 +567,40 @@ def comparison_rows(report: dict[str, Any]) -> list[tuple[str, str, str]]:
     return rows
 
 
+_BASELINE_NAMES = {
+    "remove_one": "remove-one labels",
+    "nearest_to_ego": "nearest to the ego",
+    "nearest_to_junction": "nearest to the junction",
+    "always_zero": "always zero",
+}
+
+
+def ranking_section(report: dict[str, Any]) -> list[str]:
+    """report.md's table of ranking metrics, both feature sets beside the baselines."""
+    m = report["models"]
+    rows = [
+        (f"{kind} features", r.get("ap_relevant"), r.get("recall_at_1"), r.get("recall_at_3"))
+        for kind, r in m.items()
+    ]
+    for name, label in _BASELINE_NAMES.items():
+        if name in report.get("baselines", {}):
+            b = report["baselines"][name]
+            rows.append((label, b["ap_relevant"], b["recall_at_1"], b["recall_at_3"]))
+    return [
+        "## Ranking, beside trivial predictors",
+        "",
+        "On the same held-out objects (`model.ranking`): average precision of the objects"
+        " relevant above 0.1 m, and per scene with such an object the share of its truly most"
+        " relevant 1 (3) among its 1 (3) highest scores.",
+        "",
+        *markdown_table(
+            ("predictor", "AP relevant (> 0.1 m)", "recall@1", "recall@3"),
+            [(name, _num(ap), _num(r1), _num(r3)) for name, ap, r1, r3 in rows],
+        ),
+        "",
+    ]
+
+
 def render_report(report: dict[str, Any]) -> str:
     """report.md from the report's numbers."""
     s, d, m = report["settings"], report["dataset"], report["models"]
@@ -613,6 +653,7 @@ def render_report(report: dict[str, Any]) -> str:
             ],
         ),
         "",
+        *ranking_section(report),
         "## Latency",
         "",
         f"On the {lat['objects']:,} objects of {lat['scenes']} held-out scenes. Online"
@@ -782,7 +823,7 @@ def _notes(report: dict[str, Any]) -> list[str]:
         reasons = "; ".join(f"{n} x {why}" for why, n in d["failure_reasons"].items())
         notes.append(
             f"- **Failed scenarios.** {d['failed']:,} of {d['scenarios']:,} scenarios have no"
-            f" labels ({reasons}); dataset/manifest.json lists each."
+            f" labels ({reasons}); dataset/_manifest.json lists each."
         )
     capped = [kind for kind, r in m.items() if r["num_trees"] >= report["max_trees"] - 5]
     if capped:
@@ -835,17 +876,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     from counterfactual.sampling import ego_junctions
     from model.data import DataError
     from model.inference import ModelError
-    from planner.cli import fail
+    from planner.cli import DefaultsHelpFormatter, fail
     from planner.lanemap import MapError, load_map
 
     parser = argparse.ArgumentParser(
         prog="python -m model.reproduce",
         description="The paper's experiment at its size, beside the paper's numbers.",
+        formatter_class=DefaultsHelpFormatter,
     )
-    parser.add_argument("--out", default=REPO_ROOT / "artifacts" / "reproduce", type=Path)
-    parser.add_argument("--scenarios", type=int, default=10_000, help="dataset size")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument(
+        "--out", default=REPO_ROOT / "artifacts" / "reproduce", type=Path, help="folder"
+    )
+    parser.add_argument("--scenarios", type=int, default=10_000, help="dataset size [scenarios]")
+    parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    parser.add_argument(
+        "--workers", type=int, default=os.cpu_count() or 1, help="processes (default: the CPUs)"
+    )
     parser.add_argument("--map", default="town01_t", help="map name or .net.xml")
     parser.add_argument(
         "--junction", metavar="ID", help="junction every ego approaches (default: drawn)"

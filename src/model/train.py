@@ -6,33 +6,41 @@
 LightGBM regression on `relevance` (add-one ADE [m]). Protocol: the scenarios are split 80/20
 (grouped: no scenario on both sides); 10% of the training scenarios are held apart for the
 early stopping (RMSE, 50 rounds) and, with --search N, for the N trials of Bayesian search
-(optuna's TPE); the test scenarios are only used for the final metrics. The paper's
-configuration is the default (75 leaves, learning rate 0.05, max depth 19, lambda_l2 1.7).
+(optuna's TPE, a progress bar on stderr with the best validation RMSE so far when stderr is a
+terminal); the test scenarios are only used for the final metrics. The paper's configuration
+is the default (75 leaves, learning rate 0.05, max depth 19, lambda_l2 1.7).
 
 Writes MODEL_DIR/model.txt (LightGBM text), metadata.json, probe.npz, split.json (the test
 scenario ids), metrics.json (test metrics, by side and by ego speed) and, unless --no-compile,
-the trees compiled for this CPU. Prints metrics.json's headline numbers as one JSON line.
-Invalid input: one line `error: ...` on stderr, exit code 2.
+the trees compiled for this CPU. Prints metrics.json's headline numbers as one JSON line
+(null for a metric that is undefined, e.g. R^2 of constant test labels). Invalid input (labels
+NaN, infinite or all equal; --out a file, or in a folder that cannot be written: checked before
+any work): one line `error: ...` on stderr, nothing on stdout, exit code 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import importlib.metadata
 import json
+import os
 import platform
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from counterfactual.arguments import OneLineParser
+from counterfactual.files import PathError, check_output_dir, one_line
 from model.config import FeatureSet, LightGBMConfig, TrainConfig
-from model.data import DataError, LabelledData, grouped_split, load_data
+from model.data import DataError, LabelledData, check_labels, grouped_split, load_data
+from model.files import json_safe
 from model.inference import (
     FORMAT_VERSION,
     METADATA_FILE,
@@ -112,9 +120,14 @@ def search_config(
     base: LightGBMConfig,
     trials: int,
     seed: int,
+    progress: bool | None = False,
 ) -> tuple[LightGBMConfig, tuple[dict[str, Any], ...]]:
     """Bayesian search (optuna TPE, seeded) over the tree shape and regularisation; each trial
     is scored by its early-stopped validation RMSE. The paper's configuration is trial 0.
+
+    Args:
+        progress: A tqdm bar on stderr (trials done, the best validation RMSE [m] so far);
+            None: only when stderr is a terminal outside CI.
 
     Returns:
         (the best configuration, every trial's params and RMSE).
@@ -148,21 +161,50 @@ def search_config(
             "feature_fraction": base.feature_fraction,
         }
     )
-    study.optimize(objective, n_trials=trials)
+    with _search_bar(trials, progress) as update:
+        study.optimize(objective, n_trials=trials, callbacks=[update])
     best = replace(base, **study.best_params)
     history = tuple({"params": t.params, "valid_rmse": t.value} for t in study.trials)
     return best, history
 
 
-def train_model(data: LabelledData, config: TrainConfig) -> TrainResult:
+@contextlib.contextmanager
+def _search_bar(trials: int, enabled: bool | None) -> Iterator[Callable[[Any, Any], None]]:
+    """An optuna callback that advances a tqdm bar and shows the best RMSE so far."""
+    if enabled is None:
+        enabled = sys.stderr.isatty() and not os.environ.get("CI")
+    if not enabled:
+        yield lambda study, trial: None
+        return
+    from tqdm import tqdm
+
+    with tqdm(total=trials, desc="search", unit="trial", file=sys.stderr) as bar:
+
+        def update(study: Any, trial: Any) -> None:
+            bar.update(1)
+            bar.set_postfix_str(f"best valid RMSE {study.best_value:.4f} m")
+
+        yield update
+
+
+def train_model(
+    data: LabelledData, config: TrainConfig, progress: bool | None = False
+) -> TrainResult:
     """The whole protocol (module doc) on labelled data.
 
+    Args:
+        data: The labelled rows.
+        config: The protocol's settings.
+        progress: The search's progress bar (search_config).
+
     Raises:
-        DataError: fewer than 3 scenarios (the split needs test, validation and fit parts).
+        DataError: fewer than 3 scenarios (the split needs test, validation and fit parts),
+            labels that are NaN or infinite, or all equal.
     """
     start = time.perf_counter()
     if len(np.unique(data.scenario_id)) < 3:
         raise DataError("training needs rows of at least 3 scenarios")
+    check_labels(data.relevance, "the training data", learnable=True)
     train, test = grouped_split(data.scenario_id, config.test_fraction, config.seed)
     inner_fit, inner_valid = grouped_split(
         data.scenario_id[train], config.validation_fraction, config.seed + 1
@@ -175,7 +217,7 @@ def train_model(data: LabelledData, config: TrainConfig) -> TrainResult:
     history: tuple[dict[str, Any], ...] = ()
     if config.search_trials > 0:
         lgb_cfg, history = search_config(
-            data, fit, valid, lgb_cfg, config.search_trials, config.seed
+            data, fit, valid, lgb_cfg, config.search_trials, config.seed, progress
         )
     booster, _ = fit_booster(data, fit, valid, lgb_cfg, config.seed)
     best = int(booster.best_iteration) or booster.current_iteration()
@@ -277,20 +319,33 @@ def save_model(
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    from planner.cli import fail
+    from planner.cli import DefaultsHelpFormatter, fail
 
-    parser = argparse.ArgumentParser(
-        prog="python -m model.train", description="Train the LightGBM relevance regressor."
+    parser = OneLineParser(
+        prog="python -m model.train",
+        description="Train the LightGBM relevance regressor.",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument("--data", required=True, help="dataset directory or authors' CSV")
     parser.add_argument("--out", required=True, help="model directory to write")
     parser.add_argument(
-        "--features", choices=[f.value for f in FeatureSet], default=FeatureSet.PAPER.value
+        "--features",
+        choices=[f.value for f in FeatureSet],
+        default=FeatureSet.PAPER.value,
+        help="paper: the paper's 12 columns; extended: ours added (docs/model.md)",
     )
-    parser.add_argument("--search", type=int, default=0, help="trials of Bayesian search")
+    parser.add_argument(
+        "--search",
+        type=int,
+        default=0,
+        help="trials of Bayesian search (0: the paper's configuration)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="seed of split, LightGBM, search")
     parser.add_argument(
-        "--max-trees", type=int, default=LightGBMConfig.max_rounds, help="tree count cap"
+        "--max-trees",
+        type=int,
+        default=LightGBMConfig.max_rounds,
+        help="tree count cap (early stopping may keep fewer)",
     )
     parser.add_argument(
         "--compile",
@@ -312,18 +367,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         search_trials=args.search,
     )
     try:
+        check_output_dir(args.out)
         data = load_data(args.data, config.feature_set, config.features)
-        result = train_model(data, config)
-    except DataError as e:
-        fail(str(e))
-    metrics = save_model(args.out, data, config, result, args.data)
+        result = train_model(data, config, progress=None)
+        metrics = save_model(args.out, data, config, result, args.data)
+    except (DataError, PathError) as e:
+        fail(one_line(e))
+    except OSError as e:
+        fail(f"{args.out}: cannot write the model: {e.strerror or one_line(e)}")
     if args.compile:
         try:
             compile_model(args.out)
         except ModelError as e:
-            sys.stderr.write(f"warning: not compiled: {e}\n")
+            sys.stderr.write(f"warning: not compiled: {one_line(e)}\n")
     headline = {k: metrics[k] for k in ("rmse", "r2", "mae", "n", "f1_relevant", "num_trees")}
-    json.dump({"out": str(args.out), **headline}, sys.stdout)
+    json.dump(json_safe({"out": str(args.out), **headline}), sys.stdout, allow_nan=False)
     sys.stdout.write("\n")
     return 0
 

@@ -13,16 +13,11 @@ except ImportError as error:  # a source tree that was never installed
     ) from error
 
 from planner.config import PlannerConfig
-from planner.planner import (
-    PlanResult,
-    PlanStatus,
-    PreparedScene,
-    Trajectory,
-    plan,
-    plan_prepared,
-    prepare,
-)
+from planner.planner import plan, plan_prepared
+from planner.prepared import PreparedScene, prepare
+from planner.result import PlanResult, Trajectory
 from planner.scenario import EgoState, ObjectTracks, Scenario, ScenarioError
+from planner.speed_solve import PlanStatus
 
 __all__ = [
     "EgoState",

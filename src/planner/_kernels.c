@@ -1,7 +1,7 @@
-/* Compiled kernels of the planner's geometry, speed profiles, speed QP and object decisions:
- * loops over a few hundred points, steps or boxes, and the branches of each object's
- * decision, whose numpy form cost more in per-call overhead than in arithmetic (a 20-object
- * plan made some 200 numpy calls in them). Each kernel is the element-wise maths of the
+/* Compiled kernels of the planner's geometry, speed profiles and speed QP: loops over a few
+ * hundred points, steps or boxes, whose numpy form cost more in per-call overhead than in
+ * arithmetic (a 20-object plan made some 200 numpy calls in them). They decide nothing about
+ * objects: the decision rules are Python, in planner/rules (compiled with numba). Each kernel is the element-wise maths of the
  * Python code it replaced, in the same order of operations, so that plans and labels stay bit
  * for bit what the numpy code gave (tests/planner compares each with its numpy form); the
  * callers (planner.frenet, planner.obstacles, planner.planner, planner.profiles,
@@ -650,52 +650,6 @@ static void occupancy_row(const double *kn, const double *si, const double *di, 
         if (sp[j] < 0.0) sp[j] = 0.0;
 }
 
-/* ignored_objects(inside, s_lo, s_hi, rear0, s_end, front0, tolerance, out):
- * planner.obstacles._ignored of the occupancy (N, T) each, with _valid_occupancy's rear0 and
- * s_end [m] and the ego's front0 [m]: an object none of whose steps is inside with
- * s_hi > rear0 and s_lo < s_end, or inside at t = 0 with s_hi <= front0 + tolerance. Writes
- * out (N,). */
-static PyObject *ignored_objects(PyObject *self, PyObject *args) {
-    (void)self;
-    enum { NB = 4 };
-    PyObject *o[NB];
-    Py_buffer b[NB];
-    double rear0, s_end, front0, tolerance;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOddddO", &o[0], &o[1], &o[2], &rear0, &s_end, &front0,
-                          &tolerance, &o[3]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[3]), cells = item_count(o[0]);
-    if (n < 0 || cells < 0) return NULL;
-    Py_ssize_t steps = n > 0 ? cells / n : 0;
-    if (n > 0 && (steps < 1 || steps * n != cells)) {
-        PyErr_SetString(PyExc_ValueError, "ignored_objects: need (N, T) arrays, T >= 1");
-        return NULL;
-    }
-    static const char *names[NB] = {"inside", "s_lo", "s_hi", "out"};
-    const Py_ssize_t counts[NB] = {cells, cells, cells, n};
-    for (int i = 0; i < NB; i++) {
-        char kind = (i == 0 || i == 3) ? '?' : 'd';
-        if (get_buffer(o[i], &b[i], kind, counts[i], i == 3, names[i]) < 0) goto done;
-    }
-    const uint8_t *inside = b[0].buf;
-    const double *s_lo = b[1].buf, *s_hi = b[2].buf;
-    uint8_t *out = b[3].buf;
-    for (Py_ssize_t i = 0; i < n; i++) {
-        const uint8_t *in = inside + i * steps;
-        const double *lo = s_lo + i * steps, *hi = s_hi + i * steps;
-        int any = 0;
-        for (Py_ssize_t j = 0; j < steps && !any; j++) any = in[j] && hi[j] > rear0 && lo[j] < s_end;
-        int behind = in[0] && hi[0] <= front0 + tolerance;
-        out[i] = (uint8_t)(!any || behind);
-    }
-    result = Py_NewRef(Py_None);
-done:
-    release_buffers(b, NB);
-    return result;
-}
-
 /* How far from the path [m] a box's centre can lie and still touch the corridor, with the
  * prefilter's margin: half its diagonal, the corridor's half width and the margin. */
 static double object_reach(double length, double width, double half_width, double margin) {
@@ -1052,7 +1006,7 @@ static void reintegrated(const double *a, Py_ssize_t n, double s0, double v0, do
 }
 
 /* reintegrate(a, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, s, v, acc):
- * accelerations a (N+1,) [m/s^2] made consistent (planner.planner._reintegrate): each step's
+ * accelerations a (N+1,) [m/s^2] made consistent (planner.speed_solve._reintegrate): each step's
  * change clipped to [jerk_lo, jerk_hi] (jerk limits times dt), each value to the acceleration
  * limits, starting from a0; then integrated with constant jerk from (s0, v0), the speed held at
  * 0 (and the position where it is) where it would turn negative. Writes s, v, acc (N+1,). */
@@ -1472,7 +1426,7 @@ static Py_ssize_t search_left(const double *x, Py_ssize_t k, double value) {
     return lo;
 }
 
-/* planner.planner.guess_ramp's stretch of the path (its K samples path_s, spacing ds [m]) for
+/* planner.guess.guess_ramp's stretch of the path (its K samples path_s, spacing ds [m]) for
  * a ramp from s0 [m] at speed v0 towards v_target [m/s] over `horizon` [s]: from the sample
  * before s0 to one past the reach s0 + max(v0, v_target) horizon + 2 ds (lo, hi: a slice). */
 static void ramp_stretch(const double *path_s, Py_ssize_t kp, double ds, double s0, double v0,
@@ -1516,7 +1470,7 @@ static void guess_along(const double *v_along, const double *envelope, const dou
 }
 
 /* ramp_speeds(durations, p, v, a, j, ramp_t, path_s, ds, s0, v0, v_target, v_along) -> (lo, hi):
- * planner.planner.guess_ramp of a Ruckig ramp (its phases) from s0 [m] at speed v0 towards
+ * planner.guess.guess_ramp of a Ruckig ramp (its phases) from s0 [m] at speed v0 towards
  * v_target [m/s], sampled at ramp_t (T,) [s]: its stretch of the path (K samples path_s,
  * spacing ds [m]) over ramp_t[T-1] and its speeds there. Writes v_along (K,: the first
  * hi - lo are the stretch's); returns lo, hi. */
@@ -1560,7 +1514,7 @@ done:
 }
 
 /* guess_profile(v_along, envelope, path_s, lo, s0, a0, t, s_out, v_out, a_out):
- * planner.planner.initial_guess from a ramp's speeds v_along (L,) at path_s[lo..lo+L-1]:
+ * planner.guess.initial_guess from a ramp's speeds v_along (L,) at path_s[lo..lo+L-1]:
  * capped by the envelope (K,) [m/s], in time from s0 [m] at t (T,) [s], the positions within
  * the path; the accelerations the speeds' differences over t's, a0 [m/s^2] first. Writes
  * s_out, v_out, a_out (T,). */
@@ -1645,7 +1599,7 @@ static Py_ssize_t continue_timing(const Phases *ph, const double *ramp_t, Py_ssi
     return m;
 }
 
-/* A speed plan's continuation beyond its end (planner.planner._continuation): Ruckig's
+/* A speed plan's continuation beyond its end (planner.timing._continuation): Ruckig's
  * phases (durations, p, v, a, j), ramp_t (T,), plan_s (n,), dt, t_ext (T,), path_s and the
  * envelope (K,), ds, v_end, v_target; parsed and checked by continuation_args. */
 typedef struct {
@@ -1695,14 +1649,14 @@ static Py_ssize_t continue_plan(const Continuation *c, double *s_out, double *t_
 }
 
 /* continued_timing(continuation, s_out, t_out) -> M:
- * planner.planner.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
- * continued by the initial guess (planner.planner.initial_guess) from its last state: the
+ * planner.timing.timing_of of a speed plan (its positions plan_s (n,) [m] at k dt, k = 0..n-1)
+ * continued by the initial guess (planner.guess.initial_guess) from its last state: the
  * Ruckig ramp (its phases, from the plan's last state with v_end [m/s] its speed) sampled at
  * ramp_t (T,) [s] towards v_target [m/s], as a speed along the path (K samples path_s, spacing
  * ds [m]) on the stretch it reaches over ramp_t[T-1], capped by the envelope (K,) [m/s], in time
  * at t_ext (T,) [s] and within the path (the continuation: see Continuation). Writes the
  * positions [m] and times [s] of the plan and of the continuation after its first sample
- * (n + T - 1 at most), only where s rose by more than 1e-9 m (planner.planner._timing), to
+ * (n + T - 1 at most), only where s rose by more than 1e-9 m (planner.timing._timing), to
  * s_out and t_out; returns how many. */
 static PyObject *continued_timing(PyObject *self, PyObject *args) {
     (void)self;
@@ -1733,7 +1687,7 @@ done:
     return result;
 }
 
-/* One solve's linearised RSS rows and speed bounds (planner.planner._solve_under_holds), each
+/* One solve's linearised RSS rows and speed bounds (planner.speed_solve._solve_under_holds), each
  * (N+1,): the tangent coefficient c = t_idle + v_hat / |a_e| where `following` (else 1), the
  * right-hand side max(base - f(v_hat) + c v_hat, s_brake + c (v_brake + interior)) with
  * f(v) = v t_idle + v^2 / (2 |a_e|), the speed bound max(v_bound, v_brake (+ interior where it
@@ -1764,7 +1718,7 @@ static void fill_follow_rows(const uint8_t *following, const double *base, const
 /* exceeds_limit(v, s, path_s, limit, path_ds, tolerance) -> bool:
  * whether a profile's speeds v (n,) [m/s] exceed the limit (K,) along path_s (uniform step
  * path_ds), interpolated at its positions s (n,) [m] as np.interp does, by more than the
- * tolerance anywhere (planner.planner._keeps_road_limit). */
+ * tolerance anywhere (planner.speed_solve._keeps_road_limit). */
 static PyObject *exceeds_limit(PyObject *self, PyObject *args) {
     (void)self;
     PyObject *o[4];
@@ -1819,7 +1773,7 @@ static int replaced_bounds(const double *x, Py_ssize_t n, double s0, const doubl
 
 /* replace_speed_bounds(x, s0, v_hat, v_bound, brake_v, follow_max, path_s, envelope, path_ds,
  *                      tolerance, s_out, v_out, a_out, v_bound_out) -> bool:
- * after a solve (planner.planner._solve_under_holds), its solution x (3 (N+1),: s relative to
+ * after a solve (planner.speed_solve._solve_under_holds), its solution x (3 (N+1),: s relative to
  * s0, v, a) as positions s = x_s + s0, speeds v = max(x_v, 0) and accelerations (N+1,) each,
  * written to s_out, v_out, a_out; then the speed bounds re-placed at s: the envelope (K,)
  * [m/s] along path_s (uniform step path_ds) at s, taken where v exceeds it (and the hardest
@@ -1877,7 +1831,7 @@ static void start_from_guess(const double *sg, const double *vg, const double *a
 
 /* guess_start(s_guess, v_guess, a_guess, s_hold, brake_s, brake_v, path_s, envelope, path_ds,
  *             s0, v_bound_out, x0_out):
- * where planner.planner._solve_under_holds starts from a guess (s, v, a) (N+1,) each under the
+ * where planner.speed_solve._solve_under_holds starts from a guess (s, v, a) (N+1,) each under the
  * position holds s_hold, never behind the hardest stop (brake_s, brake_v): the guess's positions
  * s_g = max(min(s, s_hold), brake_s), the speed bounds there from the envelope (K,) [m/s] along
  * path_s (uniform step path_ds), written to v_bound_out, and the QP's warm start x0 (3 (N+1),)
@@ -2041,7 +1995,7 @@ static int fill_follow_qp(const uint8_t *following, const double *base, const do
  *                 follow_time, rss_decel, interior, s0, v0, a0, q_scale, row_norm,
  *                 lower_template, upper_template, a_template, position_index, coef_index, q,
  *                 lower, upper, a_data, follow_max):
- * one solve of planner.planner._solve_under_holds in one call: fill_follow_rows, then
+ * one solve of planner.speed_solve._solve_under_holds in one call: fill_follow_rows, then
  * speed_qp_vectors of the SpeedProblem it builds from them (positions relative to s0: the
  * reference speed v_bound, the rows' speed bound and follow rows, s_max = s_hold - s0, no
  * s_min, the initial state (0, v0, a0)). Writes q, lower, upper and a_data as
@@ -2281,7 +2235,7 @@ typedef struct {
  * bounds clipped to OSQP's infinity (m each), the warm start (nv, m). */
 enum { QA_Q, QA_LOWER, QA_UPPER, QA_A, QA_LC, QA_UC, QA_X0, QA_Y0, QA_COUNT };
 
-/* The loop of planner.planner._solve_under_holds under the holds s_hold (n1,), from the speed
+/* The loop of planner.speed_solve._solve_under_holds under the holds s_hold (n1,), from the speed
  * bounds v_bound and the warm start (QA_X0) start_from_guess made (both overwritten): each
  * solve's QP filled (fill_follow_rows, fill_speed_qp), solved (osqp_solve), its solution
  * unpacked and the bounds re-placed there (replace_speed_bounds), until none moves. Writes the
@@ -2341,7 +2295,7 @@ static int holds_loop(Osqp *st, const Holds *h, const double *s_hold, double *v_
 
 /* tier_holds(brake_s, brake_rss, s_max, follow_base, contact, margin, box_hold_out)
  *     -> (fits, rss_short, boxed):
- * a tier's checks of planner.planner.solve_speed, (N+1,) each: whether its hardest stop keeps
+ * a tier's checks of planner.speed_solve.solve_speed, (N+1,) each: whether its hardest stop keeps
  * the position holds (brake_s <= s_max + 1e-6 everywhere), whether it falls short of the RSS
  * distance somewhere (brake_rss > follow_base + 1e-6), and, for a contact bound (an empty
  * array: none), the box's hold min(s_max, max(contact, brake_s + margin)) written to
@@ -2384,7 +2338,7 @@ done:
 
 /* solve_tier(osqp, limits, start, rows, motion, templates, out) -> (found, solve_time,
  *            iterations, rho_changed):
- * one tier of planner.planner.solve_speed past its checks (tier_holds), on a cached OSQP
+ * one tier of planner.speed_solve.solve_speed past its checks (tier_holds), on a cached OSQP
  * solver, its solves made here (osqp_solve) instead of through planner.qp.solve: the same
  * calls with the same values.
  *   osqp = (ext, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
@@ -2629,597 +2583,6 @@ done:
     return result;
 }
 
-/* ---------------------------------------------------------------- object decisions */
-
-/* One object's occupancy of the corridor on the analysis grid, T steps. */
-typedef struct {
-    Py_ssize_t steps;
-    const uint8_t *inside, *aligned;
-    const double *s_lo, *s_hi, *speed, *t;
-} Occ;
-
-/* The ego's timing (planner.obstacles.EgoTiming): its first times t at positions s (m of
- * them), the finite ones (f) for positions_at, and its hardest stop (k samples; 0: not
- * known). */
-typedef struct {
-    Py_ssize_t m, f, k;
-    const double *s, *t, *pos_t, *pos_s, *stop_t, *stop_s;
-    double length;
-} Timing;
-
-/* The path's lanes (planner.obstacles._path_lanes): where each starts, whether it is in a
- * junction and its link major, and the start and end of its junction passage. */
-typedef struct {
-    Py_ssize_t count;
-    const double *start, *passage_start, *passage_end;
-    const uint8_t *internal, *major;
-} Lanes;
-
-/* The ObstacleConfig values, in the order of planner.obstacles._decision_parameters. */
-enum {
-    P_BEHIND_TOLERANCE,
-    P_STOP_SPEED,
-    P_STOP_MARGIN,
-    P_SAFE_MARGIN,
-    P_OBJECT_DECEL2,
-    P_CONTACT_MARGIN,
-    P_YIELD_DISTANCE,
-    P_CROSSING_MARGIN,
-    P_PRIORITY_BEFORE,
-    P_PRIORITY_AFTER,
-    P_NO_PRIORITY_BEFORE,
-    P_NO_PRIORITY_AFTER,
-    P_COUNT
-};
-
-/* Python's bisect.bisect_right: the index after the last of the n non-decreasing xs <= x. */
-static Py_ssize_t bisect_right(const double *xs, Py_ssize_t n, double x) {
-    Py_ssize_t lo = 0, hi = n;
-    while (lo < hi) {
-        Py_ssize_t mid = (lo + hi) / 2;
-        if (x < xs[mid])
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    return lo;
-}
-
-/* EgoTiming.time_at: the first time the ego centre reaches s [s] (inf if never). */
-static double time_at(const Timing *g, double s) {
-    const double *xs = g->s, *ts = g->t;
-    Py_ssize_t m = g->m;
-    if (s <= xs[0]) return 0.0;
-    if (s > xs[m - 1]) return INFINITY;
-    Py_ssize_t j = bisect_right(xs, m, s) - 1;
-    if (j >= m - 1 || xs[j] == s) return ts[j];
-    double slope = (ts[j + 1] - ts[j]) / (xs[j + 1] - xs[j]);
-    double value = slope * (s - xs[j]) + ts[j];
-    if (isnan(value)) {
-        value = slope * (s - xs[j + 1]) + ts[j + 1];
-        if (isnan(value) && ts[j] == ts[j + 1]) value = ts[j];
-    }
-    return value;
-}
-
-/* EgoTiming.can_hold: whether the hardest stop stays at or before `hold` [m] until
- * `release` [s]. */
-static int can_hold(const Timing *g, double hold, double release) {
-    if (g->k == 0) return 1;
-    Py_ssize_t j = 0;
-    return interp_search(release, g->stop_t, g->stop_s, g->k, &j) <= hold + 1.0e-6;
-}
-
-/* planner.obstacles: whether the ego, timed by g, overlaps the object's valid occupancy at a
- * step up to time `until` [s]. */
-static int meets(const Occ *o, const uint8_t *valid, const Timing *g, double until) {
-    double half_len = 0.5 * g->length;
-    Py_ssize_t j = 0;
-    for (Py_ssize_t k = 0; k < o->steps; k++) {
-        double s_e = interp_search(o->t[k], g->pos_t, g->pos_s, g->f, &j);
-        if (valid[k] && o->s_lo[k] <= s_e + half_len && o->s_hi[k] >= s_e - half_len &&
-            o->t[k] <= until)
-            return 1;
-    }
-    return 0;
-}
-
-/* EgoTiming.stays_behind at the valid steps: the hardest stop keeps the ego's front at or
- * behind the object's rear less the contact margin. */
-static int stays_behind(const Occ *o, const uint8_t *valid, const Timing *g,
-                        double contact_margin) {
-    if (g->k == 0) return 1;
-    Py_ssize_t j = 0;
-    for (Py_ssize_t k = 0; k < o->steps; k++) {
-        if (!valid[k]) continue;
-        double front = interp_search(o->t[k], g->stop_t, g->stop_s, g->k, &j) + 0.5 * g->length;
-        if (!(front <= (o->s_lo[k] - contact_margin) + 1.0e-6)) return 0;
-    }
-    return 1;
-}
-
-/* ReferencePath.lane_at: the route lane containing s (clamped to the route). */
-static Py_ssize_t lane_at(const Lanes *l, double s) {
-    Py_ssize_t index = bisect_right(l->start, l->count, s) - 1;
-    if (index < 0) index = 0;
-    if (index > l->count - 1) index = l->count - 1;
-    return index;
-}
-
-/* The time margins (before, after) [s] of a conflict at s_in and the stop line [m] (NaN: none).
- * In a junction (the route lane at s_in is internal): Autoware's intersection module margins,
- * prioritised when the ego's link is major ('M'), else not prioritised, and then the stop line
- * where the junction passage starts. Outside junctions: obstacle_cruise_planner's
- * crossing-obstacle margin, both ways. */
-static void margins(const Lanes *l, const double *p, double s_in, double *before, double *after,
-                    double *stop_line) {
-    Py_ssize_t idx = lane_at(l, s_in);
-    *stop_line = NAN;
-    if (!l->internal[idx]) {
-        *before = *after = p[P_CROSSING_MARGIN];
-    } else if (l->major[idx]) {
-        *before = p[P_PRIORITY_BEFORE];
-        *after = p[P_PRIORITY_AFTER];
-    } else {
-        *before = p[P_NO_PRIORITY_BEFORE];
-        *after = p[P_NO_PRIORITY_AFTER];
-        *stop_line = l->passage_start[idx];
-    }
-}
-
-/* Yield or pass a conflict zone [s_in, s_out] the object occupies during [t_in, t_out]: 0 when
- * the ego passes (clears it `before` s ahead of the object or enters it `after` s behind it)
- * and is not forced to yield; else 1 with the hold [m] (the stop line on a minor link) and the
- * release time [s]. */
-static int yield_or_pass(const Lanes *l, const double *p, const Timing *g, double s_in,
-                         double s_out, double t_in, double t_out, int force, double *hold,
-                         double *release) {
-    double half_len = 0.5 * g->length, before, after, stop_line;
-    margins(l, p, s_in, &before, &after, &stop_line);
-    double ego_in = time_at(g, s_in - half_len);
-    double ego_out = time_at(g, s_out + half_len);
-    int passes = ego_out + before <= t_in || ego_in >= t_out + after;
-    if (passes && !force) return 0;
-    double h = s_in - p[P_YIELD_DISTANCE] - half_len;
-    if (!isnan(stop_line)) {
-        double at_line = stop_line - half_len;
-        if (at_line < h) h = at_line;
-    }
-    *hold = h;
-    *release = t_out + after;
-    return 1;
-}
-
-/* Whether the ego goes on instead of holding at `hold` until `release`: past the pass judge
- * line (Autoware's behaviour velocity modules, e.g. blind spot and no stopping area, judge no
- * stop past it, to avoid a rapid brake; here it is where even the hardest stop cannot hold),
- * unless its timing meets the object in the corridor at an analysis step. */
-static int past_judge_line(const Occ *o, const uint8_t *valid, const Timing *g, double hold,
-                           double release) {
-    return !can_hold(g, hold, release) && !meets(o, valid, g, INFINITY);
-}
-
-/* A hold until `release` as bounds on the planner grid; a stop beyond it if the release is
- * after the grid's end (appended to stops). */
-static void held_bound(const double *t_plan, Py_ssize_t n1, double hold, double release,
-                       double *bound, double *stops, int *n_stops) {
-    for (Py_ssize_t k = 0; k < n1; k++) bound[k] = t_plan[k] <= release ? hold : INFINITY;
-    if (release > t_plan[n1 - 1]) stops[(*n_stops)++] = hold;
-}
-
-enum { D_IGNORE, D_STOP, D_FOLLOW, D_YIELD, D_PASS };
-
-/* One object's decision, as object_decisions returns it. */
-typedef struct {
-    int code, merging, set, n_stops;
-    double zone_in, zone_out, w_in, w_out, block_s;
-    double stops[3];
-} Decided;
-
-/* One object's decision (planner.obstacles.object_constraint): its occupancy (T steps on the
- * analysis grid), the ego's timing, the path's lanes, the parameters, the planner grid t_plan
- * (n1,); writes the bounds (3 n1: s_max, follow_base, contact, where the decision's `set`
- * says so) and *d; valid (the occupancy's steps) is scratch. */
-static void decide(const Occ *occp, const Timing *gp, const Lanes *lanep, const double *p,
-                   const double *t_plan, Py_ssize_t n1, double s0, double s_end,
-                   double ego_length, double dt_an, int force, double *bounds, uint8_t *valid,
-                   Decided *d) {
-    Occ occ = *occp;
-    Timing g = *gp;
-    Lanes lane = *lanep;
-    Py_ssize_t steps = occ.steps;
-    const double *t_an = occ.t, *s_lo = occ.s_lo;
-    double *s_max = bounds, *follow_base = bounds + n1, *contact = bounds + 2 * n1;
-    double half_len = 0.5 * ego_length, front0 = s0 + half_len, rear0 = s0 - half_len;
-
-    /* _valid_occupancy, _ignored */
-    Py_ssize_t k_in = -1, k_last = -1;
-    for (Py_ssize_t j = 0; j < steps; j++) {
-        valid[j] = occ.inside[j] && occ.s_hi[j] > rear0 && s_lo[j] < s_end;
-        if (valid[j]) {
-            if (k_in < 0) k_in = j;
-            k_last = j;
-        }
-    }
-    int behind = occ.inside[0] && occ.s_hi[0] <= front0 + p[P_BEHIND_TOLERANCE];
-    int code = D_IGNORE, merging = 0, set = 0, n_stops = 0;
-    double zone_in = NAN, zone_out = NAN, w_in = NAN, w_out = NAN, block_s = NAN;
-    double *stops = d->stops;
-    if (k_in < 0 || behind) goto build;
-
-    int lead = valid[0] && occ.aligned[0];
-    int all_aligned = 1, valid_from_in = 1;
-    for (Py_ssize_t j = 0; j < steps; j++) {
-        if (valid[j] && !occ.aligned[j]) all_aligned = 0;
-        if (j >= k_in && !valid[j]) valid_from_in = 0;
-    }
-    merging = !lead && all_aligned && valid_from_in;
-    if (!(lead || merging)) {
-        /* Crossing: a conflict zone and an occupancy window. */
-        double lo = NAN, hi = NAN;
-        for (Py_ssize_t j = 0; j < steps; j++) {
-            if (!valid[j]) continue;
-            lo = isnan(lo) ? s_lo[j] : np_minimum(lo, s_lo[j]);
-            hi = isnan(hi) ? occ.s_hi[j] : np_maximum(hi, occ.s_hi[j]);
-        }
-        zone_in = lo;
-        zone_out = hi;
-        w_in = t_an[k_in];
-        w_out = k_last == steps - 1 ? INFINITY : t_an[k_last];
-        double hold, release;
-        int held = yield_or_pass(&lane, p, &g, zone_in, zone_out, w_in, w_out, force, &hold,
-                                 &release);
-        if (held && !force && past_judge_line(&occ, valid, &g, hold, release)) held = 0;
-        if (!held) {
-            code = D_PASS;
-        } else {
-            code = D_YIELD;
-            block_s = hold;
-            held_bound(t_plan, n1, hold, release, s_max, stops, &n_stops);
-            set = 1;
-        }
-        goto build;
-    }
-    code = D_FOLLOW;
-    if (merging) {
-        double entry_lo = s_lo[k_in], entry_hi = occ.s_hi[k_in];
-        int ahead = time_at(&g, entry_hi + half_len) <= t_an[k_in];
-        int let_in = ahead && meets(&occ, valid, &g, t_plan[n1 - 1]) &&
-                     stays_behind(&occ, valid, &g, p[P_CONTACT_MARGIN]);
-        if (!force && ahead && !let_in) {
-            /* The ego is past the merge point before the object enters: it merges ahead of
-             * it. Unless, faster, the object would run into the ego within the plan and the
-             * ego can still let it in ahead (its hardest stop stays behind the object's box):
-             * then it does. (Beyond the plan the next plans will see; where even the hardest
-             * stop meets it, braking would not avoid it.) */
-            code = D_PASS;
-            zone_in = entry_lo;
-            zone_out = entry_hi;
-            w_in = t_an[k_in];
-            w_out = INFINITY;
-            goto build;
-        }
-        merging = 0;
-        Py_ssize_t idx = lane_at(&lane, entry_lo);
-        if (lane.internal[idx]) {
-            double span_start = lane.passage_start[idx], span_end = lane.passage_end[idx];
-            double before, after, stop_line;
-            margins(&lane, p, span_start, &before, &after, &stop_line);
-            if (!isnan(stop_line)) {
-                /* Merging into the ego's exit from a foe lane while the ego's link is minor:
-                 * a conflict like a crossing, held at the stop line until the object has left
-                 * the passage, then followed. Past the pass judge line, and not met there, it
-                 * is followed, not waited for. */
-                double gone = INFINITY;
-                for (Py_ssize_t j = 0; j < steps; j++)
-                    if (valid[j] && s_lo[j] >= span_end) {
-                        gone = t_an[j];
-                        break;
-                    }
-                double hold, release;
-                int held = yield_or_pass(&lane, p, &g, entry_lo, span_end, t_an[k_in], gone,
-                                         force, &hold, &release);
-                if (held && (force || !past_judge_line(&occ, valid, &g, hold, release))) {
-                    held_bound(t_plan, n1, hold, release, s_max, stops, &n_stops);
-                    set = 1;
-                    code = D_YIELD;
-                    block_s = hold;
-                }
-            }
-        }
-    }
-    double v_max = NAN;
-    for (Py_ssize_t j = 0; j < steps; j++)
-        if (valid[j]) v_max = isnan(v_max) ? occ.speed[j] : np_maximum(v_max, occ.speed[j]);
-    double rear_last = s_lo[k_last];
-    if (v_max < p[P_STOP_SPEED]) {
-        /* Slow or stopped on the path: stop stop_margin behind it wherever it is predicted,
-         * and be able to stop behind its final position beyond the horizon. */
-        double final_block = rear_last - p[P_STOP_MARGIN] - half_len, first = INFINITY;
-        int any_finite = 0;
-        for (Py_ssize_t j = 0; j < n1; j++) {
-            Py_ssize_t at = (Py_ssize_t)rint(t_plan[j] / dt_an);
-            if (at > steps - 1) at = steps - 1;
-            double bound = valid[at] ? s_lo[at] - p[P_STOP_MARGIN] - half_len : INFINITY;
-            if (lead) bound = np_minimum(bound, final_block);
-            if (isnan(bound)) bound = INFINITY;
-            bound = np_minimum(set & 1 ? s_max[j] : INFINITY, bound);
-            s_max[j] = bound;
-            if (isfinite(bound)) any_finite = 1;
-            first = j == 0 ? bound : np_minimum(first, bound);
-        }
-        set = 1;
-        code = D_STOP;
-        block_s = any_finite ? first : final_block;
-        stops[n_stops++] = final_block;
-        goto build;
-    }
-    /* Follow it at the RSS distance, never into its box. */
-    for (Py_ssize_t j = 0; j < n1; j++) {
-        Py_ssize_t at = (Py_ssize_t)rint(t_plan[j] / dt_an);
-        if (at > steps - 1) at = steps - 1;
-        double base = INFINITY, box = INFINITY;
-        if (valid[at]) {
-            double v = occ.speed[at];
-            base = s_lo[at] - half_len - p[P_SAFE_MARGIN] + v * v / p[P_OBJECT_DECEL2];
-            if (isnan(base)) base = INFINITY;
-            box = s_lo[at] - half_len - p[P_CONTACT_MARGIN];
-        }
-        follow_base[j] = base;
-        contact[j] = box;
-    }
-    set |= 6;
-    if (occ.speed[k_last] < p[P_STOP_SPEED])
-        stops[n_stops++] = rear_last - p[P_STOP_MARGIN] - half_len;
-
-build:;
-    d->code = code;
-    d->merging = merging;
-    d->set = set;
-    d->n_stops = n_stops;
-    d->zone_in = zone_in;
-    d->zone_out = zone_out;
-    d->w_in = w_in;
-    d->w_out = w_out;
-    d->block_s = block_s;
-}
-
-/* object_decisions' result tuple for *d (NULL with an error set). */
-static PyObject *decided_tuple(const Decided *d) {
-    PyObject *stop_tuple = PyTuple_New(d->n_stops);
-    if (stop_tuple == NULL) return NULL;
-    for (int i = 0; i < d->n_stops; i++) {
-        PyObject *value = PyFloat_FromDouble(d->stops[i]);
-        if (value == NULL) {
-            Py_DECREF(stop_tuple);
-            return NULL;
-        }
-        PyTuple_SET_ITEM(stop_tuple, i, value);
-    }
-    PyObject *zone = isnan(d->zone_in) ? Py_NewRef(Py_None)
-                                       : Py_BuildValue("(dd)", d->zone_in, d->zone_out);
-    PyObject *window = isnan(d->w_in) ? Py_NewRef(Py_None)
-                                      : Py_BuildValue("(dd)", d->w_in, d->w_out);
-    PyObject *block = isnan(d->block_s) ? Py_NewRef(Py_None) : PyFloat_FromDouble(d->block_s);
-    if (zone == NULL || window == NULL || block == NULL) {
-        Py_XDECREF(zone);
-        Py_XDECREF(window);
-        Py_XDECREF(block);
-        Py_DECREF(stop_tuple);
-        return NULL;
-    }
-    return Py_BuildValue("(iNNNOiN)", d->code, zone, window, block,
-                         d->merging ? Py_True : Py_False, d->set, stop_tuple);
-}
-
-/* The inputs of the decisions but the ego's timing (object_decisions, pass_decisions): an
- * occupancy (N, T) (each array) on the analysis grid t_an (T,), the objects' rows (M,) and
- * whether each is forced to yield (M,), the planner grid t_plan (N+1,), the ego's hardest
- * stop (K,; empty: not known), the path's lanes (L,), the parameters
- * (planner.obstacles._decision_parameters), s0, s_end, the ego's length and the analysis
- * step. */
-enum { DA_NB = 17 };
-typedef struct {
-    Py_buffer b[DA_NB];
-    double s0, s_end, ego_length, dt_an;
-    Py_ssize_t objects, rows, steps, n1, k, lanes;
-} DecisionArgs;
-
-/* Parses and checks the decision inputs, in the order above, from the tuple `args`
- * (planner.obstacles._decision_arguments): 0, or -1 with the error set (release them with
- * release_buffers either way). */
-static int decision_args(PyObject *args, DecisionArgs *a, const char *kernel) {
-    PyObject *o[DA_NB];
-    memset(a->b, 0, sizeof(a->b));
-    if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOOOOdddd", &o[0], &o[1], &o[2], &o[3], &o[4],
-                          &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12], &o[13],
-                          &o[14], &o[15], &o[16], &a->s0, &a->s_end, &a->ego_length, &a->dt_an))
-        return -1;
-    Py_ssize_t cells = item_count(o[0]);
-    a->rows = item_count(o[5]);
-    a->steps = item_count(o[7]);
-    a->n1 = item_count(o[8]);
-    a->k = item_count(o[9]);
-    a->lanes = item_count(o[11]);
-    if (cells < 0 || a->rows < 0 || a->steps < 0 || a->n1 < 0 || a->k < 0 || a->lanes < 0)
-        return -1;
-    if (a->steps < 1 || a->n1 < 1 || a->lanes < 1 || cells % a->steps != 0) {
-        PyErr_Format(PyExc_ValueError, "%s: empty grid or route, or rows not of T steps", kernel);
-        return -1;
-    }
-    a->objects = cells / a->steps;
-    static const char *names[DA_NB] = {
-        "inside",        "s_lo",          "s_hi",          "aligned",     "speed_along",
-        "rows",          "force",         "t_an",          "t_plan",      "stop_t",
-        "stop_s",        "lane_start",    "lane_internal", "lane_major",  "passage_start",
-        "passage_end",   "parameters"};
-    const char kinds[DA_NB] = {'?', 'd', 'd', '?', 'd', 'i', '?', 'd', 'd',
-                               'd', 'd', 'd', '?', '?', 'd', 'd', 'd'};
-    const Py_ssize_t counts[DA_NB] = {cells,    cells,    cells,    cells,   cells,   a->rows,
-                                      a->rows,  a->steps, a->n1,    a->k,    a->k,    a->lanes,
-                                      a->lanes, a->lanes, a->lanes, a->lanes, P_COUNT};
-    for (int i = 0; i < DA_NB; i++)
-        if (get_buffer(o[i], &a->b[i], kinds[i], counts[i], 0, names[i]) < 0) return -1;
-    const int64_t *row = a->b[5].buf;
-    for (Py_ssize_t r = 0; r < a->rows; r++)
-        if (row[r] < 0 || row[r] >= a->objects) {
-            PyErr_Format(PyExc_ValueError, "%s: row out of range", kernel);
-            return -1;
-        }
-    return 0;
-}
-
-/* Decides the rows of `a` against the ego's timing (s, t (m,), the finite samples (f,)
- * positions_at interpolates), writing each row's bounds (3, N+1) at bounds + r 3 (N+1) and its
- * Decided to decided[r]; valid (T,) is scratch. */
-static void decide_rows(const DecisionArgs *a, const double *timing_s, const double *timing_t,
-                        Py_ssize_t m, const double *pos_t, const double *pos_s, Py_ssize_t f,
-                        double *bounds, uint8_t *valid, Decided *decided) {
-    Timing g = {m, f, a->k, timing_s, timing_t, pos_t, pos_s, a->b[9].buf, a->b[10].buf,
-                a->ego_length};
-    Lanes lane = {a->lanes, a->b[11].buf, a->b[14].buf, a->b[15].buf, a->b[12].buf,
-                  a->b[13].buf};
-    const int64_t *row = a->b[5].buf;
-    const uint8_t *force = a->b[6].buf, *inside = a->b[0].buf, *aligned = a->b[3].buf;
-    const double *s_lo = a->b[1].buf, *s_hi = a->b[2].buf, *speed = a->b[4].buf;
-    Py_ssize_t steps = a->steps, n1 = a->n1;
-    for (Py_ssize_t r = 0; r < a->rows; r++) {
-        Py_ssize_t at = (Py_ssize_t)row[r] * steps;
-        Occ occ = {steps, inside + at, aligned + at, s_lo + at, s_hi + at, speed + at,
-                   a->b[7].buf};
-        decide(&occ, &g, &lane, a->b[16].buf, a->b[8].buf, n1, a->s0, a->s_end, a->ego_length,
-               a->dt_an, force[r], bounds + r * 3 * n1, valid, &decided[r]);
-    }
-}
-
-/* object_decisions(decision, timing_s, timing_t, pos_t, pos_s, bounds_out) -> list:
- * planner.obstacles.object_constraint of the objects at the rows of `decision` (the inputs of
- * decision_args), each forced to yield where its `force` says so, with the ego's timing
- * (timing_s, timing_t (m,) and the finite samples pos_t, pos_s (f,) positions_at
- * interpolates). Returns a list of M tuples (decision, zone, window, block_s, merging, set,
- * stops), zone (s_in, s_out), window (t_in, t_out) and block_s None where unset; writes each object's
- * (3, N+1) rows of bounds_out (M, 3, N+1), s_max, follow_base, contact, where bit 0, 1, 2 of
- * `set` says so. */
-static PyObject *object_decisions(PyObject *self, PyObject *args) {
-    (void)self;
-    enum { NB = 5 };
-    PyObject *o[NB], *decision;
-    Py_buffer b[NB];
-    DecisionArgs da;
-    memset(b, 0, sizeof(b));
-    memset(da.b, 0, sizeof(da.b));
-    if (!PyArg_ParseTuple(args, "O!OOOOO", &PyTuple_Type, &decision, &o[0], &o[1], &o[2], &o[3],
-                          &o[4]))
-        return NULL;
-    PyObject *result = NULL, *list = NULL;
-    uint8_t *valid = NULL;
-    Decided *decided = NULL;
-    if (decision_args(decision, &da, "object_decisions") < 0) goto done;
-    Py_ssize_t m = item_count(o[0]), f = item_count(o[2]);
-    if (m < 0 || f < 0) goto done;
-    if (m < 1 || f < 1) {
-        PyErr_SetString(PyExc_ValueError, "object_decisions: empty timing");
-        goto done;
-    }
-    {
-        static const char *names[NB] = {"timing_s", "timing_t", "pos_t", "pos_s", "bounds_out"};
-        const Py_ssize_t counts[NB] = {m, m, f, f, da.rows * 3 * da.n1};
-        for (int i = 0; i < NB; i++)
-            if (get_buffer(o[i], &b[i], 'd', counts[i], i == NB - 1, names[i]) < 0) goto done;
-    }
-    valid = malloc((size_t)da.steps);
-    decided = malloc(sizeof(Decided) * (size_t)(da.rows > 0 ? da.rows : 1));
-    list = PyList_New(da.rows);
-    if (valid == NULL || decided == NULL || list == NULL) {
-        if (valid == NULL || decided == NULL) PyErr_NoMemory();
-        goto done;
-    }
-    decide_rows(&da, b[0].buf, b[1].buf, m, b[2].buf, b[3].buf, f, b[4].buf, valid, decided);
-    for (Py_ssize_t r = 0; r < da.rows; r++) {
-        PyObject *item = decided_tuple(&decided[r]);
-        if (item == NULL) goto done;
-        PyList_SET_ITEM(list, r, item);
-    }
-    result = list;
-    list = NULL;
-done:
-    Py_XDECREF(list);
-    free(valid);
-    free(decided);
-    release_buffers(b, NB);
-    release_buffers(da.b, DA_NB);
-    return result;
-}
-
-/* pass_decisions(decision, continuation) -> list of int:
- * the decisions (planner.obstacles.Decision codes: ignore, stop, follow, yield, pass) of the
- * rows of `decision` against the timing of a speed plan continued beyond its end:
- * continuation as continued_timing takes it (see Continuation). Its decisions are
- * object_decisions' with the EgoTiming planner.planner.timing_of gives (the plan's pass
- * re-check, planner.planner._failed_passes). */
-static PyObject *pass_decisions(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *decision, *tuple;
-    DecisionArgs da;
-    Continuation c;
-    memset(da.b, 0, sizeof(da.b));
-    memset(c.b, 0, sizeof(c.b));
-    if (!PyArg_ParseTuple(args, "O!O!", &PyTuple_Type, &decision, &PyTuple_Type, &tuple))
-        return NULL;
-    PyObject *result = NULL, *list = NULL;
-    double *work = NULL, *bounds = NULL;
-    uint8_t *valid = NULL;
-    Decided *decided = NULL;
-    if (continuation_args(tuple, &c, "pass_decisions") < 0) goto done;
-    if (decision_args(decision, &da, "pass_decisions") < 0) goto done;
-    Py_ssize_t nt = c.nt, kp = c.kp;
-    Py_ssize_t size = c.n + nt - 1;
-    /* work: continue_timing's scratch, its s and t (size each), the finite samples (size
-     * each). */
-    work = malloc(sizeof(double) * (size_t)(continue_scratch(nt, kp) + 4 * size));
-    bounds = malloc(sizeof(double) * (size_t)(3 * da.n1 * (da.rows > 0 ? da.rows : 1)));
-    valid = malloc((size_t)da.steps);
-    decided = malloc(sizeof(Decided) * (size_t)(da.rows > 0 ? da.rows : 1));
-    if (work == NULL || bounds == NULL || valid == NULL || decided == NULL) {
-        PyErr_NoMemory();
-        goto done;
-    }
-    double *ts = work + continue_scratch(nt, kp), *tt = ts + size, *ps = tt + size,
-           *pt = ps + size;
-    Py_ssize_t m = continue_plan(&c, ts, tt, work);
-    /* EgoTiming.kernel_arrays: the samples with a finite time. */
-    Py_ssize_t f = 0;
-    for (Py_ssize_t i = 0; i < m; i++)
-        if (isfinite(tt[i])) {
-            pt[f] = tt[i];
-            ps[f] = ts[i];
-            f++;
-        }
-    if (f < 1) {
-        PyErr_SetString(PyExc_ValueError, "pass_decisions: no finite time in the timing");
-        goto done;
-    }
-    decide_rows(&da, ts, tt, m, pt, ps, f, bounds, valid, decided);
-    list = PyList_New(da.rows);
-    if (list == NULL) goto done;
-    for (Py_ssize_t r = 0; r < da.rows; r++) {
-        PyObject *code = PyLong_FromLong(decided[r].code);
-        if (code == NULL) goto done;
-        PyList_SET_ITEM(list, r, code);
-    }
-    result = list;
-    list = NULL;
-done:
-    Py_XDECREF(list);
-    free(work);
-    free(bounds);
-    free(valid);
-    free(decided);
-    release_buffers(c.b, 5);
-    release_buffers(da.b, DA_NB);
-    return result;
-}
-
 static PyMethodDef methods[] = {
     {"overlapping_boxes", overlapping_boxes, METH_VARARGS,
      "Whether pairs of oriented boxes overlap (planner.scenario)."},
@@ -3257,8 +2620,6 @@ static PyMethodDef methods[] = {
      "An initial guess from its ramp's speeds along the path (planner.planner)."},
     {"continued_timing", continued_timing, METH_VARARGS,
      "A speed plan's timing along s, continued by a Ruckig ramp (planner.planner)."},
-    {"ignored_objects", ignored_objects, METH_VARARGS,
-     "The objects none of whose corridor occupancy can matter (planner.obstacles)."},
     {"object_occupancy", object_occupancy, METH_VARARGS,
      "Objects' corridor occupancy on a time grid (planner.obstacles.occupancy)."},
     {"speed_qp_vectors", speed_qp_vectors, METH_VARARGS,
@@ -3271,10 +2632,6 @@ static PyMethodDef methods[] = {
      "One speed tier's solves on a cached OSQP solver (planner.planner)."},
     {"combine_parts", combine_parts, METH_VARARGS,
      "The objects' constraints combined, the tightest of each (planner.obstacles)."},
-    {"pass_decisions", pass_decisions, METH_VARARGS,
-     "Objects' decisions against a speed plan's continued timing (planner.planner)."},
-    {"object_decisions", object_decisions, METH_VARARGS,
-     "Several objects' decisions and constraints in one call (planner.obstacles)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {

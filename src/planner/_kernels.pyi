@@ -265,17 +265,6 @@ def follow_speed_qp(
     follow_max: np.ndarray,
     /,
 ) -> None: ...
-def ignored_objects(
-    inside: np.ndarray,
-    s_lo: np.ndarray,
-    s_hi: np.ndarray,
-    rear0: float,
-    s_end: float,
-    front0: float,
-    tolerance: float,
-    out: np.ndarray,
-    /,
-) -> None: ...
 def tier_holds(
     brake_s: np.ndarray,
     brake_rss: np.ndarray,
@@ -328,15 +317,6 @@ def guess_start(
     x0_out: np.ndarray,
     /,
 ) -> None: ...
-def object_decisions(
-    decision: tuple[Any, ...],
-    timing_s: np.ndarray,
-    timing_t: np.ndarray,
-    pos_t: np.ndarray,
-    pos_s: np.ndarray,
-    bounds_out: np.ndarray,
-    /,
-) -> list[tuple[Any, ...]]: ...
 def combine_parts(
     parts: tuple[Any, ...],
     none: np.ndarray,
@@ -345,7 +325,6 @@ def combine_parts(
     contact_out: np.ndarray,
     /,
 ) -> tuple[tuple[float, ...], tuple[Any, ...]]: ...
-def pass_decisions(decision: tuple[Any, ...], continuation: tuple[Any, ...], /) -> list[int]: ...
 def speed_qp_vectors(
     v_ref: np.ndarray,
     v_max: np.ndarray,

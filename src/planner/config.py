@@ -13,12 +13,16 @@ A TOML file overrides any subset of the defaults; its tables mirror the dataclas
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 import typing
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from planner import validation
+from planner.validation import Bound
 
 _T = typing.TypeVar("_T")
 
@@ -51,6 +55,24 @@ class ConfigError(ValueError):
     """An invalid planner configuration (unknown key, wrong type, inconsistent limits)."""
 
 
+def check_bounds(section: object, name: str, bounds: Mapping[str, Bound]) -> None:
+    """Raises ConfigError naming the first numeric field of dataclass `section` outside its
+    bound in `bounds` (planner.validation); a numeric field without a bound must be finite."""
+    for f in dataclasses.fields(section):  # type: ignore[arg-type]
+        value = getattr(section, f.name)
+        if isinstance(value, bool | str):
+            continue
+        bound = bounds.get(f.name)
+        key = f"config key '{name}.{f.name}'"
+        if bound is None:
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ConfigError(f"{key}: must be finite (got {value})")
+            continue
+        message = validation.out_of_range(value, bound)
+        if message is not None:
+            raise ConfigError(f"{key}: {message}")
+
+
 @_hashed_once
 @dataclass(frozen=True)
 class HorizonConfig:
@@ -70,6 +92,15 @@ class HorizonConfig:
     def duration(self) -> float:
         """Planned horizon [s]."""
         return self.dt * self.steps
+
+    def validate(self) -> None:
+        """Raises ConfigError on a field outside its bound (planner.validation) or a horizon
+        longer than validation.MAX_DURATION."""
+        check_bounds(self, "horizon", validation.HORIZON_BOUNDS)
+        if self.duration > validation.MAX_DURATION:
+            raise ConfigError(
+                f"horizon: steps * dt = {self.duration:g} s, at most {validation.MAX_DURATION:g} s"
+            )
 
 
 @_hashed_once
@@ -105,7 +136,9 @@ class LimitsConfig:
     min_curve_speed: float = 2.0
 
     def validate(self) -> None:
-        """Raises ConfigError when the limits are inconsistent."""
+        """Raises ConfigError on a field outside its bound (planner.validation) or when the
+        limits are inconsistent (the hard limits at least as wide as the comfortable ones)."""
+        check_bounds(self, "limits", validation.LIMITS_BOUNDS)
         if not (
             self.hard_min_accel <= self.min_accel < 0.0 < self.max_accel <= self.hard_max_accel
         ):
@@ -133,14 +166,20 @@ class CostConfig:
         speed_weight: Tracking of the reference speed, w (v - v_ref)^2 [1/(m/s)^2].
         accel_weight: Acceleration, w a^2 [1/(m/s^2)^2].
         jerk_weight: Jerk, w j^2 [1/(m/s^3)^2].
+        follow_row_norm: Each linearised RSS row s_k + c_k v_k <= f_k is scaled to this
+            Euclidean norm [-] (0: unscaled), a conditioning of the QP for ADMM that leaves its
+            solution as it is (planner.speed_qp: 3 took the fewest iterations).
     """
 
     speed_weight: float = 1.0
     accel_weight: float = 1.0
     jerk_weight: float = 1.0
+    follow_row_norm: float = 3.0
 
     def validate(self) -> None:
-        """Raises ConfigError on negative weights or a zero speed weight."""
+        """Raises ConfigError on a weight outside its bound (planner.validation), negative
+        weights or a zero speed weight."""
+        check_bounds(self, "cost", validation.COST_BOUNDS)
         if self.speed_weight <= 0.0 or self.accel_weight < 0.0 or self.jerk_weight < 0.0:
             raise ConfigError("cost: need speed_weight > 0, accel_weight >= 0, jerk_weight >= 0")
 
@@ -208,7 +247,15 @@ class ObstacleConfig:
     prefilter_margin: float = 3.0
 
     def validate(self) -> None:
-        """Raises ConfigError on impossible values."""
+        """Raises ConfigError on a field outside its bound (planner.validation) or impossible
+        values (more analysis samples than validation.MAX_ANALYSIS_SAMPLES)."""
+        check_bounds(self, "obstacles", validation.OBSTACLE_BOUNDS)
+        samples = self.analysis_horizon / self.analysis_dt
+        if samples > validation.MAX_ANALYSIS_SAMPLES - 1:
+            raise ConfigError(
+                f"obstacles: analysis_horizon / analysis_dt = {samples:g} samples, at most "
+                f"{validation.MAX_ANALYSIS_SAMPLES - 1}"
+            )
         if self.ego_min_accel >= 0.0 or self.object_min_accel >= 0.0:
             raise ConfigError("obstacles: ego_min_accel and object_min_accel must be < 0")
         if self.contact_margin < 0.0:
@@ -253,6 +300,17 @@ class NudgeConfig:
     curvature_weight: float = 1000.0
     jerk_weight: float = 1.0e5
 
+    def validate(self) -> None:
+        """Raises ConfigError on a field outside its bound (planner.validation) or a lateral
+        plan of more than validation.MAX_NUDGE_POINTS points."""
+        check_bounds(self, "nudge", validation.NUDGE_BOUNDS)
+        points = round(self.length / self.resolution) + 1
+        if points > validation.MAX_NUDGE_POINTS:
+            raise ConfigError(
+                f"nudge: length / resolution + 1 = {points} points, at most "
+                f"{validation.MAX_NUDGE_POINTS}"
+            )
+
 
 @_hashed_once
 @dataclass(frozen=True)
@@ -261,7 +319,8 @@ class SolverConfig:
 
     Attributes:
         name: "osqp" uses our cached OSQP wrapper (warm start, fixed sparsity); any other name is
-            handed to qpsolvers.solve_qp (e.g. "clarabel", "proxqp", "quadprog" when installed).
+            handed to qpsolvers.solve_qp and must be one of its installed backends
+            (`installed_solvers()`; with this project's dependencies "clarabel" and "daqp").
         eps_abs: Absolute tolerance.
         eps_rel: Relative tolerance.
         max_iter: Iteration limit.
@@ -274,7 +333,7 @@ class SolverConfig:
     (at the last bits) that depend on the first problem it saw. Our variables are already of
     similar magnitude (s relative to the ego, v, a) and unscaled ADMM took fewer iterations
     on the examples (585 against 795 over 14 solves at rho 0.3); the speed QP scales its
-    follow rows itself, by fixed factors (planner.speed_qp.FOLLOW_ROW_NORM).
+    follow rows itself, by fixed factors (CostConfig.follow_row_norm).
 
     The tolerances were chosen on the examples (see README, "Planner speed"): 1e-3 took 5-150
     iterations against 25-350 at 1e-4, with positions within 0.1 m of a 1e-7 reference
@@ -296,6 +355,72 @@ class SolverConfig:
     rho: float = 0.3
     check_termination: int = 5
 
+    def validate(self) -> None:
+        """Raises ConfigError on a field outside its bound (planner.validation) or a solver
+        name that is neither "osqp" nor an installed qpsolvers backend."""
+        check_bounds(self, "solver", validation.SOLVER_BOUNDS)
+        installed = installed_solvers()
+        if self.name not in installed:
+            raise ConfigError(
+                f"config key 'solver.name' = {self.name[:40]!r} is not an installed QP solver;"
+                f" installed: {', '.join(installed)}"
+            )
+
+
+def installed_solvers() -> tuple[str, ...]:
+    """The names `[solver] name` accepts: "osqp" (our cached wrapper) and the backends
+    qpsolvers finds installed, sorted."""
+    import qpsolvers
+
+    return tuple(sorted({"osqp", *qpsolvers.available_solvers}))
+
+
+@_hashed_once
+@dataclass(frozen=True)
+class NumericsConfig:
+    """The numerical settings of the speed solve and the path (how the planner computes its
+    plan, not how it behaves; the defaults were chosen on the examples and dense scenes).
+
+    Attributes:
+        bound_tolerance: The speed bounds are re-placed at a QP solution's own positions, and
+            the QP solved again, until they move by less than this [m/s]; the same tolerance
+            decides whether the free plan keeps a stop's envelope.
+        max_bound_iterations: At most this many solves of one tier's QP [-].
+        ramp_tolerance: A tier's hardest stop may exceed the road's speed limit by this much
+            and still count as keeping to it [m/s].
+        interior_margin: Where a bound falls back to the hardest stop (the speed bound raised
+            to it, the follow rows loosened to it), it is set as if that stop were this much
+            faster [m/s]: a bound equal to the hardest stop leaves it the only feasible plan,
+            a degenerate problem on which ADMM stalls.
+        box_hold_margin: Where a followed object's box is closer than the tier's hardest stop
+            keeps, the ego's position bound is set this far past that stop instead [m] (an
+            interior for ADMM; at 0.05 m ADMM stalled on such a scene: 4,500 iterations
+            against 380 at 0.1 m).
+        usable_violation: A QP iterate that stopped at the iteration limit is still used if
+            it keeps every bound to this (in the rows' units: m, m/s, m/s^2, m/s^3) [-].
+        guess_extra_time: The guess's Ruckig ramp is sampled this far beyond the horizon [s].
+        timing_extra_time: A plan's timing is continued this far beyond the obstacle analysis
+            horizon [s].
+        lateral_return_time: An initial lateral offset from the lane centre is brought back to
+            0 over this many seconds of initial speed [s] ...
+        lateral_return_min: ... and at least this length [m].
+    """
+
+    bound_tolerance: float = 0.1
+    max_bound_iterations: int = 3
+    ramp_tolerance: float = 0.5
+    interior_margin: float = 0.3
+    box_hold_margin: float = 0.1
+    usable_violation: float = 0.05
+    guess_extra_time: float = 2.0
+    timing_extra_time: float = 2.0
+    lateral_return_time: float = 2.0
+    lateral_return_min: float = 10.0
+
+    def validate(self) -> None:
+        """Raises ConfigError on a setting outside its bound (planner.validation)."""
+        check_bounds(self, "numerics", validation.NUMERICS_BOUNDS)
+
 
 @_hashed_once
 @dataclass(frozen=True)
@@ -309,6 +434,7 @@ class PlannerConfig:
         obstacles: Reactions to objects.
         nudge: Lateral nudges around static objects.
         solver: QP solver.
+        numerics: Numerical settings of the speed solve and the path.
     """
 
     horizon: HorizonConfig = field(default_factory=HorizonConfig)
@@ -317,11 +443,22 @@ class PlannerConfig:
     obstacles: ObstacleConfig = field(default_factory=ObstacleConfig)
     nudge: NudgeConfig = field(default_factory=NudgeConfig)
     solver: SolverConfig = field(default_factory=SolverConfig)
+    numerics: NumericsConfig = field(default_factory=NumericsConfig)
 
     def __post_init__(self) -> None:
+        self.horizon.validate()
+        self.numerics.validate()
         self.limits.validate()
         self.cost.validate()
         self.obstacles.validate()
+        self.nudge.validate()
+        self.solver.validate()
+        work = self.horizon.steps * self.solver.max_iter
+        if work > validation.MAX_STEP_ITERATIONS:
+            raise ConfigError(
+                f"horizon.steps * solver.max_iter = {work}, at most "
+                f"{validation.MAX_STEP_ITERATIONS} (a plan's solver time grows with it)"
+            )
         if self.horizon.dt <= 0.0 or self.horizon.steps < 2 or self.horizon.path_resolution <= 0:
             raise ConfigError("horizon: need dt > 0, steps >= 2 and path_resolution > 0")
 

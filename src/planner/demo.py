@@ -11,7 +11,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from planner.cli import fail
+from planner.cli import DefaultsHelpFormatter, fail
 from planner.plan import result_to_dict
 from planner.planner import plan
 from planner.plot import plot_plan
@@ -49,9 +49,13 @@ def run_examples(examples: Path, out: Path) -> list[Path]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point."""
-    parser = argparse.ArgumentParser(prog="python -m planner.demo", description=__doc__)
-    parser.add_argument("--examples", default=str(REPO_ROOT / "examples"), type=Path)
-    parser.add_argument("--out", default=str(REPO_ROOT / "artifacts"), type=Path)
+    parser = argparse.ArgumentParser(
+        prog="python -m planner.demo", description=__doc__, formatter_class=DefaultsHelpFormatter
+    )
+    parser.add_argument(
+        "--examples", default=REPO_ROOT / "examples", type=Path, help="scenario JSON folder"
+    )
+    parser.add_argument("--out", default=REPO_ROOT / "artifacts", type=Path, help="folder")
     args = parser.parse_args(argv)
     pngs = run_examples(args.examples, args.out)
     print(f"\nwrote {len(pngs)} plans and plots under {args.out / 'plans'}")

@@ -21,6 +21,8 @@ import numpy as np
 import sumolib
 from numpy.typing import ArrayLike
 
+from planner import validation
+
 # Edge functions that carry vehicle lanes; crossings, walking areas and macro connectors are
 # pedestrian or macroscopic constructs and are left out of the map.
 _NORMAL_FUNCTIONS = ("", "normal")
@@ -91,6 +93,17 @@ class Lane:
         shape = np.array(self.shape, dtype=float)
         if shape.ndim != 2 or shape.shape[1] != 2 or shape.shape[0] < 2:
             raise MapError(f"lane {self.id!r}: shape must be (K >= 2, 2), got {shape.shape}")
+        if not np.all(np.abs(shape) <= validation.COORDINATE.high):  # False for NaN
+            raise MapError(
+                f"lane {self.id!r}: shape must be finite, in {validation.COORDINATE.describe()}"
+            )
+        for name, value, bound in (
+            ("speed", self.speed_limit, validation.LANE_SPEED),
+            ("width", self.width, validation.LANE_WIDTH),
+        ):
+            message = validation.out_of_range(value, bound)
+            if message is not None:
+                raise MapError(f"lane {self.id!r}: {name} {message}")
         object.__setattr__(self, "shape", _read_only(shape))
 
 
@@ -118,6 +131,14 @@ class Junction:
     def __post_init__(self) -> None:
         center = np.array(self.center, dtype=float).reshape(2)
         shape = np.array(self.shape, dtype=float).reshape(-1, 2)
+        if not (
+            np.all(np.abs(center) <= validation.COORDINATE.high)
+            and np.all(np.abs(shape) <= validation.COORDINATE.high)
+        ):  # False for NaN
+            raise MapError(
+                f"junction {self.id!r}: position and shape must be finite, in "
+                f"{validation.COORDINATE.describe()}"
+            )
         object.__setattr__(self, "center", _read_only(center))
         object.__setattr__(self, "shape", _read_only(shape))
 
@@ -165,6 +186,8 @@ class LaneMap:
     _segment_length: np.ndarray = field(init=False, repr=False)  # (S,) [m]
     _segment_s0: np.ndarray = field(init=False, repr=False)  # (S,) [m] s at segment start
     _segment_heading: np.ndarray = field(init=False, repr=False)  # (S,) [rad]
+    _segment_nonzero: np.ndarray = field(init=False, repr=False)  # (S,) bool: length > 0
+    _lane_end_segment: np.ndarray = field(init=False, repr=False)  # (L,) int, exclusive
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "lanes", MappingProxyType(dict(self.lanes)))
@@ -201,6 +224,9 @@ class LaneMap:
         object.__setattr__(self, "_segment_length", np.sqrt(length_sq))
         object.__setattr__(self, "_segment_s0", s0)
         object.__setattr__(self, "_segment_heading", np.arctan2(vector[:, 1], vector[:, 0]))
+        object.__setattr__(self, "_segment_nonzero", length_sq > 0.0)
+        ends = np.append(np.asarray(first, dtype=np.intp)[1:], len(length_sq))
+        object.__setattr__(self, "_lane_end_segment", ends.astype(np.intp))
 
     def lane(self, lane_id: str) -> Lane:
         """Returns the lane with id ``lane_id``.
@@ -240,15 +266,18 @@ class LaneMap:
         if not self._lane_order:
             return []
         rel = point - self._segment_start  # (S, 2)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = np.einsum("ij,ij->i", rel, self._segment_vector) / self._segment_length_sq
-        t = np.clip(np.nan_to_num(t, nan=0.0), 0.0, 1.0)
+        dot = np.einsum("ij,ij->i", rel, self._segment_vector)
+        # Zero-length segments (length_sq 0, dot 0) project to their start, t = 0.
+        t = np.divide(
+            dot, self._segment_length_sq, out=np.zeros_like(dot), where=self._segment_nonzero
+        )
+        np.minimum(np.maximum(t, 0.0, out=t), 1.0, out=t)
         offset = rel - t[:, None] * self._segment_vector
         dist = np.hypot(offset[:, 0], offset[:, 1])  # (S,)
         lane_dist = np.minimum.reduceat(dist, self._lane_first_segment)  # (L,)
         hits = np.flatnonzero(lane_dist <= max_distance)
         hits = hits[np.argsort(lane_dist[hits], kind="stable")]
-        ends = np.append(self._lane_first_segment[1:], len(dist))
+        ends = self._lane_end_segment
         matches = []
         for i in hits:
             first, end = self._lane_first_segment[i], ends[i]
@@ -368,7 +397,12 @@ def _load_map_cached(path: Path) -> LaneMap:
         junction_rows = list(sumolib.xml.parse(str(path), "junction"))
     except Exception as exc:  # sumolib raises SAX/ElementTree errors, KeyError, ...
         raise MapError(f"cannot read map {path}: {type(exc).__name__}: {exc}") from exc
-    return _build_map(path, net, junction_rows)
+    try:
+        return _build_map(path, net, junction_rows)
+    except MapError:
+        raise
+    except (ValueError, TypeError, AttributeError, KeyError, IndexError) as exc:  # damaged rows
+        raise MapError(f"cannot read map {path}: {type(exc).__name__}: {exc}") from exc
 
 
 def _polyline_length(shape: np.ndarray) -> float:
@@ -503,7 +537,8 @@ def _build_map(path: Path, net: Any, junction_rows: list[Any]) -> LaneMap:
     for lane_id, sumo_lane in sumo_lanes.items():
         edge = sumo_lane.getEdge()
         internal = edge.getFunction() == _INTERNAL_FUNCTION
-        shape = np.asarray([p[:2] for p in sumo_lane.getShape()], dtype=float).reshape(-1, 2)
+        shape: np.ndarray = np.asarray([p[:2] for p in sumo_lane.getShape()], dtype=float)
+        shape = shape.reshape(-1, 2)
         if len(shape) == 1:
             shape = np.repeat(shape, 2, axis=0)
         lanes[lane_id] = Lane(

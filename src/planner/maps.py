@@ -26,7 +26,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from planner.cli import fail
+from planner.cli import DefaultsHelpFormatter, fail
 from planner.lanemap import MapError, load_map
 
 
@@ -88,9 +88,15 @@ def stable_header(text: str, xodr: Path, options: str) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="python -m planner.maps", description=__doc__)
+    parser = argparse.ArgumentParser(
+        prog="python -m planner.maps", description=__doc__, formatter_class=DefaultsHelpFormatter
+    )
     sub = parser.add_subparsers(dest="command", required=True)
-    imp = sub.add_parser("import-opendrive", help="import an OpenDRIVE map with netconvert")
+    imp = sub.add_parser(
+        "import-opendrive",
+        help="import an OpenDRIVE map with netconvert",
+        formatter_class=DefaultsHelpFormatter,
+    )
     imp.add_argument("xodr", type=Path, help="the .xodr file")
     imp.add_argument("--out", required=True, type=Path, help="the map folder to write")
     args = parser.parse_args(argv)

@@ -96,19 +96,20 @@ def plan_lateral(
     obstacles: list[NudgeObstacle],
     ranges: list[tuple[float, float]],
     lane_half_width: float,
-    ego_length: float,
-    ego_width: float,
+    ego_size: tuple[float, float],
     config: NudgeConfig,
     solver: SolverConfig,
 ) -> LateralPlan | None:
-    """The smooth lateral profile that passes each obstacle in its offset range; None if the
-    QP fails (the caller then stops behind the obstacles instead)."""
+    """The smooth lateral profile that passes each obstacle in its offset range, for the ego
+    of ego_size (length, width) [m] from (s0, d0) [m]; None if the QP fails (the caller then
+    stops behind the obstacles instead)."""
+    ego_length, ego_width = ego_size
     ds = config.resolution
     points = round(config.length / ds) + 1
     s = s0 + ds * np.arange(points)
     edge = lane_half_width - 0.5 * ego_width - config.lane_margin
-    lower = np.full(points, -max(edge, abs(d0)))
-    upper = np.full(points, max(edge, abs(d0)))
+    lower: np.ndarray = np.full(points, -max(edge, abs(d0)))
+    upper: np.ndarray = np.full(points, max(edge, abs(d0)))
     for ob, (lo, hi) in zip(obstacles, ranges, strict=True):
         span = (s >= ob.s_lo - 0.5 * ego_length - config.buffer) & (
             s <= ob.s_hi + 0.5 * ego_length + config.buffer

@@ -40,13 +40,12 @@ tests/planner/reference_decisions.py, which the tests compare with it bit for bi
 
 from __future__ import annotations
 
-import bisect
 import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -54,6 +53,13 @@ from planner import _kernels
 from planner.config import ObstacleConfig
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap
+from planner.rules.corridor import ignored_objects as _ignored_objects
+from planner.rules.decide import decide_rows
+from planner.rules.types import (
+    EgoTimes,
+    RouteLanes,
+    RuleParameters,
+)
 from planner.scenario import ObjectTracks
 
 
@@ -66,6 +72,36 @@ class Decision(StrEnum):
     YIELD = "yield"
     PASS = "pass"
     NUDGE = "nudge"
+
+
+def frozen(array: np.ndarray) -> np.ndarray:
+    """`array` read-only and C-contiguous (itself if it is; else a read-only view, a copy if it
+    is not contiguous): the rules are compiled for one array type, and a view leaves the array
+    itself writable."""
+    if not array.flags.writeable and array.flags.c_contiguous:
+        return array
+    view = np.ascontiguousarray(array).view()
+    view.flags.writeable = False
+    return view
+
+
+def ego_times(
+    s: np.ndarray, t: np.ndarray, stop: tuple[np.ndarray, np.ndarray], length: float
+) -> EgoTimes:
+    """The rules' record of the ego's timing: positions s (M,) [m] first reached at times t
+    (M,) [s], its hardest stop (t (K,) [s], s (K,) [m]; empty: not known) and its length [m]."""
+    s, t = np.asarray(s, dtype=float), np.asarray(t, dtype=float)
+    finite = np.isfinite(t)
+    stop_t, stop_s = (np.asarray(a, dtype=float) for a in stop)
+    return EgoTimes(
+        s=frozen(s),
+        t=frozen(t),
+        pos_t=frozen(t[finite]),
+        pos_s=frozen(s[finite]),
+        stop_t=frozen(stop_t),
+        stop_s=frozen(stop_s),
+        length=float(length),
+    )
 
 
 @dataclass(frozen=True)
@@ -90,12 +126,11 @@ class Occupancy:
     speed_along: np.ndarray
 
     @functools.cached_property
-    def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """inside, s_lo, s_hi, aligned and speed_along as C-contiguous arrays, as the decision
-        kernels read them (computed once per occupancy)."""
-        arrays = (self.inside, self.s_lo, self.s_hi, self.aligned, self.speed_along)
-        inside, s_lo, s_hi, aligned, speed = (np.ascontiguousarray(a) for a in arrays)
-        return inside, s_lo, s_hi, aligned, speed
+    def rule_arrays(self) -> tuple[np.ndarray, ...]:
+        """The occupancy as the decision rules read it (planner.rules.types.CorridorOccupancy
+        as a plain tuple of read-only C-contiguous arrays; computed once per occupancy)."""
+        arrays = (self.t, self.inside, self.s_lo, self.s_hi, self.aligned, self.speed_along)
+        return tuple(frozen(a) for a in arrays)
 
 
 @dataclass(frozen=True)
@@ -174,70 +209,13 @@ class EgoTiming:
     stop_t: np.ndarray | None = None
     stop_s: np.ndarray | None = None
 
-    def can_hold(self, hold: float, release: float) -> bool:
-        """Whether the hardest stop keeps the ego centre at or before `hold` [m] until
-        `release` [s]: if it cannot, no plan can (the ego is past the pass judge line)."""
-        if self.stop_t is None or self.stop_s is None:
-            return True
-        reached = float(np.interp(release, self.stop_t, self.stop_s))
-        return reached <= hold + 1.0e-6
-
-    def stays_behind(self, t: np.ndarray, s: np.ndarray) -> bool:
-        """Whether the hardest stop keeps the ego's front at or behind s (K,) [m] at the times
-        t (K,) [s] (True when the stop is not known)."""
-        if self.stop_t is None or self.stop_s is None:
-            return True
-        front = np.interp(t, self.stop_t, self.stop_s) + 0.5 * self.length
-        return bool((front <= s + 1.0e-6).all())
-
-    def positions_at(self, t: np.ndarray) -> np.ndarray:
-        """(T,) the ego centre's s at times t (T,) [s]: linear between the samples, the last
-        position held after them."""
-        finite = np.isfinite(self.t)
-        return np.interp(t, self.t[finite], self.s[finite])
-
     @functools.cached_property
-    def kernel_arrays(
-        self,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """s, t, the finite (t, s) samples positions_at interpolates, and the hardest stop's
-        t and s (empty when not known), as contiguous float64 arrays for the compiled
-        decisions (planner._kernels.object_decisions)."""
-        finite = np.isfinite(self.t)
+    def record(self) -> EgoTimes:
+        """The timing as the decision rules read it (planner.rules.types.EgoTimes)."""
         no_stop = np.empty(0)
-        arrays = (
-            self.s,
-            self.t,
-            self.t[finite],
-            self.s[finite],
-            no_stop if self.stop_t is None else self.stop_t,
-            no_stop if self.stop_s is None else self.stop_s,
-        )
-        s, t, pos_t, pos_s, stop_t, stop_s = (np.ascontiguousarray(a, dtype=float) for a in arrays)
-        return s, t, pos_t, pos_s, stop_t, stop_s
-
-    @functools.cached_property
-    def _lists(self) -> tuple[list[float], list[float]]:
-        return self.s.tolist(), self.t.tolist()
-
-    def time_at(self, s: float) -> float:
-        """First time the ego centre reaches s [s] (inf if never): linear between the samples,
-        as np.interp computes it, on plain floats (a conflict asks a few times per object)."""
-        xs, ts = self._lists
-        if s <= xs[0]:
-            return 0.0
-        if s > xs[-1]:
-            return math.inf
-        j = bisect.bisect_right(xs, s) - 1
-        if j >= len(xs) - 1 or xs[j] == s:
-            return float(ts[j])
-        slope = (ts[j + 1] - ts[j]) / (xs[j + 1] - xs[j])
-        value = slope * (s - xs[j]) + ts[j]
-        if math.isnan(value):  # np.interp's fallbacks for infinite times
-            value = slope * (s - xs[j + 1]) + ts[j + 1]
-            if math.isnan(value) and ts[j] == ts[j + 1]:
-                value = ts[j]
-        return float(value)
+        stop_t = no_stop if self.stop_t is None else self.stop_t
+        stop_s = no_stop if self.stop_s is None else self.stop_s
+        return ego_times(self.s, self.t, (stop_t, stop_s), self.length)
 
 
 def occupancy(
@@ -274,6 +252,8 @@ def occupancy(
             aligned,
             speed_along,
         )
+    for array in (inside, s_lo, s_hi, aligned, speed_along):
+        array.setflags(write=False)
     return Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
 
 
@@ -425,38 +405,31 @@ def combine_numpy(analysis: SceneAnalysis) -> ObstacleConstraints:
 
 
 def analyse(
-    lane_map: LaneMap,
-    path: ReferencePath,
+    context: DecisionContext,
     objects: ObjectTracks,
     ego: EgoTiming,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
     force_yield: frozenset[str] = frozenset(),
     nudged: frozenset[str] = frozenset(),
-    s_end: float = math.inf,
 ) -> SceneAnalysis:
     """Decides about each object on its own and builds its constraint (module docstring).
 
     Args:
-        lane_map: The map (for junction priorities).
-        path: The reference path.
+        context: The map, path, the ego's start s0, the planner grid, the parameters and the
+            goal (occupancy past it is ignored).
         objects: The scene's objects.
         ego: The ego's free plan as timing along s, and its size.
-        s0: The ego centre's s at t = 0 [m].
-        t_plan: (N+1,) the planner's time grid [s].
-        config: Obstacle parameters.
         force_yield: Crossing or merging objects to yield to (or follow) even where the ego
             would pass first.
         nudged: Static objects the ego passes laterally (no longitudinal constraint).
-        s_end: The ego's front never goes beyond this [m] (its goal): occupancy past it is
-            ignored.
     """
+    config = context.config
     t_an = analysis_times(config.analysis_horizon, config.analysis_dt)
     half_width = 0.5 * ego.width + config.lateral_margin
-    occ = occupancy(path, objects, t_an, half_width, config)
-    ignored = ignored_objects(occ, s0, 0.5 * ego.length, s_end, config.behind_tolerance)
-    n1 = t_plan.size
+    occ = occupancy(context.path, objects, t_an, half_width, config)
+    ignored = ignored_objects(
+        occ, context.s0, 0.5 * ego.length, context.s_end, config.behind_tolerance
+    )
+    n1 = context.t_plan.size
     parts: list[ObjectConstraint] = []
     rows: list[int] = []
     for i, (oid, skip) in enumerate(zip(objects.ids, ignored.tolist(), strict=True)):
@@ -470,12 +443,10 @@ def analyse(
     if rows:
         ids = [objects.ids[i] for i in rows]
         force = [oid in force_yield for oid in ids]
-        decided = object_constraints(
-            lane_map, path, occ, rows, ids, ego, s0, t_plan, config, force, s_end
-        )
+        decided = object_constraints(context, occ, rows, ids, ego, force)
         for i, part in zip(rows, decided, strict=True):
             parts[i] = part
-    return SceneAnalysis(occupancy=occ, parts=tuple(parts), t_analysis=t_an, t_plan=t_plan)
+    return SceneAnalysis(occupancy=occ, parts=tuple(parts), t_analysis=t_an, t_plan=context.t_plan)
 
 
 @functools.lru_cache(maxsize=8)
@@ -508,52 +479,22 @@ def plan_index(t_plan: np.ndarray, dt_an: float, steps_an: int) -> np.ndarray:
     return np.minimum(np.rint(t_plan / dt_an).astype(np.intp), steps_an - 1)
 
 
-def _valid_occupancy(
-    inside: np.ndarray, s_lo: np.ndarray, s_hi: np.ndarray, rear0: float, s_end: float
-) -> np.ndarray:
-    """(..., T) the occupancy that can matter: not behind the ego's rear at t = 0 [m], not
-    beyond its goal [m]."""
-    return np.asarray(inside & (s_hi > rear0) & (s_lo < s_end))
-
-
-def _ignored(
-    valid: np.ndarray, inside: np.ndarray, s_hi: np.ndarray, front0: float, tolerance: float
-) -> np.ndarray:
-    """(...) objects (rows of (..., T) arrays) to ignore: none of their occupancy matters, or
-    they are alongside or behind the ego's front at t = 0 in its corridor (following
-    traffic)."""
-    behind = inside[..., 0] & (s_hi[..., 0] <= front0 + tolerance)
-    return np.asarray(~valid.any(axis=-1) | behind)
-
-
 def ignored_objects(
     occ: Occupancy, s0: float, half_length: float, s_end: float, tolerance: float
 ) -> np.ndarray:
-    """(N,) _ignored of _valid_occupancy for the ego centred at s0 [m] with half its length
-    [m], its goal s_end [m] and the behind tolerance [m], in one compiled call
-    (planner._kernels.ignored_objects: the same booleans)."""
-    ignored = np.empty(occ.inside.shape[0], dtype=bool)
-    _kernels.ignored_objects(
-        occ.inside,
-        occ.s_lo,
-        occ.s_hi,
-        s0 - half_length,
-        s_end,
-        s0 + half_length,
-        tolerance,
-        ignored,
+    """(N,) the objects to ignore (planner.rules.corridor.ignored_objects) for the ego centred
+    at s0 [m] with half its length [m], its goal s_end [m] and the behind tolerance [m]."""
+    return _ignored_objects(
+        occ.rule_arrays, s0 - half_length, float(s_end), s0 + half_length, float(tolerance)
     )
-    return ignored
 
 
 @functools.lru_cache(maxsize=256)
-def _path_lanes(
-    lane_map: LaneMap, path: ReferencePath
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The path's lanes (L,) as the decision kernel reads them: where each starts [m], whether
-    it is internal (in a junction) and its link major ('M'), and the start and end [m] of its
-    junction passage (consecutive internal lanes; NaN for normal lanes). Read-only; cached
-    per path."""
+def _path_lanes(lane_map: LaneMap, path: ReferencePath) -> RouteLanes:
+    """The path's lanes (L,) as the right-of-way rules read them: where each starts [m],
+    whether it is internal (in a junction) and its link major ('M'), and the start and end [m]
+    of its junction passage (consecutive internal lanes; NaN for normal lanes). Read-only;
+    cached per path."""
     count = len(path.lane_ids)
     internal = np.array([lane_map.lanes[i].is_internal for i in path.lane_ids], dtype=bool)
     major = np.array([lane_map.lanes[i].link_state == "M" for i in path.lane_ids], dtype=bool)
@@ -563,65 +504,78 @@ def _path_lanes(
         if passage is not None:
             passage_start[idx], passage_end[idx] = _passage_span(path, passage)
     start = np.ascontiguousarray(path.lane_start_s, dtype=float)
-    arrays = (start, internal, major, passage_start, passage_end)
-    for array in arrays:
+    lanes = RouteLanes(start, internal, major, passage_start, passage_end)
+    for array in lanes:
         array.setflags(write=False)
-    return arrays
+    return lanes
 
 
 @functools.lru_cache(maxsize=16)
-def _decision_parameters(config: ObstacleConfig) -> np.ndarray:
-    """The ObstacleConfig values the decision kernel reads, in its order (read-only)."""
-    values = np.array(
-        [
-            config.behind_tolerance,
-            config.stop_speed_threshold,
-            config.stop_margin,
-            config.safe_distance_margin,
-            2.0 * abs(config.object_min_accel),
-            config.contact_margin,
-            config.yield_distance,
-            config.crossing_time_margin,
-            config.priority_margin_before,
-            config.priority_margin_after,
-            config.no_priority_margin_before,
-            config.no_priority_margin_after,
-        ]
+def _rule_parameters(config: ObstacleConfig) -> RuleParameters:
+    """The ObstacleConfig values the decision rules read."""
+    return RuleParameters(
+        behind_tolerance=config.behind_tolerance,
+        stop_speed_threshold=config.stop_speed_threshold,
+        stop_margin=config.stop_margin,
+        safe_distance_margin=config.safe_distance_margin,
+        object_decel2=2.0 * abs(config.object_min_accel),
+        contact_margin=config.contact_margin,
+        yield_distance=config.yield_distance,
+        crossing_margin=config.crossing_time_margin,
+        priority_before=config.priority_margin_before,
+        priority_after=config.priority_margin_after,
+        no_priority_before=config.no_priority_margin_before,
+        no_priority_after=config.no_priority_margin_after,
     )
-    values.setflags(write=False)
-    return values
 
 
 _DECISIONS = (Decision.IGNORE, Decision.STOP, Decision.FOLLOW, Decision.YIELD, Decision.PASS)
 
 
+@dataclass(frozen=True)
+class DecisionContext:
+    """What the decisions read besides the objects and the ego's timing.
+
+    Attributes:
+        lane_map: The map (for junction priorities).
+        path: The reference path.
+        s0: The ego centre's s at t = 0 [m].
+        t_plan: (N+1,) the planner's time grid [s].
+        config: Obstacle parameters.
+        s_end: The ego's front never goes beyond this [m] (its goal).
+    """
+
+    lane_map: LaneMap
+    path: ReferencePath
+    s0: float
+    t_plan: np.ndarray
+    config: ObstacleConfig
+    s_end: float = math.inf
+
+    @functools.cached_property
+    def rule_inputs(self) -> tuple[tuple[Any, ...], tuple[float, ...], tuple[Any, ...]]:
+        """The route's lanes, the rule parameters and the grid but the ego's half length
+        (planner.rules.types RouteLanes, RuleParameters, PlanGrid), as the plain tuples the
+        compiled rules take (computed once per context)."""
+        grid = (frozen(self.t_plan), float(self.config.analysis_dt), float(self.s0))
+        return (
+            tuple(_path_lanes(self.lane_map, self.path)),
+            tuple(_rule_parameters(self.config)),
+            (*grid, float(self.s_end)),
+        )
+
+
 def object_constraint(
-    lane_map: LaneMap,
-    path: ReferencePath,
+    context: DecisionContext,
     occ: Occupancy,
     i: int,
     oid: str,
     ego: EgoTiming,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
     force_yield: bool = False,
-    nudged: bool = False,
-    s_end: float = math.inf,
 ) -> ObjectConstraint:
-    """The decision and constraint for object i of the occupancy (see the module docstring),
-    with the ego's timing `ego` from s0 [m] at t = 0, its front never beyond s_end [m], on the
-    planner grid t_plan (N+1,) [s]. The steps (which occupancy matters, lead, merge or
-    crossing, the conflict's margins and hold, the pass judge line, the stop, RSS and box
-    bounds) run in the compiled planner._kernels.object_decisions (as object_constraints
-    calls it for many objects); tests/planner/reference_decisions.py is the same in Python,
-    and the tests compare the two bit for bit."""
-    if nudged:
-        return nudged_part(oid, t_plan.size)
-    decided, bounds = _decide_rows(
-        lane_map, path, occ, [i], ego, s0, t_plan, config, [force_yield], s_end
-    )
-    return _constraint_of(oid, decided[0], bounds[0])
+    """The decision and constraint for object i of the occupancy (id `oid`; see the module
+    docstring), with the ego's timing `ego`: planner.rules.decide."""
+    return object_constraints(context, occ, [i], [oid], ego, [force_yield])[0]
 
 
 def nudged_part(object_id: str, size: int) -> ObjectConstraint:
@@ -632,158 +586,94 @@ def nudged_part(object_id: str, size: int) -> ObjectConstraint:
 
 
 def object_constraints(
-    lane_map: LaneMap,
-    path: ReferencePath,
+    context: DecisionContext,
     occ: Occupancy,
     rows: Sequence[int],
     oids: Sequence[str],
     ego: EgoTiming,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
     force_yield: Sequence[bool],
-    s_end: float = math.inf,
 ) -> list[ObjectConstraint]:
     """object_constraint of the objects at `rows` of the occupancy (ids `oids`, each forced to
-    yield where force_yield says so, none nudged) in one compiled call,
-    planner._kernels.object_decisions: the same, bit for bit."""
-    decided, bounds = _decide_rows(
-        lane_map, path, occ, rows, ego, s0, t_plan, config, force_yield, s_end
-    )
-    return [
-        _constraint_of(oid, result, bounds[j])
-        for j, (oid, result) in enumerate(zip(oids, decided, strict=True))
-    ]
+    yield where force_yield says so, none nudged), decided in one compiled call."""
+    decided = _decide_rows(context, occ, rows, ego.record, force_yield)
+    return [_constraint_of(oid, decided, j) for j, oid in enumerate(oids)]
 
 
 def object_decisions(
-    lane_map: LaneMap,
-    path: ReferencePath,
-    occ: Occupancy,
-    rows: Sequence[int],
-    ego: EgoTiming,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
-    s_end: float = math.inf,
+    context: DecisionContext, occ: Occupancy, rows: Sequence[int], ego: EgoTiming
 ) -> list[Decision]:
     """Only the decisions of object_constraints (none forced to yield), for a check that needs
     no more."""
-    decided, _ = _decide_rows(
-        lane_map, path, occ, rows, ego, s0, t_plan, config, [False] * len(rows), s_end
-    )
-    return [_DECISIONS[result[0]] for result in decided]
+    decided = _decide_rows(context, occ, rows, ego.record, [False] * len(rows))
+    return [_DECISIONS[row[0]] for row in decided.ints]
 
 
 def _decide_rows(
-    lane_map: LaneMap,
-    path: ReferencePath,
+    context: DecisionContext,
     occ: Occupancy,
     rows: Sequence[int],
-    ego: EgoTiming,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
+    ego: EgoTimes,
     force_yield: Sequence[bool],
-    s_end: float,
-) -> tuple[list[tuple[Any, ...]], np.ndarray]:
-    """The kernel's results for the objects at `rows`, and their bounds (M, 3, N+1)."""
-    bounds = np.empty((len(rows), 3, t_plan.size))
-    s, t, pos_t, pos_s, stop_t, stop_s = ego.kernel_arrays
-    decision = _decision_arguments(
-        lane_map,
-        path,
-        occ,
-        rows,
-        force_yield,
-        (stop_t, stop_s),
-        ego.length,
-        s0,
-        t_plan,
-        config,
-        s_end,
-    )
-    decided = _kernels.object_decisions(decision, s, t, pos_t, pos_s, bounds)
-    return decided, bounds
-
-
-def _decision_arguments(
-    lane_map: LaneMap,
-    path: ReferencePath,
-    occ: Occupancy,
-    rows: Sequence[int],
-    force_yield: Sequence[bool],
-    stop: tuple[np.ndarray, np.ndarray],
-    ego_length: float,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
-    s_end: float,
-) -> tuple[Any, ...]:
-    """What the decision kernels read besides the ego's timing, in their order: the
-    occupancy, the rows and their forced yields, the grids, the ego's hardest stop (t, s)
-    (empty arrays: not known), the path's lanes, the parameters, s0, s_end, the ego's length
-    and the analysis step."""
-    return (
-        *occ.kernel_arrays,
-        np.asarray(rows, dtype=np.int64),
-        np.asarray(force_yield, dtype=bool),
-        occ.t,
-        t_plan,
-        *stop,
-        *_path_lanes(lane_map, path),
-        _decision_parameters(config),
-        s0,
-        s_end,
-        ego_length,
-        config.analysis_dt,
-    )
+) -> _DecidedRows:
+    """The rules' decisions of the objects at `rows` (planner.rules.decide.decide_rows)."""
+    lanes, params, grid = context.rule_inputs
+    # Plain tuples for the compiled call (planner.rules.decide.decide_rows).
+    scene = (occ.rule_arrays, tuple(ego), lanes, params, (*grid, 0.5 * ego.length))
+    rows_ = np.asarray(rows, dtype=np.int64)
+    force = np.asarray(force_yield, dtype=bool)
+    ints, floats, bounds = decide_rows(scene, rows_, force, context.t_plan.size)
+    return _DecidedRows(ints.tolist(), floats.tolist(), bounds)
 
 
 def continued_pass_decisions(
-    lane_map: LaneMap,
-    path: ReferencePath,
+    context: DecisionContext,
     occ: Occupancy,
     rows: Sequence[int],
     continuation: tuple[Any, ...],
     stop: tuple[np.ndarray, np.ndarray],
     ego_length: float,
-    s0: float,
-    t_plan: np.ndarray,
-    config: ObstacleConfig,
-    s_end: float = math.inf,
 ) -> list[Decision]:
     """object_decisions of the objects at `rows` against a speed plan continued beyond its end
-    (`continuation`: as planner._kernels.continued_timing takes it), with
-    the ego's hardest stop (t, s) and length [m], in one compiled call
-    (planner._kernels.pass_decisions): the decisions object_decisions gives with the EgoTiming
-    planner.planner.timing_of makes of them."""
-    decision = _decision_arguments(
-        lane_map,
-        path,
-        occ,
-        rows,
-        [False] * len(rows),
-        stop,
-        ego_length,
-        s0,
-        t_plan,
-        config,
-        s_end,
-    )
-    return [_DECISIONS[code] for code in _kernels.pass_decisions(decision, continuation)]
+    (`continuation`: as planner._kernels.continued_timing takes it), with the ego's hardest
+    stop (t, s) and length [m]: the decisions object_decisions gives with the EgoTiming
+    planner.timing.timing_of makes of them."""
+    size = continuation[6].size + continuation[8].size - 1
+    s_all, t_all = np.empty(size), np.empty(size)
+    kept = _kernels.continued_timing(continuation, s_all, t_all)
+    ego = ego_times(s_all[:kept], t_all[:kept], stop, ego_length)
+    decided = _decide_rows(context, occ, rows, ego, [False] * len(rows))
+    return [_DECISIONS[row[0]] for row in decided.ints]
 
 
-def _constraint_of(oid: str, decided: tuple[Any, ...], bounds: np.ndarray) -> ObjectConstraint:
-    """The ObjectConstraint of object `oid` from the decision kernel's result and its bounds
-    (3, N+1)."""
-    code, zone, window, block_s, merging, which, stops = decided
+class _DecidedRows(NamedTuple):
+    """planner.rules.decide.decide_rows' packed result, its ints and floats as lists (read per
+    object): ints (code, bounds_set, n_stops, merging), floats (zone, window, block_s, stops),
+    the bounds (M, 3, N+1)."""
+
+    ints: list[list[int]]
+    floats: list[list[float]]
+    bounds: np.ndarray
+
+
+def _constraint_of(oid: str, decided: _DecidedRows, r: int) -> ObjectConstraint:
+    """The ObjectConstraint of object `oid` from row r of the rules' decisions."""
+    code, which, n_stops, merging = decided.ints[r]
+    bounds = decided.bounds[r]
     n1 = bounds.shape[1]
     if code == 0:
         return _ignored_part(oid, n1)
     none = _unbounded(n1)
-    decision = ObjectDecision(oid, _DECISIONS[code], zone, window, block_s, merging)
+    zone_in, zone_out, w_in, w_out, block_s, *stop_s = decided.floats[r]
+    decision = ObjectDecision(
+        oid,
+        _DECISIONS[code],
+        None if math.isnan(zone_in) else (zone_in, zone_out),
+        None if math.isnan(w_in) else (w_in, w_out),
+        None if math.isnan(block_s) else block_s,
+        bool(merging),
+    )
     s_max = bounds[0] if which & 1 else none
     follow_base = bounds[1] if which & 2 else none
     contact = bounds[2] if which & 4 else none
+    stops = tuple(stop_s[:n_stops])
     return ObjectConstraint(decision, s_max, follow_base, contact, stops)

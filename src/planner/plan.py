@@ -10,14 +10,20 @@ message on stderr, nothing on stdout, exit code 2.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 import types
 from collections.abc import Sequence
 from typing import Any
 
-from planner.cli import fail, load_config, load_scenario
+from planner.cli import (
+    ArgumentParser,
+    DefaultsHelpFormatter,
+    check_output_path,
+    fail,
+    load_config,
+    load_scenario,
+    print_json,
+)
 from planner.config import PlannerConfig
 from planner.planner import PlanResult, plan
 from planner.scenario import Scenario
@@ -49,14 +55,17 @@ def result_to_dict(result: PlanResult) -> dict[str, Any]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="python -m planner.plan",
         description="Plan the ego's 5 s trajectory for a scenario (JSON) and print it as JSON.",
+        formatter_class=DefaultsHelpFormatter,
     )
     parser.add_argument("scenario", help="scenario JSON file")
     parser.add_argument("--config", help="planner TOML overriding the defaults")
     parser.add_argument("--plot", metavar="PNG", help="also draw the plan to this PNG")
     args = parser.parse_args(argv)
+    if args.plot:
+        check_output_path(args.plot, "--plot", plot_formats())
     scenario = load_scenario(args.scenario)
     config = load_config(args.config)
     result = plan(scenario, config)
@@ -67,9 +76,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             plot_plan(scenario, result, args.plot)
         except OSError as e:
             fail(f"--plot: cannot write {args.plot}: {e.strerror}")
-    json.dump(result_to_dict(result), sys.stdout)
-    sys.stdout.write("\n")
-    return 0
+    return print_json(result_to_dict(result))
+
+
+def plot_formats() -> frozenset[str]:
+    """The file suffixes --plot accepts: matplotlib's image formats (".png", ".pdf", ...)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    return frozenset("." + name for name in FigureCanvasBase.get_supported_filetypes())
 
 
 class _CallableModule(types.ModuleType):

@@ -6,6 +6,7 @@ Routing is a Dijkstra search over the lane graph of a :class:`~planner.lanemap.L
 
 from __future__ import annotations
 
+import functools
 import heapq
 import math
 from dataclasses import dataclass
@@ -192,6 +193,14 @@ def _goal_targets(lane_map: LaneMap, xy: ArrayLike) -> list[LaneMatch]:
     return matches + siblings
 
 
+@functools.lru_cache(maxsize=64)
+def _goal_targets_of(lane_map: LaneMap, x: float, y: float) -> tuple[LaneMatch, ...]:
+    """_goal_targets of the goal (x, y) [m], memoised: an ego's route is searched again for
+    the same goal at every plan and every frame (a pure function of the map and the goal;
+    errors are raised each time, never kept)."""
+    return tuple(_goal_targets(lane_map, np.array([x, y])))
+
+
 def find_route(
     lane_map: LaneMap,
     xy: ArrayLike,
@@ -222,7 +231,8 @@ def find_route(
             loop (a lane passed twice).
     """
     starts = _start_matches(lane_map, xy, heading)
-    goals = _goal_targets(lane_map, goal_xy)
+    goal_point = _point(goal_xy, "ego.goal", "goal")
+    goals = list(_goal_targets_of(lane_map, float(goal_point[0]), float(goal_point[1])))
     goals_on: dict[str, list[int]] = {}
     for j, goal in enumerate(goals):
         goals_on.setdefault(goal.lane_id, []).append(j)

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import functools
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -26,7 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from planner import _kernels
+from planner import _kernels, validation
+from planner.validation import Bound
 
 DEFAULT_EGO_LENGTH = 5.0  # [m] the paper's passenger car
 DEFAULT_EGO_WIDTH = 2.1  # [m]
@@ -94,6 +94,11 @@ def segment_headings(knots: np.ndarray, heading0: np.ndarray) -> np.ndarray:
     idx = np.maximum.accumulate(idx, axis=1)
     picked = np.take_along_axis(tangent, np.maximum(idx, 0), axis=1)
     return np.where(idx >= 0, picked, heading0[:, None])
+
+
+OBJECT_CLASSES: tuple[str, ...] = ("vehicle", "truck", "bus", "motorcycle", "bicycle", "pedestrian")
+"""The object classes a scenario may name (default 'vehicle'). Every class is planned alike
+for now: only an object's box size and predicted trajectory matter."""
 
 
 class ScenarioError(ValueError):
@@ -269,15 +274,30 @@ class Scenario:
 
     @classmethod
     def load(cls, path: str | Path, check_map: bool = True) -> Scenario:
-        """Reads a JSON scenario (ScenarioError on unreadable or invalid input)."""
+        """Reads a JSON scenario (ScenarioError on unreadable or invalid input: a file larger
+        than validation.MAX_SCENARIO_BYTES, bytes that are not UTF-8, malformed or too deeply
+        nested JSON, and everything from_dict rejects)."""
         try:
-            text = Path(path).read_text()
+            with open(path, "rb") as f:
+                raw = f.read(validation.MAX_SCENARIO_BYTES + 1)
         except OSError as e:
             raise ScenarioError("file", f"cannot read {path}: {e.strerror}") from None
+        except ValueError as e:  # an embedded NUL byte in the path
+            raise ScenarioError("file", f"cannot read {path!r}: {e}") from None
+        if len(raw) > validation.MAX_SCENARIO_BYTES:
+            raise ScenarioError("file", f"larger than {validation.MAX_SCENARIO_BYTES // 2**20} MiB")
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise ScenarioError("file", f"not UTF-8 text (byte {e.start})") from None
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise ScenarioError("json", f"malformed JSON at line {e.lineno}: {e.msg}") from None
+        except RecursionError:
+            raise ScenarioError("json", "nested too deeply") from None
+        except ValueError as e:  # an integer of more than sys.get_int_max_str_digits() digits
+            raise ScenarioError("json", " ".join(str(e).split())) from None
         return cls.from_dict(data, check_map=check_map)
 
     @classmethod
@@ -298,6 +318,10 @@ class Scenario:
         map_name = data.get("map")
         if not isinstance(map_name, str) or not map_name:
             raise ScenarioError("map", "must be a non-empty string")
+        if len(map_name) > validation.MAX_MAP_NAME or "\0" in map_name:
+            raise ScenarioError(
+                "map", f"must be at most {validation.MAX_MAP_NAME} characters, without NUL"
+            )
         ego = _parse_ego(_require(data, "ego", "ego"))
         objects = _parse_objects(data.get("objects", []))
         scenario = cls(map=map_name, ego=ego, objects=objects)
@@ -314,6 +338,9 @@ class Scenario:
             lane_map = load_map(self.map)
         except MapError as e:
             raise ScenarioError("map", str(e)) from None
+        except OSError as e:  # e.g. a name too long for the file system
+            raise ScenarioError("map", f"cannot open {self.map[:80]!r}: {e.strerror}") from None
+        check_within(self, lane_map.bounds)
         try:
             find_route(lane_map, self.ego.xy, self.ego.heading, self.ego.goal_xy)
         except RouteError as e:
@@ -369,23 +396,50 @@ def _reject_unknown(data: Mapping[str, Any], allowed: set[str], name: str) -> No
         raise ScenarioError(f"{name}.{unknown[0]}", "unknown field")
 
 
-def _number(data: Mapping[str, Any], key: str, name: str, default: float | None = None) -> float:
+def _number(
+    data: Mapping[str, Any], key: str, name: str, bound: Bound, default: float | None = None
+) -> float:
+    """data[key] as a float within `bound` (planner.validation), else ScenarioError."""
     if key not in data:
         if default is not None:
             return default
         raise ScenarioError(name, "is missing")
     value = data[key]
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ScenarioError(name, "must be a number")
-    if not math.isfinite(value):
-        raise ScenarioError(name, "must be finite")
+    message = validation.out_of_range(value, bound)
+    if message is not None:
+        raise ScenarioError(name, message)
     return float(value)
 
 
-def _positive(value: float, name: str) -> float:
-    if value <= 0.0:
-        raise ScenarioError(name, "must be > 0")
-    return value
+def check_within(scenario: Scenario, bounds: tuple[float, float, float, float]) -> None:
+    """Raises ScenarioError naming the first position (the ego, its goal, an object or a
+    predicted point) farther than validation.MAP_MARGIN outside the map's bounds
+    (xmin, ymin, xmax, ymax) [m]."""
+    margin = validation.MAP_MARGIN
+    xmin, ymin, xmax, ymax = bounds
+    box = Bound(xmin - margin, xmax + margin, "m", ""), Bound(ymin - margin, ymax + margin, "m", "")
+
+    def check(name: str, x: float, y: float) -> None:
+        for axis, value, bound in (("x", x, box[0]), ("y", y, box[1])):
+            if validation.out_of_range(value, bound) is not None:
+                raise ScenarioError(
+                    name,
+                    f"{axis} = {value:g} m is more than {margin:g} m outside the map's bounds "
+                    f"(allowed {bound.describe()})",
+                )
+
+    ego, o = scenario.ego, scenario.objects
+    check("ego", ego.x, ego.y)
+    check("ego.goal", ego.goal_x, ego.goal_y)
+    for i in range(len(o)):
+        check(f"objects[{i}]", float(o.x[i]), float(o.y[i]))
+    low = np.array([box[0].low, box[1].low])
+    high = np.array([box[0].high, box[1].high])
+    outside = o.valid & np.any((o.traj < low) | (o.traj > high), axis=-1)
+    if outside.any():  # the first in file order, as the loop above
+        i, j = (int(k) for k in np.argwhere(outside)[0])
+        name = f"objects[{i}].predicted_trajectory.points[{j}]"
+        check(name, float(o.traj[i, j, 0]), float(o.traj[i, j, 1]))
 
 
 def _parse_ego(data: Any) -> EgoState:
@@ -396,18 +450,16 @@ def _parse_ego(data: Any) -> EgoState:
     if not isinstance(goal, Mapping):
         raise ScenarioError("ego.goal", "must be an object with x and y")
     _reject_unknown(goal, {"x", "y"}, "ego.goal")
-    speed = _number(data, "speed", "ego.speed")
-    if speed < 0.0:
-        raise ScenarioError("ego.speed", "must be >= 0")
+    xy, size = validation.COORDINATE, validation.BOX_SIZE
     return EgoState(
-        x=_number(data, "x", "ego.x"),
-        y=_number(data, "y", "ego.y"),
-        heading=_number(data, "heading", "ego.heading"),
-        speed=speed,
-        goal_x=_number(goal, "x", "ego.goal.x"),
-        goal_y=_number(goal, "y", "ego.goal.y"),
-        length=_positive(_number(data, "length", "ego.length", DEFAULT_EGO_LENGTH), "ego.length"),
-        width=_positive(_number(data, "width", "ego.width", DEFAULT_EGO_WIDTH), "ego.width"),
+        x=_number(data, "x", "ego.x", xy),
+        y=_number(data, "y", "ego.y", xy),
+        heading=_number(data, "heading", "ego.heading", validation.HEADING),
+        speed=_number(data, "speed", "ego.speed", validation.SPEED),
+        goal_x=_number(goal, "x", "ego.goal.x", xy),
+        goal_y=_number(goal, "y", "ego.goal.y", xy),
+        length=_number(data, "length", "ego.length", size, DEFAULT_EGO_LENGTH),
+        width=_number(data, "width", "ego.width", size, DEFAULT_EGO_WIDTH),
     )
 
 
@@ -424,9 +476,23 @@ _OBJECT_FIELDS = {
 }
 
 
+_OBJECT_BOUNDS = {
+    "x": validation.COORDINATE,
+    "y": validation.COORDINATE,
+    "heading": validation.HEADING,
+    "length": validation.BOX_SIZE,
+    "width": validation.BOX_SIZE,
+    "speed": validation.SPEED,
+}
+
+
 def _parse_objects(data: Any) -> ObjectTracks:
     if not isinstance(data, list):
         raise ScenarioError("objects", "must be a list")
+    if len(data) > validation.MAX_OBJECTS:
+        raise ScenarioError(
+            "objects", f"{len(data)} objects, at most {validation.MAX_OBJECTS} are accepted"
+        )
     ids: list[str] = []
     classes: list[str] = []
     scalars: dict[str, list[float]] = {
@@ -439,23 +505,22 @@ def _parse_objects(data: Any) -> ObjectTracks:
             raise ScenarioError(name, "must be an object")
         _reject_unknown(obj, _OBJECT_FIELDS, name)
         oid = _require(obj, "id", f"{name}.id")
-        if not isinstance(oid, str) or not oid:
-            raise ScenarioError(f"{name}.id", "must be a non-empty string")
+        if not isinstance(oid, str) or not oid or len(oid) > validation.MAX_ID_LENGTH:
+            raise ScenarioError(
+                f"{name}.id",
+                f"must be a non-empty string of at most {validation.MAX_ID_LENGTH} characters",
+            )
         if oid in ids:
             raise ScenarioError(f"{name}.id", f"duplicate id '{oid}'")
         cls = obj.get("class", "vehicle")
-        if not isinstance(cls, str):
-            raise ScenarioError(f"{name}.class", "must be a string")
+        if cls not in OBJECT_CLASSES:
+            raise ScenarioError(
+                f"{name}.class", f"must be one of {', '.join(OBJECT_CLASSES)}, got {cls!r}"
+            )
         ids.append(oid)
         classes.append(cls)
-        for key in ("x", "y", "heading"):
-            scalars[key].append(_number(obj, key, f"{name}.{key}"))
-        for key in ("length", "width"):
-            scalars[key].append(_positive(_number(obj, key, f"{name}.{key}"), f"{name}.{key}"))
-        speed = _number(obj, "speed", f"{name}.speed")
-        if speed < 0.0:
-            raise ScenarioError(f"{name}.speed", "must be >= 0")
-        scalars["speed"].append(speed)
+        for key, bound in _OBJECT_BOUNDS.items():
+            scalars[key].append(_number(obj, key, f"{name}.{key}", bound))
         dt, pts = _parse_trajectory(obj.get("predicted_trajectory"), f"{name}.predicted_trajectory")
         scalars["dt"].append(dt)
         trajs.append(pts)
@@ -490,19 +555,25 @@ def _parse_trajectory(data: Any, name: str) -> tuple[float, np.ndarray]:
     if not isinstance(data, Mapping):
         raise ScenarioError(name, "must be an object with dt and points")
     _reject_unknown(data, {"dt", "points"}, name)
-    dt = _positive(_number(data, "dt", f"{name}.dt"), f"{name}.dt")
+    dt = _number(data, "dt", f"{name}.dt", validation.TRAJECTORY_DT)
     points = _require(data, "points", f"{name}.points")
     if not isinstance(points, list):
         raise ScenarioError(f"{name}.points", "must be a list of [x, y] pairs")
+    if len(points) > validation.MAX_POINTS:
+        raise ScenarioError(
+            f"{name}.points", f"{len(points)} points, at most {validation.MAX_POINTS}"
+        )
     out = np.empty((len(points), 2))
+    xy = validation.COORDINATE
     for j, p in enumerate(points):
         ok = (
             isinstance(p, list | tuple)
             and len(p) == 2
-            and all(isinstance(c, int | float) and not isinstance(c, bool) for c in p)
-            and all(math.isfinite(c) for c in p)
+            and all(validation.out_of_range(c, xy) is None for c in p)
         )
         if not ok:
-            raise ScenarioError(f"{name}.points[{j}]", "must be a pair of finite numbers [x, y]")
+            raise ScenarioError(
+                f"{name}.points[{j}]", f"must be a pair of finite numbers [x, y] in {xy.describe()}"
+            )
         out[j] = p
     return dt, out

@@ -22,10 +22,11 @@ position bound is skipped for the next (see planner.planner). Without slack vari
 converges in far fewer iterations on this problem than with exact-penalty slacks (measured:
 25-300 against 1,000-6,000).
 
-Each follow row is scaled to the Euclidean norm FOLLOW_ROW_NORM: with c_k up to about 15 s
-(t_idle + v / |a_e|) the unscaled rows dominate ADMM's step, and OSQP's own scaling is off (see
-planner.config.SolverConfig). Measured on the 16 examples and 26 dense 20-object scenes:
-4,565 iterations unscaled, 3,785 at norm 1, 3,175 at 2, 3,015 at 3, 3,070 at 4, 3,285 at 6.
+Each follow row is scaled to the Euclidean norm `CostConfig.follow_row_norm` (3): with c_k
+up to about 15 s (t_idle + v / |a_e|) the unscaled rows dominate ADMM's step, and OSQP's own
+scaling is off (see planner.config.SolverConfig). Measured on the 16 examples and 26 dense
+20-object scenes: 4,565 iterations unscaled, 3,785 at norm 1, 3,175 at 2, 3,015 at 3, 3,070
+at 4, 3,285 at 6.
 
 The matrices depend only on (N, dt, weights); they are built once and cached, and each plan
 fills the vectors q, l and u and the follow rows' coefficients.
@@ -44,10 +45,6 @@ from scipy import sparse
 from planner import _kernels
 from planner.config import CostConfig
 from planner.qp import QuadraticProgram
-
-# Euclidean norm of every follow row in the QP (module docstring) [-].
-# None leaves the rows unscaled, s_k + c_k v_k <= f_k (for comparison, as measured above).
-FOLLOW_ROW_NORM: float | None = 3.0
 
 
 @dataclass(frozen=True)
@@ -327,6 +324,7 @@ class SpeedQPParts:
         lower: (M,) the bounds' template: the rows that depend on (N, limits) alone filled in.
         upper: (M,) likewise.
         q_scale: The linear cost's factor on v_ref, -2 dt w_v.
+        row_norm: The follow rows' Euclidean norm (CostConfig.follow_row_norm; 0: unscaled).
         a_pattern: A's column pointers (n+1,) and row indices (nnz,) as int64.
         template: The QP of the matrices and templates (q = 0), whose P and pattern of A
             identify the solver every problem of the parts is solved with
@@ -338,6 +336,7 @@ class SpeedQPParts:
     lower: np.ndarray
     upper: np.ndarray
     q_scale: float
+    row_norm: float
     a_pattern: tuple[np.ndarray, np.ndarray]
     template: QuadraticProgram
 
@@ -358,6 +357,7 @@ def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits
         lower=lower,
         upper=upper,
         q_scale=-2.0 * dt * cost.speed_weight,
+        row_norm=float(cost.follow_row_norm),
         a_pattern=(pattern[0], pattern[1]),
         template=QuadraticProgram(
             P=matrices.P,
@@ -368,11 +368,6 @@ def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits
             pattern_key=matrices.pattern_key,
         ),
     )
-
-
-def follow_row_norm() -> float:
-    """FOLLOW_ROW_NORM as the kernels read it: 0 for unscaled rows (read at each build)."""
-    return 0.0 if FOLLOW_ROW_NORM is None else FOLLOW_ROW_NORM
 
 
 def empty_speed_qp(parts: SpeedQPParts) -> QuadraticProgram:
@@ -421,43 +416,61 @@ def build_speed_qp(
     return qp, parts.layout
 
 
+@dataclass(frozen=True)
+class FollowRows:
+    """What one tier's linearised RSS rows are made of, the same for every solve of its bound
+    iteration (planner.speed_solve._solve_under_holds documents the rows).
+
+    Attributes:
+        following: (N+1,) where an object is followed (follow_base finite).
+        follow_base: (N+1,) the RSS rows' right-hand sides [m] (inf where none).
+        brake_s: (N+1,) the tier's hardest stop's positions [m] ...
+        brake_v: (N+1,) ... and speeds [m/s]: the rows are never tighter than it.
+        s_hold: (N+1,) the position holds [m].
+        follow_time: RSS idling time t_idle [s].
+        rss_decel: RSS ego deceleration |a_e| [m/s^2].
+        interior: The hardest stop's speed margin where a bound falls back to it [m/s].
+        start: The initial state (s0 [m], v0 [m/s], a0 [m/s^2]).
+    """
+
+    following: np.ndarray
+    follow_base: np.ndarray
+    brake_s: np.ndarray
+    brake_v: np.ndarray
+    s_hold: np.ndarray
+    follow_time: float
+    rss_decel: float
+    interior: float
+    start: tuple[float, float, float]
+
+
 def fill_follow_speed_qp(
     qp: QuadraticProgram,
     parts: SpeedQPParts,
-    following: np.ndarray,
-    follow_base: np.ndarray,
+    rows: FollowRows,
     v_hat: np.ndarray,
     v_bound: np.ndarray,
-    brake_s: np.ndarray,
-    brake_v: np.ndarray,
-    s_hold: np.ndarray,
-    follow_time: float,
-    rss_decel: float,
-    interior: float,
-    s0: float,
-    v0: float,
-    a0: float,
     follow_max: np.ndarray,
 ) -> None:
     """Fills qp (empty_speed_qp(parts)) in one compiled call, planner._kernels.follow_speed_qp:
-    the RSS rows linearised at the speeds v_hat (N+1,) (planner.planner._solve_under_holds
-    documents them), then the SpeedProblem build_speed_qp would assemble from them (v_ref
-    v_bound, s_max s_hold, positions relative to s0 [m], the initial state (0, v0, a0)). Writes
-    the rows' right-hand sides relative to s0 to follow_max (N+1,) [m]."""
+    the RSS rows linearised at the speeds v_hat (N+1,) [m/s], then the SpeedProblem
+    build_speed_qp would assemble from them (v_ref and the speed bound v_bound (N+1,) [m/s],
+    s_max the holds, positions relative to s0 [m], the initial state (0, v0, a0)). Writes the
+    rows' right-hand sides relative to s0 to follow_max (N+1,) [m]."""
     _kernels.follow_speed_qp(
-        following,
-        follow_base,
+        rows.following,
+        rows.follow_base,
         v_hat,
         v_bound,
-        brake_s,
-        brake_v,
-        s_hold,
-        follow_time,
-        rss_decel,
-        interior,
-        s0,
-        v0,
-        a0,
+        rows.brake_s,
+        rows.brake_v,
+        rows.s_hold,
+        rows.follow_time,
+        rows.rss_decel,
+        rows.interior,
+        rows.start[0],
+        rows.start[1],
+        rows.start[2],
         *_fill_templates(parts),
         *_fill_outputs(qp),
         follow_max,
@@ -483,7 +496,7 @@ def _fill_templates(
     mats = parts.matrices
     return (
         parts.q_scale,
-        follow_row_norm(),
+        parts.row_norm,
         parts.lower,
         parts.upper,
         mats.A.data,

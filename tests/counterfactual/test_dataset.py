@@ -48,7 +48,7 @@ def columns(rows: pa.Table) -> dict[str, list[Any]]:
 
 
 def manifest(root: Path) -> dict[str, Any]:
-    return dict(json.loads((root / "manifest.json").read_text()))
+    return dict(json.loads((root / "_manifest.json").read_text()))
 
 
 def generate_cli(out: Path, *extra: str, **overrides: object) -> subprocess.Popen[bytes]:
@@ -295,7 +295,7 @@ def test_another_configuration_is_refused(small_dataset: Path, tmp_path: Path) -
     with pytest.raises(DatasetError, match=r"ego\.junction differs"):
         generate_dataset(named, copy, progress=False)
     # The same configuration labelled by other code: its rows would mix two planners' labels.
-    manifest = copy / "manifest.json"
+    manifest = copy / "_manifest.json"
     recorded = json.loads(manifest.read_text())
     assert recorded["code_sha256"] == labeller_code_sha256()
     manifest.write_text(json.dumps({**recorded, "code_sha256": "0" * 64}))
@@ -304,7 +304,7 @@ def test_another_configuration_is_refused(small_dataset: Path, tmp_path: Path) -
     stranger = tmp_path / "stranger"
     stranger.mkdir()
     (stranger / "notes.txt").write_text("mine")
-    with pytest.raises(DatasetError, match=r"holds no manifest\.json"):
+    with pytest.raises(DatasetError, match=r"holds no _manifest\.json"):
         generate_dataset(GenerateConfig(**SMALL), stranger, progress=False)  # type: ignore[arg-type]
 
 
@@ -326,8 +326,8 @@ def test_sumo_failures_are_recorded_not_fatal(tmp_path: Path) -> None:
         (["--map", "nowhere"], "unknown map"),
         (["--junction", "Z"], "ego.junction 'Z' is not a junction of map town01_t"),
         (["--junction", "left"], "ego.junction 'left' of map town01_t has no drivable approach"),
-        (["--scenarios", "0"], "scenarios must be >= 1"),
-        (["--workers", "0"], "--workers must be >= 1"),
+        (["--scenarios", "0"], "scenarios must be in [1, 10000000], got 0"),
+        (["--workers", "0"], "--workers must be in [1, "),
         (["--ray-address", "auto"], "--ray-address needs --executor ray"),
     ],
 )

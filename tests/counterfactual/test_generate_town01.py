@@ -1,4 +1,4 @@
-"""Generation on CARLA's real Town01 at the paper's junction (skipped without ../shared/maps).
+"""Generation on CARLA's real Town01 at the paper's junction (maps/town01).
 
 The dataset (tests/conftest.py: 40 scenarios at junction '278', generated through the command
 line) lives in a temporary folder only.
@@ -82,7 +82,7 @@ def test_rows_are_at_the_papers_junction(
     columns: dict[str, np.ndarray],
     carla_map: LaneMap,
 ) -> None:
-    manifest = json.loads((carla_town01_dataset / "manifest.json").read_text())
+    manifest = json.loads((carla_town01_dataset / "_manifest.json").read_text())
     assert manifest["config"]["ego"]["junction"] == "278"
     assert manifest["counts"]["labelled"] >= 38
     # The map folder as given on the command line, recorded as an absolute path.
@@ -116,7 +116,7 @@ def test_labels_on_town01(columns: dict[str, np.ndarray]) -> None:
 def test_resuming_with_another_junction_is_refused(
     carla_town01_dataset: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    manifest: dict[str, Any] = json.loads((carla_town01_dataset / "manifest.json").read_text())
+    manifest: dict[str, Any] = json.loads((carla_town01_dataset / "_manifest.json").read_text())
     config = manifest["config"]
     args = ["--map", config["map"], "--scenarios", str(config["scenarios"])]
     args += ["--seed", str(config["seed"]), "--scenarios-per-run", str(config["scenarios_per_run"])]

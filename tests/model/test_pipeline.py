@@ -23,7 +23,7 @@ def test_a_dataset_labelled_by_other_code_is_generated_anew(
     rows = read_dataset(out)
     # The same code resumes: nothing is generated again.
     assert generate_step(out, "town01_t", 10, 5, 1)["last_invocation"]["units_run"] == 0
-    manifest = out / "manifest.json"
+    manifest = out / "_manifest.json"
     recorded = json.loads(manifest.read_text())
     manifest.write_text(json.dumps({**recorded, "code_sha256": "0" * 64}))
     # A file that is not the dataset's: nothing is deleted.

@@ -51,6 +51,15 @@ def test_a_small_run_reports_beside_the_paper_and_a_second_run_resumes(tmp_path:
         assert math.isfinite(m["r2"]) and m["r2"] <= 1.0
         assert 0.0 <= m["f1_relevant_0_1m"] <= 1.0
         assert m["test_ade_range_m"][0] == 0.0
+        assert m["ap_relevant"] is None or 0.0 <= m["ap_relevant"] <= 1.0
+    assert set(report["baselines"]) == {
+        "always_zero",
+        "nearest_to_ego",
+        "nearest_to_junction",
+        "remove_one",
+    }
+    assert "## Ranking, beside trivial predictors" in text
+    assert "| remove-one labels | " in text and "| always zero | " in text
 
     latency = report["latency"]
     assert latency["objects"] > 0 and latency["online"]["max_abs_diff_to_dataset_m"] == 0.0

@@ -1,6 +1,6 @@
 """The model on CARLA's real Town01: features centred on the paper's junction, a LightGBM model
 trained on the small Town01 dataset (tests/conftest.py), inference and a heatmap around the
-junction. Skipped without ../shared/maps; everything derived from Town01 stays in tmp folders.
+junction. The map is the committed maps/town01; datasets and models stay in tmp folders.
 """
 
 from __future__ import annotations

@@ -136,7 +136,10 @@ def test_train_and_evaluate_clis_on_a_generated_dataset(
     done = run("model.evaluate", *args, "--predictions", str(pred))
     assert done.returncode == 0, done.stderr
     evaluated = json.loads(done.stdout)
-    assert set(evaluated) == {"rmse", "r2", "mae", "n", "f1_relevant"}
+    assert set(evaluated) == {
+        *("rmse", "r2", "mae", "n", "f1_relevant"),
+        *("ap_relevant", "recall_at_1", "recall_at_3", "baselines"),
+    }
     assert evaluated["rmse"] == pytest.approx(metrics["rmse"])
     table = pq.read_table(pred)
     assert table.column_names == ["scenario_id", "object_id", "relevance", "predicted"]

@@ -12,11 +12,13 @@ import numpy as np
 import pytest
 
 import planner.planner as planner_module
+import planner.speed_solve as speed_solve_module
 from planner import PlannerConfig, Scenario, _kernels, plan
 from planner.config import CostConfig, SolverConfig
 from planner.planner import clear_caches
 from planner.qp import QuadraticProgram
 from planner.speed_qp import (
+    FollowRows,
     MotionLimits,
     SpeedProblem,
     build_speed_qp,
@@ -70,24 +72,18 @@ def _follow_qp(x: dict, v0: float = 5.0, a0: float = 0.3) -> tuple[QuadraticProg
     n1 = x["follow_base"].size
     parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
     qp, follow_max = empty_speed_qp(parts), np.empty(n1)
-    fill_follow_speed_qp(
-        qp,
-        parts,
+    rows = FollowRows(
         np.isfinite(x["follow_base"]),
         x["follow_base"],
-        x["v_hat"],
-        x["v_bound"],
         x["brake_s"],
         x["brake_v"],
         x["s_hold"],
         FOLLOW_TIME,
         RSS_DECEL,
         INTERIOR,
-        x["s0"],
-        v0,
-        a0,
-        follow_max,
+        (x["s0"], v0, a0),
     )
+    fill_follow_speed_qp(qp, parts, rows, x["v_hat"], x["v_bound"], follow_max)
     return qp, follow_max
 
 
@@ -254,7 +250,9 @@ def _speed_calls(
 
     clear_caches()
     with monkeypatch.context() as patch:
+        # The scene's plans and the free plans (planner.speed_solve.free_plan).
         patch.setattr(planner_module, "solve_speed", record)
+        patch.setattr(speed_solve_module, "solve_speed", record)
         for path in EXAMPLES:
             scene = json.loads(path.read_text())
             for factor in (1.0, 0.7, 1.15):

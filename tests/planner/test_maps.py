@@ -1,4 +1,5 @@
-"""`python -m planner.maps import-opendrive` on CARLA's real Town01 (skipped without shared/)."""
+"""`python -m planner.maps import-opendrive` on CARLA's real Town01 (maps/town01), and the
+committed import as the map "town01"."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import pytest
 
 from carla_support import PAPER_JUNCTION_ID, PAPER_JUNCTION_XY
 from planner import PlanStatus, Scenario, plan
-from planner.lanemap import load_map, nearest_junction
+from planner.lanemap import load_map, nearest_junction, resolve_map_path
 from planner.maps import import_opendrive, main
 
 
@@ -72,3 +73,13 @@ def test_a_reimport_writes_the_same_bytes(
     header = again.read_text(encoding="utf-8")[:500]
     assert "Town01.xodr (SHA-256 " in header and "netconvert 1." in header
     assert str(tmp_path) not in header and "generated on" not in header
+
+
+def test_the_map_town01_is_the_committed_import(carla_town01: Path) -> None:
+    """ "town01" names maps/town01/town01.net.xml: CARLA's Town01, its paper's T at 278."""
+    assert resolve_map_path("town01") == carla_town01.resolve()
+    lane_map = load_map("town01")
+    assert nearest_junction(lane_map, PAPER_JUNCTION_XY).id == PAPER_JUNCTION_ID
+    assert len(lane_map.lanes) == 152
+    licence = (carla_town01.parent / "LICENSE").read_text()
+    assert "Computer Vision Center" in licence and "MIT" in licence

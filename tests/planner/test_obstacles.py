@@ -3,13 +3,17 @@ planner._kernels) with known answers, and the box clipping against shapely."""
 
 import collections
 import math
+import os
+import subprocess
+import sys
+import tempfile
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 import shapely
-from reference_decisions import reference_object_constraint
+from decision_samples import decision_samples, variant
 
 from planner import Scenario, _kernels
 from planner.config import ObstacleConfig
@@ -17,23 +21,23 @@ from planner.frenet import ReferencePath, build_reference_path
 from planner.lanemap import LaneMap
 from planner.obstacles import (
     Decision,
+    DecisionContext,
     EgoTiming,
     Occupancy,
-    _ignored,
-    _valid_occupancy,
     analyse,
     clip_boxes_to_band,
     combine,
     combine_numpy,
-    ignored_objects,
     object_constraint,
     object_constraints,
     object_decisions,
     occupancy,
 )
 from planner.planner import prepare
+from planner.rules.timing import can_hold, interp_from, time_at
 from planner.scenario import ObjectTracks, segment_headings
 
+HERE = Path(__file__).resolve().parent
 STRAIGHT = ("top_in_0", ":C_1_0", "bottom_out_0")  # southbound through x = -2, s = 300 - y
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 HALF_WIDTH = 1.55  # a corridor half width: 2.1 m ego / 2 + a 0.5 m margin [m]
@@ -213,14 +217,14 @@ def test_kernels_refuse_buffers_of_the_wrong_size_type_or_layout() -> None:
 
 def test_ego_timing_interpolates_between_its_samples() -> None:
     timing = EgoTiming(s=np.array([0.0, 10.0, 20.0]), t=np.array([0.0, 1.0, 3.0]), length=5.0,
-                       width=2.0)  # fmt: skip
-    assert [timing.time_at(s) for s in (-1.0, 0.0, 5.0, 10.0, 15.0, 20.0)] == [
+                       width=2.0).record  # fmt: skip
+    assert [time_at(timing, s) for s in (-1.0, 0.0, 5.0, 10.0, 15.0, 20.0)] == [
         0.0, 0.0, 0.5, 1.0, 2.0, 3.0,
     ]  # fmt: skip
-    assert timing.time_at(20.5) == math.inf
+    assert time_at(timing, 20.5) == math.inf
     positions = np.random.default_rng(1).uniform(0.0, 20.0, 1000)
     np.testing.assert_array_equal(
-        [timing.time_at(float(s)) for s in positions], np.interp(positions, timing.s, timing.t)
+        [time_at(timing, float(s)) for s in positions], np.interp(positions, timing.s, timing.t)
     )
 
 
@@ -228,14 +232,17 @@ def test_ego_timing_knows_where_the_hardest_stop_can_hold_and_where_the_ego_is()
     # The hardest stop from s = 0: at 12 m after 1 s, standing at 20 m from 2 s.
     stop_t, stop_s = np.array([0.0, 1.0, 2.0]), np.array([0.0, 12.0, 20.0])
     timing = EgoTiming(np.array([0.0, 10.0, 20.0]), np.array([0.0, 1.0, 3.0]), 5.0, 2.0,
-                       stop_t, stop_s)  # fmt: skip
-    assert timing.can_hold(20.0, math.inf) and not timing.can_hold(19.9, math.inf)
+                       stop_t, stop_s).record  # fmt: skip
+    assert can_hold(timing, 20.0, math.inf) and not can_hold(timing, 19.9, math.inf)
     # Held only until 1 s, the stop need be behind the hold only then.
-    assert timing.can_hold(12.0, 1.0) and not timing.can_hold(11.9, 1.0)
+    assert can_hold(timing, 12.0, 1.0) and not can_hold(timing, 11.9, 1.0)
     # Without a known stop the ego can hold anywhere (as before the stop was known).
-    assert EgoTiming(timing.s, timing.t, 5.0, 2.0).can_hold(-100.0, math.inf)
-    np.testing.assert_allclose(timing.positions_at(np.array([0.0, 0.5, 2.0, 9.0])),
-                               [0.0, 5.0, 15.0, 20.0])  # fmt: skip
+    unknown = EgoTiming(timing.s, timing.t, 5.0, 2.0).record
+    assert can_hold(unknown, -100.0, math.inf)
+    # Where the ego is at a time: np.interp of the finite samples, from any search start.
+    for t, want in ((0.0, 0.0), (0.5, 5.0), (2.0, 15.0), (9.0, 20.0)):
+        for start in (0, 1, 5):
+            assert interp_from(t, timing.pos_t, timing.pos_s, start)[0] == want
 
 
 def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town01: LaneMap) -> None:
@@ -245,7 +252,8 @@ def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town0
     timing = EgoTiming(s=np.array([50.0, 250.0]), t=np.array([0.0, 20.0]), length=5.0, width=2.1)
     t_plan = np.arange(51) * 0.1
     config = ObstacleConfig()
-    part = analyse(town01, path, objects, timing, 50.0, t_plan, config).parts[0]
+    context = DecisionContext(town01, path, 50.0, t_plan, config)
+    part = analyse(context, objects, timing).parts[0]
     assert part.decision.decision is Decision.FOLLOW
     rear = 97.5 + 5.0 * t_plan
     # RSS: rear - L/2 - margin + v_o^2 / (2 |a_o|); the box: rear - L/2 - contact_margin.
@@ -253,81 +261,33 @@ def test_a_followed_lead_bounds_the_ego_by_its_rss_distance_and_by_its_box(town0
     np.testing.assert_allclose(part.contact, rear - 2.5 - config.contact_margin, atol=1e-9)
     assert np.isinf(part.s_max).all() and part.stop_s == ()
     # An ignored object bounds nothing.
-    behind = analyse(town01, path, _tracks([(-2.0, 280.0, -math.pi / 2, 5.0)]), timing, 50.0,
-                     t_plan, config).parts[0]  # fmt: skip
+    behind = analyse(context, _tracks([(-2.0, 280.0, -math.pi / 2, 5.0)]), timing).parts[0]
     assert behind.decision.decision is Decision.IGNORE and np.isinf(behind.contact).all()
 
 
-def _decide_both(prepared, occ: Occupancy, i: int, timing: EgoTiming, force: bool):
-    """Object i decided by the compiled kernel (object_constraint) and by the Python reference,
-    on the prepared scene's path, grid and parameters."""
-    road, cfg = prepared.road, prepared.config.obstacles
-    args = (prepared.lane_map, road.path, occ, i, f"o{i}", timing, road.s0, prepared.t, cfg)
-    s_end = road.s_goal + 0.5 * prepared.scenario.ego.length
-    kw = {"force_yield": force, "s_end": s_end}
-    return object_constraint(*args, **kw), reference_object_constraint(*args, **kw)
-
-
-def _variant(occ: Occupancy, s0: float, rng: np.random.Generator) -> Occupancy:
-    """The occupancy moved along the path and in time, its speeds scaled, its alignment
-    flipped or kept, some cars merging into the path from s0 [m] on: other stops, follows,
-    merges and crossings on the same junction."""
-    shift = rng.uniform(-40.0, 40.0, (occ.inside.shape[0], 1))
-    roll = int(rng.integers(-30, 30))
-    inside = np.roll(occ.inside, roll, axis=1)
-    s_lo, s_hi = np.roll(occ.s_lo, roll, axis=1) + shift, np.roll(occ.s_hi, roll, axis=1) + shift
-    flip = rng.random((occ.inside.shape[0], 1)) < 0.3
-    aligned = np.where(flip, inside & ~np.roll(occ.aligned, roll, axis=1), occ.aligned)
-    aligned = np.roll(aligned, roll, axis=1) if not flip.all() else aligned
-    speed = np.roll(occ.speed_along, roll, axis=1) * rng.uniform(0.0, 1.5)
-    aligned &= inside
-    # Some rows replaced by a car that enters the path at step k0 and drives along it to the
-    # end of the grid (a merge), ahead of the ego or behind it.
-    for row in np.flatnonzero(rng.random(occ.inside.shape[0]) < 0.4):
-        k0, v = int(rng.integers(1, 60)), rng.uniform(0.0, 14.0)
-        enters = np.arange(occ.t.size) >= k0
-        rear = s0 + rng.uniform(-10.0, 120.0) + v * (occ.t - occ.t[k0])
-        inside[row], aligned[row], speed[row] = enters, enters, np.where(enters, v, 0.0)
-        s_lo[row], s_hi[row] = np.where(enters, rear, np.nan), np.where(enters, rear + 4.5, np.nan)
-    return Occupancy(occ.t, inside, s_lo, s_hi, aligned, speed)
-
-
-def test_the_compiled_decisions_are_the_python_reference_bit_for_bit() -> None:
-    """Every object of the examples, and of 100 moved variants of each example's occupancy,
-    decided with and without a forced yield, against the free plan's timing and a slower
-    one: the same decision, zone, window, hold, bounds and stops as the Python reference."""
-    rng = np.random.default_rng(7)
-    seen: collections.Counter[str] = collections.Counter()
-    compared = 0
-    for path in sorted(EXAMPLES.glob("*.json")):
-        prepared = prepare(Scenario.load(path))
-        if prepared.analysis is None:
-            continue
-        free = prepared.timing
-        assert free is not None
-        # The ego of a plan 30% slower than the free one, with the same hardest stop.
-        slower = EgoTiming(free.s, free.t * 1.3, free.length, free.width, free.stop_t, free.stop_s)
-        occupancies = [prepared.analysis.occupancy]
-        occupancies += [_variant(occupancies[0], prepared.road.s0, rng) for _ in range(100)]
-        for occ in occupancies:
-            for i in range(occ.inside.shape[0]):
-                for timing in (free, slower):
-                    for force in (False, True):
-                        got, want = _decide_both(prepared, occ, i, timing, force)
-                        assert got.decision == want.decision
-                        for name in ("s_max", "follow_base", "contact"):
-                            np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
-                        assert got.stop_s == want.stop_s
-                        kind = want.decision.decision.value
-                        seen[kind + (" merging" if want.decision.merging else "")] += 1
-                        if kind == "yield" and want.decision.zone is None:
-                            seen["yield at a merge from a foe lane"] += 1
-                        compared += 1
-    # Every branch of the decisions was compared.
-    for kind in ("ignore", "stop", "follow", "yield", "pass", "pass merging",
-                 "yield at a merge from a foe lane"):  # fmt: skip
-        assert seen[kind] > 0, (kind, seen)
-    assert compared > 4_000, compared
+def test_the_compiled_rules_decide_as_their_python_source() -> None:
+    """The rules compiled by numba against the same source run as Python (NUMBA_DISABLE_JIT=1,
+    in a subprocess): every object of the examples and of 40 moved variants of each example's
+    occupancy, against the free plan's timing and a slower one, with and without a forced
+    yield; the same decisions, zones, windows, holds, bounds and stops, bit for bit, and every
+    branch of the rules taken."""
+    compiled = decision_samples(40)
+    script = "import sys, decision_samples as d; d.save(int(sys.argv[1]), sys.argv[2])"
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "python.npz")
+        env = {**os.environ, "NUMBA_DISABLE_JIT": "1", "PYTHONPATH": str(HERE)}
+        subprocess.run([sys.executable, "-c", script, "40", out], check=True, env=env)
+        interpreted = dict(np.load(out))
+    assert compiled.keys() == interpreted.keys()
+    for key, value in compiled.items():
+        np.testing.assert_array_equal(value, interpreted[key], err_msg=key)
+    codes = compiled["ints"][:, 0]
+    merging = compiled["ints"][:, 3].astype(bool)
+    merge_yield = (codes == 3) & np.isnan(compiled["floats"][:, 0])
+    for code in range(5):
+        assert (codes == code).sum() > 0, code
+    assert (merging & (codes == 4)).any() and merge_yield.any()
+    assert codes.size > 1_500, codes.size
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -441,53 +401,27 @@ def test_objects_decided_in_one_call_are_decided_as_one_by_one() -> None:
         prepared = prepare(Scenario.load(path))
         if prepared.analysis is None:
             continue
-        road, cfg, timing = prepared.road, prepared.config.obstacles, prepared.timing
+        road, timing = prepared.road, prepared.timing
         assert timing is not None
-        s_end = road.s_goal + 0.5 * prepared.scenario.ego.length
         occupancies = [prepared.analysis.occupancy]
-        occupancies += [_variant(occupancies[0], road.s0, rng) for _ in range(100)]
+        occupancies += [variant(occupancies[0], road.s0, rng) for _ in range(100)]
         for occ in occupancies:
             rows = list(range(occ.inside.shape[0]))[::-1]  # any order
             force = [bool(f) for f in rng.random(len(rows)) < 0.5]
             ids = [f"o{i}" for i in rows]
-            common = (prepared.lane_map, road.path, occ)
-            tail = (timing, road.s0, prepared.t, cfg)
-            batch = object_constraints(*common, rows, ids, *tail, force, s_end=s_end)
-            codes = object_decisions(*common, rows, *tail, s_end=s_end)
+            context = prepared.context
+            batch = object_constraints(context, occ, rows, ids, timing, force)
+            codes = object_decisions(context, occ, rows, timing)
             for i, oid, forced, got, code in zip(rows, ids, force, batch, codes, strict=True):
-                one = object_constraint(*common, i, oid, *tail, force_yield=forced, s_end=s_end)
+                one = object_constraint(context, occ, i, oid, timing, force_yield=forced)
                 assert got.decision == one.decision
                 for name in ("s_max", "follow_base", "contact"):
                     np.testing.assert_array_equal(getattr(got, name), getattr(one, name))
                 assert got.stop_s == one.stop_s
-                alone = object_constraint(*common, i, oid, *tail, s_end=s_end)
+                alone = object_constraint(context, occ, i, oid, timing)
                 assert code is alone.decision.decision
                 compared += 1
     assert compared > 1_000, compared
-
-
-def test_the_compiled_ignore_rule_is_its_numpy_form() -> None:
-    """ignored_objects (one compiled call) against _ignored of _valid_occupancy, on the examples'
-    occupancies and 50 moved variants of each, with the ego at its start and moved along the
-    path: the same objects ignored, and some of each kind."""
-    rng = np.random.default_rng(11)
-    counts = collections.Counter()
-    for path in sorted(EXAMPLES.glob("*.json")):
-        prepared = prepare(Scenario.load(path))
-        if prepared.analysis is None:
-            continue
-        s0, half = prepared.road.s0, 0.5 * prepared.scenario.ego.length
-        tolerance = prepared.config.obstacles.behind_tolerance
-        occupancies = [prepared.analysis.occupancy]
-        occupancies += [_variant(occupancies[0], s0, rng) for _ in range(50)]
-        for occ in occupancies:
-            for ego_s, s_end in ((s0, math.inf), (s0 + rng.uniform(-20, 60), s0 + 80.0)):
-                valid = _valid_occupancy(occ.inside, occ.s_lo, occ.s_hi, ego_s - half, s_end)
-                want = _ignored(valid, occ.inside, occ.s_hi, ego_s + half, tolerance)
-                got = ignored_objects(occ, ego_s, half, s_end, tolerance)
-                np.testing.assert_array_equal(got, want)
-                counts.update(want.tolist())
-    assert counts[True] > 100 and counts[False] > 100, counts
 
 
 def test_the_compiled_combination_is_its_numpy_form() -> None:
@@ -501,21 +435,19 @@ def test_the_compiled_combination_is_its_numpy_form() -> None:
         analysis = prepared.analysis
         if analysis is None:
             continue
-        road, cfg = prepared.road, prepared.config.obstacles
         assert prepared.timing is not None
         rows = list(range(len(analysis.parts)))
+        ids = [p.decision.object_id for p in analysis.parts]
         forced = object_constraints(
-            prepared.lane_map, road.path, analysis.occupancy, rows,
-            [p.decision.object_id for p in analysis.parts], prepared.timing, road.s0,
-            prepared.t, cfg, [True] * len(rows),
-        )  # fmt: skip
+            prepared.context, analysis.occupancy, rows, ids, prepared.timing, [True] * len(rows)
+        )
         variants = [analysis, replace(analysis, parts=tuple(forced))]
         for base in list(variants):
             for _ in range(30):
                 size = int(rng.integers(0, len(rows) + 1))
                 variants.append(base.subset(rng.choice(len(rows), size, replace=False)))
-        for variant in variants:
-            got, want = combine(variant), combine_numpy(variant)
+        for subset in variants:
+            got, want = combine(subset), combine_numpy(subset)
             for name in ("s_max", "follow_base", "contact"):
                 np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
             assert got.stop_s == want.stop_s and got.decisions == want.decisions

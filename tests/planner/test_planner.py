@@ -13,29 +13,29 @@ import numpy as np
 import pytest
 
 from planner import PlannerConfig, PlanStatus, Scenario, plan
-from planner.config import HorizonConfig, LimitsConfig, SolverConfig
+from planner.config import (
+    ConfigError,
+    HorizonConfig,
+    LimitsConfig,
+    SolverConfig,
+    installed_solvers,
+)
 from planner.frenet import ReferencePath
+from planner.guess import GuessRamp, guess_ramp, guess_ramp_numpy, initial_guess
 from planner.obstacles import EgoTiming, continued_pass_decisions, object_decisions
-from planner.planner import (
-    GuessRamp,
-    RoadContext,
+from planner.prepared import prepare
+from planner.profiles import emergency_stop, time_parameterise
+from planner.result import _box_collisions, _trajectory
+from planner.road import RoadContext
+from planner.scenario import EgoState, boxes_overlap
+from planner.speed_solve import (
     SpeedSolution,
-    _box_collisions,
-    _continuation,
     _keeps_road_limit,
-    _trajectory,
-    continued_positions,
-    guess_ramp,
-    guess_ramp_numpy,
     hardest_stop,
-    initial_guess,
-    prepare,
     stop_envelope,
     tier_named,
-    timing_of,
 )
-from planner.profiles import emergency_stop, time_parameterise
-from planner.scenario import EgoState, boxes_overlap
+from planner.timing import _continuation, continued_positions, timing_of
 
 DT = 0.1
 V_LIMIT = 13.89  # [m/s] every lane of town01_t
@@ -186,10 +186,17 @@ def test_another_qp_solver_through_qpsolvers_gives_the_same_plan(solver: str) ->
     assert np.abs(other.xy - reference.xy).max() < 0.1
 
 
-def test_an_unknown_qp_solver_falls_back_to_an_emergency_stop() -> None:
+def test_an_unknown_qp_solver_is_refused_naming_the_installed_ones() -> None:
+    with pytest.raises(ConfigError, match=r"'solver.name' = 'no-such-solver'.*installed: .*osqp"):
+        PlannerConfig(solver=SolverConfig(name="no-such-solver"))
+    assert {"osqp", "clarabel", "daqp"} <= set(installed_solvers())
+
+
+def test_a_qp_solver_stopped_at_its_first_iteration_falls_back_to_an_emergency_stop() -> None:
+    """(A free road at the limit needs no QP: the stopped car's scene does.)"""
     result = plan(
-        scene(-2.0, 40.0, SOUTH, V_LIMIT, (-2.0, -250.0)),
-        PlannerConfig(solver=SolverConfig(name="no-such-solver")),
+        Scenario.load(EXAMPLES / "stopped_car_ahead.json"),
+        PlannerConfig(solver=SolverConfig(max_iter=1, check_termination=1)),
     )
     tr = result.trajectory
     assert result.status is PlanStatus.FALLBACK
@@ -241,7 +248,7 @@ def test_the_compiled_timing_continuation_is_its_numpy_form_bit_for_bit() -> Non
             got = timing_of(road, ego.speed, plan_end, cfg, ego.length, ego.width)
             extra = max(cfg.obstacles.analysis_horizon - n1 * dt, 0.0) + 2.0
             t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
-            s_all, t_all = continued_positions(road, plan_end, t_ext, lim, dt)
+            s_all, t_all = continued_positions(road, plan_end, t_ext, lim, cfg)
             expected = timing_of_positions(road, ego.speed, s_all, t_all, cfg, ego)
             assert np.array_equal(got.s, expected.s) and np.array_equal(got.t, expected.t)
             assert got.stop_t is expected.stop_t
@@ -349,8 +356,8 @@ def test_the_compiled_initial_guess_is_its_numpy_form_bit_for_bit() -> None:
                 v0 = float(rng.choice([0.0, V_LIMIT, rng.uniform(0.0, 16.0)]))
                 a0 = float(rng.choice([0.0, lim.min_accel, rng.uniform(-3.0, 2.0)]))
                 got, want = (
-                    guess_ramp(road.path, t, s0, v0, a0, lim),
-                    guess_ramp_numpy(road.path, t, s0, v0, a0, lim),
+                    guess_ramp(road.path, t, (s0, v0, a0), lim, 2.0),
+                    guess_ramp_numpy(road.path, t, (s0, v0, a0), lim, 2.0),
                 )
                 assert (got.lo, got.hi) == (want.lo, want.hi)
                 np.testing.assert_array_equal(got.v_along, want.v_along)
@@ -380,7 +387,6 @@ def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() ->
         stop = hardest_stop(road, ego.speed, cfg, tier_named(cfg.limits, "hard").limits)
         occ = prepared.analysis.occupancy
         rows = list(range(occ.inside.shape[0]))
-        s_end = road.s_goal + 0.5 * ego.length
         free = prepared.free
         for factor in (1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.15, 0.05):
             plan_ = replace(
@@ -393,15 +399,12 @@ def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() ->
             if continuation is None:
                 seen["numpy continuation"] += 1
                 continue
-            args = (road.path, occ, rows)
+            context = prepared.context
             got = continued_pass_decisions(
-                prepared.lane_map, *args, continuation, (stop.t, stop.s), ego.length,
-                road.s0, prepared.t, cfg.obstacles, s_end=s_end,
-            )  # fmt: skip
-            timing = timing_of(road, ego.speed, plan_, cfg, ego.length, ego.width)
-            want = object_decisions(
-                prepared.lane_map, *args, timing, road.s0, prepared.t, cfg.obstacles, s_end=s_end
+                context, occ, rows, continuation, (stop.t, stop.s), ego.length
             )
+            timing = timing_of(road, ego.speed, plan_, cfg, ego.length, ego.width)
+            want = object_decisions(context, occ, rows, timing)
             assert got == want
             seen.update(d.value for d in want)
     for kind in ("ignore", "stop", "follow", "yield", "pass"):
@@ -503,6 +506,6 @@ def test_the_road_limit_check_is_its_numpy_form() -> None:
                 for scale in (1.0, float(rng.uniform(0.2, 1.0))):
                     limit = road.road_limit * scale
                     want = not bool((brake.v - np.interp(brake.s, road.path.s, limit) > 0.5).any())
-                    assert _keeps_road_limit(brake, limit, road.path) == want
+                    assert _keeps_road_limit(brake, limit, road.path, 0.5) == want
                     seen[want] += 1
     assert seen[True] > 10 and seen[False] > 10, seen

@@ -7,11 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import planner.speed_qp as speed_qp
 from planner.config import CostConfig, SolverConfig
 from planner.qp import QPSolution, solve
 from planner.speed_qp import (
-    FOLLOW_ROW_NORM,
     MotionLimits,
     SpeedLayout,
     SpeedProblem,
@@ -42,16 +40,22 @@ def problem(v0: float, follow_coef: np.ndarray, follow_max: np.ndarray) -> Speed
     )
 
 
-def solve_from_constant_speed(p: SpeedProblem, settings: SolverConfig) -> QPSolution:
-    """The QP of `p` solved from the guess s = v0 t, v = v0, a = 0."""
-    qp, _ = build_speed_qp(p, HARD, CostConfig())
+FOLLOW_ROW_NORM = CostConfig().follow_row_norm
+
+
+def solve_from_constant_speed(
+    p: SpeedProblem, settings: SolverConfig, cost: CostConfig | None = None
+) -> QPSolution:
+    """The QP of `p` (with the `cost` config, default the defaults) solved from the guess
+    s = v0 t, v = v0, a = 0."""
+    qp, _ = build_speed_qp(p, HARD, cost or CostConfig())
     guess = np.concatenate([p.v0 * T, np.full(STEPS + 1, p.v0), np.zeros(STEPS + 1)])
     return solve(qp, guess, settings)
 
 
-def solved(p: SpeedProblem) -> tuple[np.ndarray, ...]:
+def solved(p: SpeedProblem, cost: CostConfig | None = None) -> tuple[np.ndarray, ...]:
     """(s, v, a) of `p` solved to 1e-9."""
-    result = solve_from_constant_speed(p, TIGHT)
+    result = solve_from_constant_speed(p, TIGHT, cost)
     assert result.status == "solved"
     layout = SpeedLayout(STEPS)
     return result.x[layout.s], result.x[layout.v], result.x[layout.a]
@@ -90,26 +94,23 @@ def test_a_binding_follow_row_slows_the_ego_and_holds() -> None:
     assert np.isclose((s + 14.0 * v).max(), 200.0, atol=1.0e-4)  # it binds
 
 
-@pytest.mark.parametrize("norm", [None, 1.0])
-def test_the_scaling_leaves_the_solution_unchanged(monkeypatch, norm) -> None:
+@pytest.mark.parametrize("norm", [0.0, 1.0])
+def test_the_scaling_leaves_the_solution_unchanged(norm) -> None:
     reference = solved(lead_problem())
-    # None: unscaled rows s_k + c_k v_k <= f_k.
-    monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", norm)
-    s, v, a = solved(lead_problem())
+    # 0: unscaled rows s_k + c_k v_k <= f_k.
+    s, v, a = solved(lead_problem(), CostConfig(follow_row_norm=norm))
     np.testing.assert_allclose(s, reference[0], atol=1.0e-5)
     np.testing.assert_allclose(v, reference[1], atol=1.0e-5)
     np.testing.assert_allclose(a, reference[2], atol=1.0e-4)  # the least determined
 
 
-def test_the_scaling_saves_iterations_at_the_default_tolerance(monkeypatch) -> None:
+def test_the_scaling_saves_iterations_at_the_default_tolerance() -> None:
     """The reason for the scaling (module docstring), on a problem with a binding row."""
 
-    def iterations() -> int:
-        return solve_from_constant_speed(lead_problem(), SolverConfig()).iterations
+    def iterations(cost: CostConfig) -> int:
+        return solve_from_constant_speed(lead_problem(), SolverConfig(), cost).iterations
 
-    scaled = iterations()
-    monkeypatch.setattr(speed_qp, "FOLLOW_ROW_NORM", None)
-    assert scaled < iterations()
+    assert iterations(CostConfig()) < iterations(CostConfig(follow_row_norm=0.0))
 
 
 def test_the_vectors_are_the_problem_in_the_rows_layout() -> None:
