@@ -207,10 +207,14 @@ class ObstacleConfig:
         lead_heading_threshold: An object moves along the path when its heading is within this
             of the path's [rad] (45 degrees; obstacle_cruise_planner's
             crossing_obstacle_traj_angle_threshold plays the same role).
-        priority_margin_before: The ego with the right of way passes a conflict first only if it
-            clears it this long before the object arrives [s] (intersection module,
-            collision_start_margin_time 2.0 when prioritised).
-        priority_margin_after: ... and enters only this long after the object left [s] (0.0).
+        priority_margin_before: The ego on a junction link with the right of way passes a
+            conflict first only if it clears it this long before the object arrives [s]
+            (intersection module, collision_detection.not_prioritized.collision_start_margin_time
+            3.0: "prioritized" comes from traffic lights only, so at an unsignalised junction
+            the road's priority changes no margin; fully_prioritized, 2.0 / 0.0, is for a
+            green arrow or a red foe light).
+        priority_margin_after: ... and enters only this long after the object left [s]
+            (not_prioritized.collision_end_margin_time 2.0).
         no_priority_margin_before: The same on a minor link [s] (3.0).
         no_priority_margin_after: [s] (2.0).
         crossing_time_margin: Both margins for crossings outside junctions [s]
@@ -224,6 +228,10 @@ class ObstacleConfig:
         prefilter_margin: Objects whose predicted points all stay farther than their half
             diagonal + the corridor + this from the path are skipped [m] (covers the straight
             lines between predicted points).
+        perception_range: Objects whose centre at t = 0 is farther than this from the ego's
+            are not perceived: ignored [m]. The paper does not state its perception's reach;
+            in the authors' released rows no object beyond ~110 m of the ego is relevant
+            (docs/planner.md, "Perception range"); 100 m.
     """
 
     lateral_margin: float = 0.3
@@ -235,8 +243,8 @@ class ObstacleConfig:
     safe_distance_margin: float = 6.0
     contact_margin: float = 0.2
     lead_heading_threshold: float = 0.7853981633974483
-    priority_margin_before: float = 2.0
-    priority_margin_after: float = 0.0
+    priority_margin_before: float = 3.0
+    priority_margin_after: float = 2.0
     no_priority_margin_before: float = 3.0
     no_priority_margin_after: float = 2.0
     crossing_time_margin: float = 4.0
@@ -245,6 +253,7 @@ class ObstacleConfig:
     analysis_horizon: float = 10.0
     analysis_dt: float = 0.1
     prefilter_margin: float = 3.0
+    perception_range: float = 100.0
 
     def validate(self) -> None:
         """Raises ConfigError on a field outside its bound (planner.validation) or impossible

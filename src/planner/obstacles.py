@@ -428,7 +428,7 @@ def analyse(
     occ = occupancy(context.path, objects, t_an, half_width, config)
     ignored = ignored_objects(
         occ, context.s0, 0.5 * ego.length, context.s_end, config.behind_tolerance
-    )
+    ) | beyond_perception(context, objects)
     n1 = context.t_plan.size
     parts: list[ObjectConstraint] = []
     rows: list[int] = []
@@ -447,6 +447,16 @@ def analyse(
         for i, part in zip(rows, decided, strict=True):
             parts[i] = part
     return SceneAnalysis(occupancy=occ, parts=tuple(parts), t_analysis=t_an, t_plan=context.t_plan)
+
+
+def beyond_perception(context: DecisionContext, objects: ObjectTracks) -> np.ndarray:
+    """(N,) the objects whose centre at t = 0 is farther than the config's perception_range
+    [m] from the ego's (taken at its point on the path, s0: its lateral offset is a fraction
+    of a lane): not perceived, so ignored."""
+    ego_x = float(context.path.sample(context.s0, "x"))
+    ego_y = float(context.path.sample(context.s0, "y"))
+    distance = np.hypot(objects.x - ego_x, objects.y - ego_y)
+    return np.asarray(distance > context.config.perception_range)
 
 
 @functools.lru_cache(maxsize=8)

@@ -166,6 +166,9 @@ OBSTACLE_BOUNDS: dict[str, Bound] = {
     "prefilter_margin": Bound(
         0.0, 100.0, "m", "a distance from the path; larger keeps every object"
     ),
+    "perception_range": Bound(
+        1.0, 10000.0, "m", "a distance from the ego; 10 km is beyond any map's objects"
+    ),
 }
 
 NUDGE_BOUNDS: dict[str, Bound] = {

@@ -229,16 +229,18 @@ def plan_violations(
 
 
 def stop_margin_violations(sc: Scenario, result: PlanResult, config: PlannerConfig) -> list[str]:
-    """The stopped car ahead (straight south on x = -2) is stopped for: never ignored, and a
-    plan that stops keeps the ego's front `stop_margin` (0.5 m tolerance) behind its rear, now
-    and after the hardest braking from the last planned speed."""
+    """The stopped car ahead (straight south on x = -2) is stopped for: never ignored within
+    the perception range (beyond it it is not perceived), and a plan that stops keeps the
+    ego's front `stop_margin` (0.5 m tolerance) behind its rear, now and after the hardest
+    braking from the last planned speed."""
     decisions = {d.object_id: d.decision for d in result.decisions}
     i = sc.objects.ids.index("o1") if "o1" in sc.objects.ids else None
     if i is None or sc.ego.heading != -math.pi / 2 or abs(sc.objects.x[i] - sc.ego.x) > 0.5:
         return []
     if sc.objects.y[i] >= sc.ego.y or sc.objects.speed[i] > 0.0:
         return []
-    if decisions.get("o1") is Decision.IGNORE:
+    perceived = sc.ego.y - sc.objects.y[i] <= config.obstacles.perception_range
+    if decisions.get("o1") is Decision.IGNORE and perceived:
         return ["the stopped car ahead is ignored"]
     if decisions.get("o1") is not Decision.STOP or result.status is not PlanStatus.OK:
         return []

@@ -172,19 +172,20 @@ def test_a_car_merging_behind_the_ego_is_yielded_to_when_a_lead_makes_the_ego_la
 
 
 def test_a_crossing_car_not_cleared_with_the_margin_behind_a_lead_is_yielded_to() -> None:
-    # The Fig. 3 car, 25 m further back on the stem: it enters the conflict zone at 6.8 s, and
-    # the free ego has cleared it at 4.9 s, more than the 2.0 s margin before.
-    crossing = car("o1", -60.0, -2.0, EAST, 8.0, GOAL_TOP)
+    # The Fig. 3 car, 37 m further back on the stem: it enters the conflict zone at 8.3 s, and
+    # the free ego has cleared it at 4.9 s, more than the 3.0 s margin before.
+    crossing = car("o1", -72.0, -2.0, EAST, 8.0, GOAL_TOP)
     alone = plan(scene(EGO_TOP, crossing))
     assert decision(alone, "o1") is Decision.PASS
     assert identical(alone, plan(scene(EGO_TOP)))
-    # Behind a lead at 6 m/s the ego clears the zone only at ~7.9 s, after the car is in it.
+    # Behind a lead at 6 m/s the ego clears the zone only at ~7.9 s, within the margin of the
+    # car's entry.
     # The overlap would come beyond the 5 s horizon, where the plan does not see it; the
     # margin criterion does, so the ego yields: it stays yield_distance behind the zone.
     lead = car("lead", -2.0, 35.0, SOUTH, 6.0, GOAL_BOTTOM)
     result = plan(scene(EGO_TOP, lead, crossing))
     yielded = next(d for d in result.decisions if d.object_id == "o1")
-    assert yielded.decision is Decision.YIELD and yielded.window[0] == pytest.approx(6.8)
+    assert yielded.decision is Decision.YIELD and yielded.window[0] == pytest.approx(8.3)
     assert result.status is PlanStatus.OK and result.collisions == ()
     hold = yielded.zone[0] - ObstacleConfig().yield_distance - 2.5
     assert np.all(result.trajectory.s <= hold + 0.05)
@@ -206,7 +207,7 @@ def test_a_plan_solved_again_for_a_pass_reports_the_qp_time_of_every_solve(monke
 
     monkeypatch.setattr(planner_module, "solve_speed", recording)
     lead = car("lead", -2.0, 35.0, SOUTH, 6.0, GOAL_BOTTOM)
-    result = plan(scene(EGO_TOP, lead, car("o1", -60.0, -2.0, EAST, 8.0, GOAL_TOP)))
+    result = plan(scene(EGO_TOP, lead, car("o1", -72.0, -2.0, EAST, 8.0, GOAL_TOP)))
     assert len(constrained) == 2
     assert result.iterations == sum(s.iterations for s in constrained) > 0
     assert result.solve_time_s == pytest.approx(sum(s.solve_time_s for s in constrained))
@@ -407,3 +408,35 @@ def test_a_prepared_scene_plans_its_counterfactuals_exactly_as_fresh_scenes() ->
     for subset in ([], [0], [1], [2], [0, 1], [0, 1, 2]):
         assert identical(plan_prepared(prepared, subset), plan(sc.with_objects(subset)))
     assert identical(plan_prepared(prepared), plan(sc))
+
+
+def test_a_car_turning_into_the_ego_exit_is_let_in_and_followed_not_waited_for() -> None:
+    # A car from the stem turns right into the exit of an ego going straight south: inside the
+    # junction it crosses the ego's corridor, then drives ahead of the ego on its lane.
+    # Autoware's intersection module checks it only while it is on the ego's intersection
+    # lanelet; beyond, obstacle_cruise_planner follows it. The ego holds before the junction
+    # until the car has left the passage, then goes through behind it (it used to hold for the
+    # whole plan: the car's conflict window was open-ended, as it stays in the corridor).
+    turning = car("o1", -25.0, -2.0, EAST, 8.0, GOAL_BOTTOM)
+    result = plan(scene(EGO_TOP, turning), LONG)
+    assert decision(result, "o1") is Decision.YIELD
+    assert result.status is PlanStatus.OK and result.collisions == ()
+    tr = result.trajectory
+    assert tr.y[-1] < -20.0  # through the junction (centre y = 0), towards its goal
+    # Behind the car all the way: the ego's front never reaches its rear.
+    pos = scene(EGO_TOP, turning).objects.positions_at(tr.t)[0]
+    behind = (pos[:, 0] < -1.0) | (tr.y - 2.5 >= pos[:, 1] + 2.5)
+    assert behind.all()
+
+
+def test_objects_beyond_the_perception_range_are_not_seen() -> None:
+    # The stopped car 80 m ahead of the ego (examples/stopped_car_ahead.json): within the
+    # default 100 m it is stopped for; with a 50 m range it is not perceived, and the plan is
+    # the empty road's, bit for bit.
+    sc = Scenario.load(Path(__file__).resolve().parents[2] / "examples" / "stopped_car_ahead.json")
+    assert decision(plan(sc), "o1") is Decision.STOP
+    short = PlannerConfig(obstacles=ObstacleConfig(perception_range=50.0))
+    result = plan(sc, short)
+    assert decision(result, "o1") is Decision.IGNORE
+    empty = plan(replace(sc, objects=sc.objects.subset(np.array([], int))), short)
+    assert identical(result, empty)

@@ -1,12 +1,13 @@
 """Which rule applies to an object, from its corridor occupancy and the ego's free plan.
 
 - ignore: none of its occupancy can matter, or it is following traffic (rules.corridor);
-- a lead (in the corridor and moving along the path at t = 0) or a car merging into the path
-  (aligned with it wherever it matters, from when it enters on): stopped for when slow
-  (rules.obstacle_stop), else followed (rules.cruise); a merging car is first checked against
-  the ego's free plan: the ego passes it when it is past the merge point first (unless it must
-  let it in: rules.intersection.merge_ahead), and, on a minor link merging into its exit, yields
-  to it (rules.intersection.minor_merge_hold);
+- a lead (in the corridor and moving along the path at t = 0), a car merging into the path
+  (aligned with it wherever it matters, from when it enters on) or turning into it in a
+  junction (across the corridor first, then along it: turning_in): stopped for when slow
+  (rules.obstacle_stop), else followed (rules.cruise) from when it moves along the path; a
+  merging or turning car is first checked against the ego's free plan: the ego passes it when
+  it is past the merge point first (unless it must let it in: rules.intersection.merge_ahead),
+  else yields to it while it is in the junction passage (rules.intersection.merge_hold);
 - anything else crosses the path: yield or pass (rules.intersection.yield_hold), unless past the
   pass judge line.
 """
@@ -18,12 +19,13 @@ from typing import Any
 import numpy as np
 
 from planner.rules.compile import np_maximum, np_minimum, rule
-from planner.rules.corridor import following_traffic, occupancy_matters
+from planner.rules.corridor import following_traffic, last_step, occupancy_matters
 from planner.rules.cruise import follow_bounds
 from planner.rules.intersection import (
     held_bound,
+    lane_at,
     merge_ahead,
-    minor_merge_hold,
+    merge_hold,
     past_pass_judge_line,
     yield_hold,
 )
@@ -65,6 +67,27 @@ def crossing_zone(
 
 
 @rule
+def turning_in(scene: DecisionScene, row: int, valid: np.ndarray, k_in: int) -> int:
+    """For an object that crosses the corridor first and then moves along the path (a car
+    turning into the ego's path ahead of it inside a junction): the first step from which it is
+    aligned with the path and in the corridor up to the last step where its occupancy matters;
+    -1 when it is not such a car (it leaves the corridor, is never aligned, or enters it
+    outside a junction passage)."""
+    occ = scene.occ
+    k_last = last_step(valid)
+    if not occ.aligned[row, k_last]:
+        return -1
+    k_from = k_last
+    while k_from > k_in and valid[k_from - 1] and occ.aligned[row, k_from - 1]:
+        k_from -= 1
+    if k_from == k_in:
+        return -1
+    if not scene.lanes.internal[lane_at(scene.lanes, occ.s_lo[row, k_in])]:
+        return -1
+    return k_from
+
+
+@rule
 def decide_object(
     scene: DecisionScene, row: int, force: bool, out: Decided, r: int, valid: np.ndarray
 ) -> None:
@@ -92,7 +115,10 @@ def decide_object(
         if k >= k_in and not valid[k]:
             valid_from_in = False
     merging = not lead and all_aligned and valid_from_in
+    k_from = k_in
     if not (lead or merging):
+        k_from = turning_in(scene, row, valid, k_in)
+    if not (lead or merging) and k_from < 0:
         zone, window = crossing_zone(scene, row, valid, k_in)
         out.zone[r, 0], out.zone[r, 1] = zone
         out.window[r, 0], out.window[r, 1] = window
@@ -107,20 +133,24 @@ def decide_object(
         _add_hold(out, r, grid.t_plan, (hold, release))
         return
     out.code[r] = FOLLOW
-    if merging:
-        ahead, let_in = merge_ahead(scene, row, valid, k_in)
+    if not lead:
+        # Merging (aligned from k_in on) or turning in (aligned from k_from on, across the path
+        # in the junction before): passed when the ego is past the merge point first, else
+        # checked as a conflict in the junction passage, then followed from k_from on.
+        ahead, let_in = merge_ahead(scene, row, valid, k_from)
         if not force and ahead and not let_in:
-            # The ego is past the merge point before the object enters: it merges behind.
             out.code[r] = PASS
             out.merging[r] = True
-            out.zone[r, 0], out.zone[r, 1] = occ.s_lo[row, k_in], occ.s_hi[row, k_in]
-            out.window[r, 0], out.window[r, 1] = occ.t[k_in], np.inf
+            out.zone[r, 0], out.zone[r, 1] = occ.s_lo[row, k_from], occ.s_hi[row, k_from]
+            out.window[r, 0], out.window[r, 1] = occ.t[k_from], np.inf
             return
-        held, hold, release = minor_merge_hold(scene, row, valid, k_in, force)
+        held, hold, release = merge_hold(scene, row, valid, k_in, (force, not merging))
         if held:
             out.code[r] = YIELD
             out.block_s[r] = hold
             _add_hold(out, r, grid.t_plan, (hold, release))
+        for k in range(k_from):
+            valid[k] = False
     if is_slow(occ, row, valid, params):
         first, final_block = stop_bounds(occ, row, valid, lead, (grid, params), s_max)
         out.code[r] = STOP

@@ -7,7 +7,8 @@ passes when its free plan clears the zone `before` seconds ahead of the object, 
 holding `yield_distance` before the zone (at the stop line on a minor link) until the object
 has left it plus `after`. The margins:
 - in a junction, the ego's link with the right of way (SUMO link state 'M'):
-  `priority_margin_before` / `_after` (2.0 s / 0.0 s);
+  `priority_margin_before` / `_after` (3.0 s / 2.0 s: the module's `not_prioritized` margins,
+  as "prioritized" comes from traffic lights only);
 - in a junction without it: `no_priority_margin_before` / `_after` (3.0 s / 2.0 s), held at
   the stop line;
 - outside junctions: obstacle_cruise_planner's crossing-obstacle margin both ways
@@ -127,23 +128,31 @@ def stays_behind_object(scene: DecisionScene, row: int, valid: np.ndarray) -> bo
 
 
 @rule
-def minor_merge_hold(
-    scene: DecisionScene, row: int, valid: np.ndarray, k_in: int, force: bool
+def merge_hold(
+    scene: DecisionScene,
+    row: int,
+    valid: np.ndarray,
+    k_in: int,
+    flags: tuple[bool, bool],
 ) -> tuple[bool, float, float]:
-    """A car merging into the ego's exit from a foe lane while the ego's link is minor: a
-    conflict like a crossing, the zone from its entry to the end of the junction passage,
-    until it has left the passage; held at the stop line, then followed. Returns (held, hold
-    [m], release [s]); not held where the ego's link there has the right of way, outside
-    junctions, where it passes, or past the pass judge line without meeting the object (then
-    it is only followed)."""
+    """A car entering the ego's path inside a junction passage: a conflict like a crossing
+    whose zone runs from its entry (its rear at step k_in) to the end of the passage, during
+    the window until its rear has left the passage. Autoware's intersection module checks an
+    object only while its footprint is on the ego's intersection lanelet (`ego_or_entry2exit`
+    polygon, the lanelet's end); beyond it the object is on the ego's lane and
+    obstacle_cruise_planner follows it. flags = (force, on_major): a car that was aligned with
+    the path all along (a merge) is checked only where the ego's link is minor (on_major
+    False), a car turning in across it on any link. Returns (held, hold [m], release [s]); not
+    held outside junctions, where the ego passes, or past the pass judge line without meeting
+    the object (then it is only followed)."""
+    force, on_major = flags
     occ, lanes = scene.occ, scene.lanes
     entry_lo = occ.s_lo[row, k_in]
     idx = lane_at(lanes, entry_lo)
     if not lanes.internal[idx]:
         return False, np.nan, np.nan
-    span_start, span_end = lanes.passage_start[idx], lanes.passage_end[idx]
-    stop_line = conflict_margins(lanes, scene.params, span_start)[2]
-    if np.isnan(stop_line):
+    span_end = lanes.passage_end[idx]
+    if lanes.major[idx] and not on_major:
         return False, np.nan, np.nan
     gone = np.inf
     for k in range(occ.t.size):
