@@ -6,6 +6,7 @@ Each benchmark registers its target; the run ends with one table of measured vs 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -39,6 +40,18 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     for item in items:
         if "benchmarks" in item.path.parts:
             item.add_marker(skip)
+
+
+@pytest.fixture(scope="session")
+def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A small town01_t dataset (100 scenarios, seed 3) for the model benchmarks, made once."""
+    from counterfactual import GenerateConfig
+    from counterfactual.dataset import generate_dataset
+
+    out = tmp_path_factory.mktemp("bench") / "dataset"
+    config = GenerateConfig(map="town01_t", scenarios=100, seed=3, scenarios_per_run=25)
+    generate_dataset(config, out, workers=2, progress=False)
+    return out
 
 
 @pytest.fixture

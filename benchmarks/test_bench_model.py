@@ -24,20 +24,8 @@ from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compi
 from model.heatmap import PAPER_FIGURES, HeatmapBuilder
 from model.train import save_model, train_model
 
-SCENARIOS = 100
 # Training rows from which the batch target applies (10,000 scenarios give about 380,000).
 FULL_SIZE_ROWS = 100_000
-
-
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    from counterfactual import GenerateConfig
-    from counterfactual.dataset import generate_dataset
-
-    out = tmp_path_factory.mktemp("bench") / "dataset"
-    config = GenerateConfig(map="town01_t", scenarios=SCENARIOS, seed=3, scenarios_per_run=25)
-    generate_dataset(config, out, workers=2, progress=False)
-    return out
 
 
 @pytest.fixture(scope="module")

@@ -21,19 +21,6 @@ from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compi
 from model.train import save_model, train_model
 from planner import Scenario
 
-SCENARIOS = 100
-
-
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    from counterfactual import GenerateConfig
-    from counterfactual.dataset import generate_dataset
-
-    out = tmp_path_factory.mktemp("bench-predict") / "dataset"
-    config = GenerateConfig(map="town01_t", scenarios=SCENARIOS, seed=3, scenarios_per_run=25)
-    generate_dataset(config, out, workers=2, progress=False)
-    return out
-
 
 @pytest.fixture(scope="module")
 def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
