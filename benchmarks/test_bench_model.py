@@ -1,37 +1,35 @@
 """Benchmarks of the learned relevance model (run with `pytest benchmarks --benchmark`).
 
-The model timed is the directory in RELEVANCE_BENCH_MODEL, else a stand-in trained here on 100
-scenarios with early stopping off, so that it holds the full tree cap (LightGBMConfig.max_rounds),
-and compiled (inlined) for this CPU. The stand-in's trees are much deeper than those of a model
-trained on 10,000 scenarios: on the same rows a prediction visits 14.8 nodes per tree on average
-against 4.6 (little data leaves long chains of small splits). So its batch prediction is
-reported without the per-object target, which is for a model trained at the paper's size
-(FULL_SIZE_ROWS rows or more): time one with RELEVANCE_BENCH_MODEL=DIR (compiled with
-`model.compile_model(DIR)`, which inlines; `make reproduce` compiles without inlining).
+The model timed is the directory in RELEVANCE_BENCH_MODEL, else `make reproduce`'s extended
+model (artifacts/reproduce/models/extended, compiled with inlining here once:
+bench_models.full_size_model), else a stand-in trained here on 100 scenarios with early stopping
+off, so that it holds the full tree cap (LightGBMConfig.max_rounds), and compiled (inlined) for
+this CPU. The stand-in's trees are much deeper than those of a model trained on 10,000
+scenarios: on the same rows a prediction visits 14.8 nodes per tree on average against 4.6
+(little data leaves long chains of small splits). So its batch prediction is reported without
+the per-object target, which is for a model trained at the paper's size
+(bench_models.FULL_SIZE_ROWS rows or more).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from bench_models import FULL_SIZE_ROWS, full_size_model, training_rows
 from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compile_model, load_data
 from model.heatmap import PAPER_FIGURES, HeatmapBuilder
 from model.train import save_model, train_model
 
-# Training rows from which the batch target applies (10,000 scenarios give about 380,000).
-FULL_SIZE_ROWS = 100_000
-
 
 @pytest.fixture(scope="module")
 def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
-    given = os.environ.get("RELEVANCE_BENCH_MODEL")
-    if given:
+    given = full_size_model("RELEVANCE_BENCH_MODEL", "extended")
+    if given is not None:
         return RelevanceModel.load(given)
     cap = LightGBMConfig().max_rounds
     config = TrainConfig(
@@ -64,7 +62,7 @@ def test_predict_a_batch_of_1100_objects(benchmark, record_target, model, featur
     batch = np.ascontiguousarray(features[rows])
     benchmark(model.predict_features, batch)
     per_object = benchmark.stats.stats.median / 1100
-    rows = int(model.metadata.get("dataset", {}).get("rows", 0))
+    rows = training_rows(model)
     trees = model.metadata.get("num_trees", "?")
     if rows >= FULL_SIZE_ROWS:
         name, target = f"model predict, 1,100-object batch, per object ({trees} trees)", 5e-6

@@ -1,41 +1,71 @@
 """Benchmarks of the per-frame predict, `RelevanceModel.predict(scenario)` (run with `pytest
 benchmarks --benchmark`): a perception stack's call every frame, for the same ego and goal as
 the frame before (warm: the ego's route and reference plan come from the model's ego cache)
-and for a new ego (cold: the cache emptied before each call).
+and for a new ego (cold: the cache emptied before each call); and a heatmap-sized scene of
+1,100 objects with the extended features, their features computed in the call.
 
-The model timed is the directory in RELEVANCE_BENCH_PREDICT_MODEL, else a stand-in: the paper's
-features (the default of model.train) trained here on 100 scenarios, at most 300 trees, and
-compiled (inlined) for this CPU. The scenes are the dataset's: one object, and 30.
+The models timed are, per feature set, the directory in RELEVANCE_BENCH_PREDICT_MODEL (paper)
+or RELEVANCE_BENCH_MODEL (extended), else `make reproduce`'s model
+(artifacts/reproduce/models/, compiled with inlining here once: conftest.full_size_model), else
+a stand-in trained here on 100 scenarios (at most 300 trees, compiled inlined). The 1,100-object
+target is for a model trained at the paper's size (bench_models.FULL_SIZE_ROWS rows or
+more); a stand-in's deeper trees are reported without it. The scenes are the dataset's: one
+object, 30 and 1,100 (the biggest scene's objects repeated, renamed).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from bench_models import FULL_SIZE_ROWS, full_size_model, training_rows
 from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compile_model, load_data
 from model.train import save_model, train_model
 from planner import Scenario
 
+HEATMAP_OBJECTS = 1100  # objects of a heatmap-sized scene
 
-@pytest.fixture(scope="module")
-def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
-    given = os.environ.get("RELEVANCE_BENCH_PREDICT_MODEL")
-    if given:
-        return RelevanceModel.load(given)
-    config = TrainConfig(feature_set=FeatureSet.PAPER, lightgbm=LightGBMConfig(max_rounds=300))
+
+def _stand_in(dataset: Path, out: Path, feature_set: FeatureSet) -> RelevanceModel:
+    config = TrainConfig(feature_set=feature_set, lightgbm=LightGBMConfig(max_rounds=300))
     data = load_data(dataset, config.feature_set, config.features)
     result = train_model(data, config)
-    out = tmp_path_factory.mktemp("bench-predict") / "model"
     save_model(out, data, config, result, dataset)
     compile_model(out)
     loaded = RelevanceModel.load(out)
     assert loaded.compiled
     return loaded
+
+
+@pytest.fixture(scope="module")
+def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
+    given = full_size_model("RELEVANCE_BENCH_PREDICT_MODEL", "paper")
+    if given is not None:
+        return RelevanceModel.load(given)
+    out = tmp_path_factory.mktemp("bench-predict") / "model"
+    return _stand_in(dataset, out, FeatureSet.PAPER)
+
+
+@pytest.fixture(scope="module")
+def extended_model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceModel:
+    given = full_size_model("RELEVANCE_BENCH_MODEL", "extended")
+    if given is not None:
+        loaded = RelevanceModel.load(given)
+        assert loaded.feature_set is FeatureSet.EXTENDED, f"{given}: not the extended features"
+        return loaded
+    out = tmp_path_factory.mktemp("bench-predict") / "extended"
+    return _stand_in(dataset, out, FeatureSet.EXTENDED)
+
+
+def _objects(scene: Scenario, n: int) -> Scenario:
+    """The scene with its objects repeated to n, renamed o0, o1, ..."""
+    objects = scene.objects.subset(np.resize(np.arange(len(scene.objects)), n))
+    objects = dataclasses.replace(objects, ids=tuple(f"o{k}" for k in range(n)))
+    return dataclasses.replace(scene, objects=objects)
 
 
 @pytest.fixture(scope="module")
@@ -47,11 +77,7 @@ def scene(dataset: Path) -> Scenario:
 
     table, _ = read_rows(dataset)
     biggest = max((s for _, s in scenarios_from_table(table)), key=lambda s: len(s.objects))
-    if len(biggest.objects) >= 30:
-        return biggest
-    objects = biggest.objects.subset(np.resize(np.arange(len(biggest.objects)), 30))
-    objects = dataclasses.replace(objects, ids=tuple(f"o{k}" for k in range(30)))
-    return dataclasses.replace(biggest, objects=objects)
+    return biggest if len(biggest.objects) >= 30 else _objects(biggest, 30)
 
 
 def _label(model: RelevanceModel) -> str:
@@ -96,3 +122,42 @@ def test_new_ego_route(benchmark, record_target, scene) -> None:
     ego = scene.ego
     benchmark(find_route, lane_map, ego.xy, ego.heading, ego.goal_xy)
     record_target("  a new ego's route (find_route, median)", benchmark.stats.stats.median, 0.2e-3)
+
+
+def test_per_frame_predict_heatmap_sized_scene(
+    benchmark, record_target, extended_model, scene
+) -> None:
+    """1,100 objects around one ego, the extended features computed in the call. The same
+    objects each call (a heatmap's hypothetical cars: their projections onto the ego's path
+    are reused), and objects moved since the last call (a perception frame: projected anew)."""
+    crowd = _objects(scene, HEATMAP_OBJECTS)
+    assert len(extended_model.predict(crowd)) == HEATMAP_OBJECTS
+    benchmark(extended_model.predict, crowd)
+    per_object = benchmark.stats.stats.median / HEATMAP_OBJECTS
+    trees = extended_model.metadata.get("num_trees", "?")
+    if training_rows(extended_model) >= FULL_SIZE_ROWS:
+        name, target = f"1,100 objects, extended, per object ({trees} trees)", 3e-6
+    else:
+        name, target = "1,100 objects, extended, per object, stand-in (no target)", float("inf")
+    record_target(name, per_object, target, "us")
+    # Ten frames in turn, each object 0.1 m further along x than in the frame before.
+    frames = []
+    for k in range(1, 11):
+        objects = crowd.objects
+        moved = dataclasses.replace(
+            objects, x=objects.x + 0.1 * k, traj=objects.traj + np.array([0.1 * k, 0.0])
+        )
+        frames.append(dataclasses.replace(crowd, objects=moved))
+    cycle = iter(frames * 1000)
+    times = []
+    for _ in range(30):
+        frame = next(cycle)
+        start = time.perf_counter()
+        extended_model.predict(frame)
+        times.append(time.perf_counter() - start)
+    record_target(
+        "  the same, objects moved since the last call (no target)",
+        float(np.median(times)) / HEATMAP_OBJECTS,
+        float("inf"),
+        "us",
+    )

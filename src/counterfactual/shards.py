@@ -106,9 +106,10 @@ class StaleDatasetError(DatasetError):
     labeller code (its manifest's code_sha256 differs)."""
 
 
-def manifest_path(root: Path) -> Path:
+def manifest_path(root: str | Path) -> Path:
     """The manifest of a dataset directory: DIR/_manifest.json, or DIR/manifest.json when only
     that exists (a dataset written before the rename)."""
+    root = Path(root)
     legacy = root / LEGACY_MANIFEST
     return legacy if legacy.is_file() and not (root / MANIFEST).exists() else root / MANIFEST
 

@@ -115,13 +115,14 @@ def load_data(
     raise DataError(f"{path}: neither a dataset directory nor a .csv file")
 
 
-def read_rows(path: Path) -> tuple[pa.Table, dict[str, Any]]:
+def read_rows(path: str | Path) -> tuple[pa.Table, dict[str, Any]]:
     """The rows and manifest of a dataset directory (DataError when it is not one)."""
     from counterfactual import DatasetError, read_dataset
     from counterfactual.files import check_recorded_shards, one_line
     from counterfactual.shards import MANIFEST
     from counterfactual.shards import manifest_path as find_manifest
 
+    path = Path(path)
     manifest_path = find_manifest(path)
     if not manifest_path.is_file():
         raise DataError(f"{path}: no {MANIFEST} (not a dataset of counterfactual.generate)")

@@ -1,6 +1,7 @@
 """Features of (ego, object) pairs: the paper's polar encoding and our route-relative one.
 
-Pure numpy on top of the planner's map, route and Frenet frame; no label is ever read here.
+numpy (and one numba-compiled loop, box_along_path) on top of the planner's map, route and
+Frenet frame; no label is ever read here.
 One function per feature group; each returns a dict {feature name: (N,) array} in a fixed order
 (see docs/model.md for the definitions).
 
@@ -27,6 +28,7 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
+from numba import njit
 
 from model.config import FeatureConfig, FeatureSet
 from planner import EgoState, Scenario, plan
@@ -658,7 +660,8 @@ class ObjectFrenet:
     Attributes:
         s: (N, G) position along the ego's path [m].
         d: (N, G) lateral offset [m], left positive.
-        rel_heading: (N, G) object heading minus the path heading there [rad].
+        rel_heading: (N,) object heading minus the path heading at its projection now, in
+            [-pi, pi) [rad].
         lat_gap: (N, G) lateral clearance between the object's box and the ego's box
             centred on the path [m] (negative: they overlap sideways).
         half_long: (N, G) the object's half extent along the path [m].
@@ -672,31 +675,41 @@ class ObjectFrenet:
 
 
 # Projections of the same points onto the same path, most recent last: a heatmap for a new ego
-# pose on the same route projects the same hypothetical objects onto the same path again.
-_PROJECTIONS: OrderedDict[tuple[int, bytes], tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = (
-    OrderedDict()
-)
+# pose on the same route projects the same hypothetical objects onto the same path again. An
+# entry keeps its points and is used only when they equal the query's exactly (the key, from a
+# strided sample of the points, only narrows the search), so the cache cannot change a result.
+_PROJECTIONS: OrderedDict[tuple[int, tuple[int, ...], bytes], tuple[Any, ...]] = OrderedDict()
 _PROJECTION_CACHE_SIZE = 8
-_PROJECTION_CACHE_MIN_POINTS = 5000  # smaller batches are projected again (cheaper than a hash)
+_PROJECTION_CACHE_MIN_POINTS = 5000  # smaller batches are projected again (cheaper than a look-up)
+_PROJECTION_KEY_STRIDE = 61  # every 61st coordinate goes into the key
 
 
-def _project_cached(path: Any, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(s, d, path heading at s) of points (..., 2) on path, memoised for large batches."""
+def _project_cached(path: Any, points: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(s, d, cos and sin of the path heading at s) of points (..., 2) on path, memoised for
+    large batches."""
     if points.size < 2 * _PROJECTION_CACHE_MIN_POINTS:
-        s_i, d_i = path.to_frenet(points)
-        return s_i, d_i, path.sample(s_i, "heading")
-    digest = hashlib.blake2b(np.ascontiguousarray(points).tobytes(), digest_size=16).digest()
-    key = (id(path), digest)
+        return _project(path, points)
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    sample = points.reshape(-1)[::_PROJECTION_KEY_STRIDE].tobytes()
+    key = (id(path), points.shape, hashlib.blake2b(sample, digest_size=16).digest())
     hit = _PROJECTIONS.get(key)
-    if hit is not None and hit[0] is path:
+    if hit is not None and hit[0] is path and np.array_equal(hit[1], points):
         _PROJECTIONS.move_to_end(key)
-        return hit[1], hit[2], hit[3]
-    s_i, d_i = path.to_frenet(points)
-    h_i = path.sample(s_i, "heading")
-    _PROJECTIONS[key] = (path, s_i, d_i, h_i)  # the path is kept, so its id stays unique
+        return hit[2:]
+    out = _project(path, points)
+    for shared in out:  # returned again on a hit: nobody may change them
+        shared.setflags(write=False)
+    # The path is kept, so its id stays unique while the entry lives.
+    _PROJECTIONS[key] = (path, points.copy(), *out)
     while len(_PROJECTIONS) > _PROJECTION_CACHE_SIZE:
         _PROJECTIONS.popitem(last=False)
-    return s_i, d_i, h_i
+    return out
+
+
+def _project(path: Any, points: np.ndarray) -> tuple[np.ndarray, ...]:
+    s, d = path.to_frenet(points)
+    heading = path.sample(s, "heading")
+    return s, d, np.cos(heading), np.sin(heading)
 
 
 def object_frenet(rows: ObjectRows, motion: EgoMotion, scene: np.ndarray) -> ObjectFrenet:
@@ -705,52 +718,86 @@ def object_frenet(rows: ObjectRows, motion: EgoMotion, scene: np.ndarray) -> Obj
     Rows whose scenes share a path (same route) are projected in one vectorised call.
     """
     positions = rows.positions  # (N, G, 2)
-    n, g = positions.shape[:2]
-    s = np.zeros((n, g))
-    d = np.zeros((n, g))
-    path_heading = np.zeros((n, g))
     path_of_scene = np.array([id(p) for p in motion.paths], dtype=np.int64)
     by_id = {id(p): p for p in motion.paths}
     row_path = path_of_scene[scene]
-    for key in np.unique(row_path):
-        index = np.flatnonzero(row_path == key)
-        path = by_id[int(key)]
-        s_i, d_i, h_i = _project_cached(path, positions[index])
-        s[index], d[index] = s_i, d_i
-        path_heading[index] = h_i
-    heading = _motion_heading(rows)
-    rel = _wrap(heading - path_heading)
-    half_lat = 0.5 * (
-        np.abs(np.sin(rel)) * rows.obj_length[:, None]
-        + np.abs(np.cos(rel)) * rows.obj_width[:, None]
+    keys = np.unique(row_path)
+    if len(keys) == 1:  # one path for every row (one scene): no gather and scatter
+        s, d, tangent_x, tangent_y = _project_cached(by_id[int(keys[0])], positions)
+    else:
+        n, g = positions.shape[:2]
+        s, d, tangent_x, tangent_y = (np.zeros((n, g)) for _ in range(4))
+        for key in keys:
+            index = np.flatnonzero(row_path == key)
+            s[index], d[index], tangent_x[index], tangent_y[index] = _project_cached(
+                by_id[int(key)], positions[index]
+            )
+    heading = np.asarray(rows.obj_heading, dtype=np.float64)
+    lat_gap, half_long = box_along_path(
+        positions,
+        np.cos(heading),
+        np.sin(heading),
+        tangent_x,
+        tangent_y,
+        d,
+        np.stack([rows.obj_length, rows.obj_width, rows.ego_width], axis=1).astype(np.float64),
     )
-    half_long = 0.5 * (
-        np.abs(np.cos(rel)) * rows.obj_length[:, None]
-        + np.abs(np.sin(rel)) * rows.obj_width[:, None]
-    )
-    lat_gap = np.abs(d) - half_lat - 0.5 * rows.ego_width[:, None]
+    rel = _wrap(heading - np.arctan2(tangent_y[:, 0], tangent_x[:, 0]))
     return ObjectFrenet(s=s, d=d, rel_heading=rel, lat_gap=lat_gap, half_long=half_long)
 
 
-def _motion_heading(rows: ObjectRows, min_step: float = 0.05) -> np.ndarray:
-    """(N, G) heading [rad] along the predicted trajectory: the direction of the next step
-    when the object moves more than min_step [m], else the last known heading (at t = 0 its
-    own heading)."""
-    positions = rows.positions
-    step = np.diff(positions, axis=1)  # (N, G-1, 2)
-    moving = np.hypot(step[..., 0], step[..., 1]) > min_step
-    direction = np.arctan2(step[..., 1], step[..., 0])
-    n, g = positions.shape[:2]
-    heading = np.empty((n, g))
-    heading[:, 0] = rows.obj_heading
-    # Heading at point k (k >= 1) is that of the step arriving there when it moved.
-    values = np.where(moving, direction, np.nan)
-    values = np.concatenate([rows.obj_heading[:, None], values], axis=1)
-    valid = ~np.isnan(values)
-    last = np.where(valid, np.arange(g)[None, :], 0)
-    np.maximum.accumulate(last, axis=1, out=last)
-    heading = values[np.arange(n)[:, None], last]
-    return heading
+MOTION_MIN_STEP = 0.05  # [m] a grid step shorter than this keeps the last known heading
+
+
+@njit(cache=True, error_model="numpy")
+def box_along_path(
+    positions: np.ndarray,
+    heading_x: np.ndarray,
+    heading_y: np.ndarray,
+    tangent_x: np.ndarray,
+    tangent_y: np.ndarray,
+    d: np.ndarray,
+    sizes: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each object's box against the ego's path at every grid time, in one pass (compiled by
+    numba: a fifth of the time of the same numpy expressions on 1,100 objects).
+
+    The object's direction u at grid point k >= 1 is that of the step arriving there when it
+    is longer than MOTION_MIN_STEP, else the last known one (at k = 0, its own heading). With
+    the path's unit tangent t at the point's projection, |cos rel| = |u . t| and
+    |sin rel| = |u x t| (rel: the object's heading relative to the path); the box's half
+    extents across and along the path are h_lat = (|sin rel| L + |cos rel| W) / 2 and
+    h_long = (|cos rel| L + |sin rel| W) / 2, and the lateral clearance to the ego's box
+    centred on the path is |d| - h_lat - W_ego / 2.
+
+    Args:
+        positions: (N, G, 2) centres [m].
+        heading_x, heading_y: (N,) cos and sin of the heading at t = 0.
+        tangent_x, tangent_y: (N, G) the path's unit tangent at each projection.
+        d: (N, G) lateral offsets [m].
+        sizes: (N, 3) the object's length L, width W and the ego's width W_ego [m].
+
+    Returns:
+        lat_gap (N, G) [m], half_long (N, G) [m].
+    """
+    n, g = d.shape
+    lat_gap = np.empty((n, g))
+    half_long = np.empty((n, g))
+    for i in range(n):
+        ux, uy = heading_x[i], heading_y[i]
+        length, width, half_ego = sizes[i, 0], sizes[i, 1], 0.5 * sizes[i, 2]
+        for k in range(g):
+            if k > 0:
+                dx = positions[i, k, 0] - positions[i, k - 1, 0]
+                dy = positions[i, k, 1] - positions[i, k - 1, 1]
+                step = math.hypot(dx, dy)
+                if step > MOTION_MIN_STEP:
+                    ux, uy = dx / step, dy / step
+            c = abs(ux * tangent_x[i, k] + uy * tangent_y[i, k])
+            sn = abs(ux * tangent_y[i, k] - uy * tangent_x[i, k])
+            lat_gap[i, k] = abs(d[i, k]) - 0.5 * (sn * length + c * width) - half_ego
+            half_long[i, k] = 0.5 * (c * length + sn * width)
+    return lat_gap, half_long
 
 
 def _horizon_index(cfg: FeatureConfig) -> list[tuple[str, int]]:
@@ -808,7 +855,7 @@ def frenet_features(
         out[f"obj_s_{name}"] = frenet.s[:, k] - s0[:, 0]
     for name, k in _horizon_index(cfg):
         out[f"obj_lat_gap_{name}"] = frenet.lat_gap[:, k]
-    rel = frenet.rel_heading[:, 0]
+    rel = frenet.rel_heading
     out["obj_rel_heading_cos"] = np.cos(rel)
     out["obj_rel_heading_sin"] = np.sin(rel)
     out["obj_speed_along"] = rows.obj_speed * np.cos(rel)
@@ -987,16 +1034,40 @@ def compute_features(
     }
     columns = paper_features(rows, arms)
     if kind is FeatureSet.EXTENDED and len(rows):
-        first, scene = scene_index(rows)
-        if motion is None:
-            junctions = [str(rows.junction_id[i]) for i in first]
-            motion = ego_motion(rows.map, egos_of(rows, first), junctions)
-        frenet = object_frenet(rows, motion, scene)
-        columns |= ego_route_features(rows, motion, scene, cfg)
-        columns |= frenet_features(rows, frenet, motion, scene, cfg)
-        columns |= free_plan_gap_features(rows, frenet, motion, scene, cfg)
-        columns |= conflict_features(rows, frenet, motion, scene, cfg)
+        columns |= route_features(rows, cfg, motion)
     names = feature_names(kind, cfg)
     if not len(rows):
         return np.zeros((0, len(names)))
-    return np.stack([np.asarray(columns[name], dtype=float) for name in names], axis=1)
+    return feature_matrix(columns, names)
+
+
+def route_features(
+    rows: ObjectRows, cfg: FeatureConfig, motion: EgoMotion | None = None
+) -> dict[str, np.ndarray]:
+    """Our columns (the extended set less the paper's) of N >= 1 pairs, by name; `motion` as
+    in compute_features."""
+    first, scene = scene_index(rows)
+    if motion is None:
+        junctions = [str(rows.junction_id[i]) for i in first]
+        motion = ego_motion(rows.map, egos_of(rows, first), junctions)
+    frenet = object_frenet(rows, motion, scene)
+    columns = ego_route_features(rows, motion, scene, cfg)
+    columns |= frenet_features(rows, frenet, motion, scene, cfg)
+    columns |= free_plan_gap_features(rows, frenet, motion, scene, cfg)
+    columns |= conflict_features(rows, frenet, motion, scene, cfg)
+    return columns
+
+
+def feature_matrix(
+    columns: dict[str, np.ndarray], names: Sequence[str], first: np.ndarray | None = None
+) -> np.ndarray:
+    """(N, F) float64 matrix of the named columns in order; `first`, when given, an (N, K)
+    matrix of the first K columns already computed (columns then holds the others)."""
+    k = 0 if first is None else first.shape[1]
+    n = len(first) if first is not None else len(columns[names[0]])
+    out = np.empty((n, len(names)))
+    if first is not None:
+        out[:, :k] = first
+    for j, name in enumerate(names[k:], start=k):
+        out[:, j] = columns[name]
+    return out

@@ -40,8 +40,10 @@ from model.features import (
     FeatureError,
     ObjectRows,
     compute_features,
+    feature_matrix,
     feature_names,
     junction_arms,
+    route_features,
     scene_paper_features,
 )
 from model.files import (
@@ -364,16 +366,12 @@ class RelevanceModel:
         if not len(scenario.objects):
             return {}
         found, centre = self.ego_cache.junction(scenario.map, scenario.ego, junction)
-        if self.feature_set is FeatureSet.PAPER:
-            arms = junction_arms(
-                load_map(scenario.map), found, self.feature_config.arm_probe_distance
-            )
-            features = scene_paper_features(scenario, centre, arms)
-            ids: Any = scenario.objects.ids
-        else:
+        arms = junction_arms(load_map(scenario.map), found, self.feature_config.arm_probe_distance)
+        features = scene_paper_features(scenario, centre, arms)
+        if self.feature_set is not FeatureSet.PAPER:
             rows = ObjectRows.from_scenario(scenario, junction=found)
             motion = self.ego_cache.motion(scenario.map, scenario.ego, found)
-            features = compute_features(rows, self.feature_set, self.feature_config, motion)
-            ids = rows.object_id
+            ours = route_features(rows, self.feature_config, motion)
+            features = feature_matrix(ours, self.feature_names, first=features)
         values = self.predict_features(features)
-        return {str(oid): float(v) for oid, v in zip(ids, values, strict=True)}
+        return dict(zip(scenario.objects.ids, values.tolist(), strict=True))

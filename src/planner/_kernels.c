@@ -191,10 +191,12 @@ typedef struct {
     const double *x, *y, *cx, *cy, *inv_sq, *hu, *turn, *s;
     double ds;
     Py_ssize_t last_seg;
-    const Box *boxes; /* of the blocks of BLOCK samples (NULL until a point needs them) */
+    const Box *boxes; /* of the blocks of BLOCK samples, then of the super-blocks of SUPER
+                       * blocks (NULL until a point needs them) */
 } Path;
 
 #define BLOCK 16
+#define SUPER 16 /* blocks per super-block */
 
 static double chord_parameter(const Path *p, double px, double py, Py_ssize_t k) {
     double rx = px - p->x[k], ry = py - p->y[k];
@@ -237,11 +239,12 @@ static double segment_parameter(const Path *p, double px, double py, Py_ssize_t 
     return t;
 }
 
-/* The blocks' bounding boxes, (K + BLOCK - 1) / BLOCK of them (malloc'd; NULL if out of
- * memory). */
+/* The blocks' bounding boxes, (K + BLOCK - 1) / BLOCK of them, followed by those of the
+ * super-blocks of SUPER consecutive blocks (malloc'd, one allocation; NULL if out of memory). */
 static Box *block_boxes(const Path *p) {
     Py_ssize_t count = p->last_seg + 2, blocks = (count + BLOCK - 1) / BLOCK;
-    Box *boxes = malloc(sizeof(Box) * (size_t)blocks);
+    Py_ssize_t supers = (blocks + SUPER - 1) / SUPER;
+    Box *boxes = malloc(sizeof(Box) * (size_t)(blocks + supers));
     if (boxes == NULL) return NULL;
     for (Py_ssize_t q = 0; q < blocks; q++) {
         Box box = {INFINITY, -INFINITY, INFINITY, -INFINITY};
@@ -254,6 +257,17 @@ static Box *block_boxes(const Path *p) {
         }
         boxes[q] = box;
     }
+    for (Py_ssize_t u = 0; u < supers; u++) {
+        Box box = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+        Py_ssize_t stop = (u + 1) * SUPER < blocks ? (u + 1) * SUPER : blocks;
+        for (Py_ssize_t q = u * SUPER; q < stop; q++) {
+            if (boxes[q].x0 < box.x0) box.x0 = boxes[q].x0;
+            if (boxes[q].x1 > box.x1) box.x1 = boxes[q].x1;
+            if (boxes[q].y0 < box.y0) box.y0 = boxes[q].y0;
+            if (boxes[q].y1 > box.y1) box.y1 = boxes[q].y1;
+        }
+        boxes[blocks + u] = box;
+    }
     return boxes;
 }
 
@@ -264,35 +278,57 @@ static double box_gap2(const Box *box, double px, double py) {
     return dx * dx + dy * dy;
 }
 
+/* Scans block q's samples for one nearer than *best_r2 (or as near, with a lower index). */
+static void scan_block(const Path *p, Py_ssize_t q, double px, double py, Py_ssize_t *best,
+                       double *best_r2) {
+    Py_ssize_t count = p->last_seg + 2;
+    Py_ssize_t stop = (q + 1) * BLOCK < count ? (q + 1) * BLOCK : count;
+    for (Py_ssize_t k = q * BLOCK; k < stop; k++) {
+        double dx = px - p->x[k], dy = py - p->y[k];
+        double r2 = dx * dx + dy * dy;
+        if (r2 < *best_r2 || (r2 == *best_r2 && k < *best)) {
+            *best_r2 = r2;
+            *best = k;
+        }
+    }
+}
+
 /* The nearest sample to (px, py), the first of equally near ones (points outside the lookup
- * grid, far from the path): the block whose box is nearest is scanned first, then, in order,
- * every block whose box is no farther than the nearest sample so far. */
+ * grid, far from the path): the block whose box is nearest within the super-block whose box
+ * is nearest is scanned first; then every block whose box, and whose super-block's box, is no
+ * farther than the nearest sample so far. A box is never farther than its samples, so every
+ * sample as near as the nearest is scanned and the answer is exact. */
 static Py_ssize_t nearest_sample(const Path *p, double px, double py) {
     Py_ssize_t count = p->last_seg + 2, blocks = (count + BLOCK - 1) / BLOCK;
-    Py_ssize_t first = 0;
-    double first_gap = INFINITY;
-    for (Py_ssize_t q = 0; q < blocks; q++) {
-        double gap = box_gap2(&p->boxes[q], px, py);
-        if (gap < first_gap) {
-            first_gap = gap;
+    Py_ssize_t supers = (blocks + SUPER - 1) / SUPER;
+    const Box *super_boxes = p->boxes + blocks;
+    Py_ssize_t first_super = 0, first = 0;
+    double gap = INFINITY;
+    for (Py_ssize_t u = 0; u < supers; u++) {
+        double g = box_gap2(&super_boxes[u], px, py);
+        if (g < gap) {
+            gap = g;
+            first_super = u;
+        }
+    }
+    gap = INFINITY;
+    Py_ssize_t stop = (first_super + 1) * SUPER < blocks ? (first_super + 1) * SUPER : blocks;
+    for (Py_ssize_t q = first_super * SUPER; q < stop; q++) {
+        double g = box_gap2(&p->boxes[q], px, py);
+        if (g < gap) {
+            gap = g;
             first = q;
         }
     }
     Py_ssize_t best = -1;
     double best_r2 = INFINITY;
-    for (Py_ssize_t pass = 0; pass < 2; pass++) {
-        for (Py_ssize_t q = pass ? 0 : first; q < (pass ? blocks : first + 1); q++) {
-            if (pass && (q == first || box_gap2(&p->boxes[q], px, py) > best_r2)) continue;
-            Py_ssize_t stop = (q + 1) * BLOCK < count ? (q + 1) * BLOCK : count;
-            for (Py_ssize_t k = q * BLOCK; k < stop; k++) {
-                double dx = px - p->x[k], dy = py - p->y[k];
-                double r2 = dx * dx + dy * dy;
-                if (r2 < best_r2 || (r2 == best_r2 && k < best)) {
-                    best_r2 = r2;
-                    best = k;
-                }
-            }
-        }
+    scan_block(p, first, px, py, &best, &best_r2);
+    for (Py_ssize_t u = 0; u < supers; u++) {
+        if (box_gap2(&super_boxes[u], px, py) > best_r2) continue;
+        Py_ssize_t end = (u + 1) * SUPER < blocks ? (u + 1) * SUPER : blocks;
+        for (Py_ssize_t q = u * SUPER; q < end; q++)
+            if (q != first && box_gap2(&p->boxes[q], px, py) <= best_r2)
+                scan_block(p, q, px, py, &best, &best_r2);
     }
     return best < 0 ? 0 : best;
 }

@@ -208,6 +208,8 @@ class ObjectTracks:
         """
         t = np.maximum(np.asarray(t, dtype=float).reshape(-1), 0.0)
         knots = self.knots
+        if len(self) and (self.traj_dt == self.traj_dt[0]).all():  # one step for all rows
+            return interpolate_knots(knots, float(self.traj_dt[0]), t)[0]
         out = np.empty((len(self), t.size, 2))
         for dt in np.unique(self.traj_dt):
             rows = np.flatnonzero(self.traj_dt == dt)

@@ -58,6 +58,14 @@ def test_duckdb_reads_the_folder(small_dataset: Path, rows: pa.Table) -> None:
     assert total == pytest.approx(sum(rows["relevance"].to_pylist()), rel=1e-12)
 
 
+def test_read_rows_takes_a_path_given_as_a_string(small_dataset: Path, rows: pa.Table) -> None:
+    from model.data import read_rows
+
+    table, manifest = read_rows(str(small_dataset))
+    assert table.equals(rows)
+    assert manifest["counts"]["rows"] == rows.num_rows
+
+
 def test_a_dataset_with_the_old_manifest_name_is_read_and_resumed(
     small_dataset: Path, rows: pa.Table, tmp_path: Path
 ) -> None:

@@ -141,6 +141,62 @@ def test_oncoming_and_following_objects_never_enter_the_corridor() -> None:
     np.testing.assert_array_equal(f["conflict_share"], [0.0, 0.0])
 
 
+def test_a_crossing_box_is_wide_across_the_path_and_short_along_it() -> None:
+    # A 5.0 x 2.1 m car standing across the ego's lane 20 m ahead, its centre 6 m to the left
+    # of the path: across the path it spans its length, along it its width.
+    f = named(rows_for([{"x": 4.0, "y": 20.0, "heading": 0.0, "speed": 0.0}]))
+    assert f["obj_lat_gap_0s"][0] == pytest.approx(6.0 - 2.5 - 1.05, abs=1e-6)
+    assert f["obj_gap_0s"][0] == pytest.approx(20.0 - 2.5 - 1.05, abs=1e-6)
+    assert f["obj_rel_heading_cos"][0] == pytest.approx(0.0, abs=1e-9)
+    assert f["obj_rel_heading_sin"][0] == pytest.approx(1.0)  # heading east, path south
+
+
+def test_a_car_that_stops_keeps_its_heading() -> None:
+    # A car crossing the ego's path eastwards at 4 m/s that stops after 1 s (4 m): its box
+    # stays across the path (the last moving direction), not the heading of a zero step.
+    rows = rows_for([{"x": -8.0, "y": 20.0, "heading": 0.0, "speed": 4.0}])
+    traj = rows.traj.copy()
+    traj[0, 2:] = traj[0, 1]  # standing from t = 1 s on, at x = -4
+    still = ObjectRows.for_ego(
+        "town01_t",
+        EGO,
+        "C",
+        np.zeros(2),
+        object_id=rows.object_id,
+        obj_length=rows.obj_length,
+        obj_width=rows.obj_width,
+        obj_xy=rows.obj_xy,
+        obj_heading=rows.obj_heading,
+        obj_speed=rows.obj_speed,
+        traj=traj,
+    )
+    f = named(still)
+    # At 5 s: centre 2 m right of the path (x = -4 against -2), box 2.5 m to each side.
+    assert f["obj_lat_gap_5s"][0] == pytest.approx(2.0 - 2.5 - 1.05, abs=1e-6)
+
+
+def test_cached_projections_are_those_of_the_points_asked() -> None:
+    # Batches large enough to be cached; the second differs from the first in one coordinate
+    # that is not in the cache key's sample: it must be projected, not answered from the cache.
+    from model.features import _PROJECTION_KEY_STRIDE, _project_cached
+
+    path = ego_motion("town01_t", [EGO], ["C"]).paths[0]
+    rng = np.random.default_rng(7)
+    points = rng.uniform(-60.0, 60.0, size=(3000, 21, 2))
+    changed = points.copy()
+    changed.reshape(-1)[1] += 5.0
+    assert 1 % _PROJECTION_KEY_STRIDE != 0
+    for batch in (points, changed, points):
+        s, d, tx, ty = _project_cached(path, batch)
+        s_direct, d_direct = path.to_frenet(batch)
+        np.testing.assert_array_equal(s, s_direct)
+        np.testing.assert_array_equal(d, d_direct)
+        heading = path.sample(s_direct, "heading")
+        np.testing.assert_array_equal(tx, np.cos(heading))
+        np.testing.assert_array_equal(ty, np.sin(heading))
+    assert not s.flags.writeable  # shared with the cache
+
+
 def test_ego_turn_and_right_of_way_from_the_stem() -> None:
     # From the stem turning left (north): a minor link and +pi/2.
     ego = EgoState(x=-30.0, y=-2.0, heading=0.0, speed=8.0, goal_x=2.0, goal_y=200.0)
