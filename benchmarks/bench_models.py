@@ -37,3 +37,19 @@ def full_size_model(env: str, kind: str) -> Path | None:
 def training_rows(model) -> int:  # type: ignore[no-untyped-def]
     """Rows the model was trained on (its metadata's dataset)."""
     return int(model.metadata.get("dataset", {}).get("rows", 0))
+
+
+def model_junction(model) -> tuple[str, str | None]:  # type: ignore[no-untyped-def]
+    """(map, junction of every ego or None) of the dataset the model was trained on; the
+    built-in map when the metadata does not say."""
+    config = model.metadata.get("dataset", {}).get("manifest", {}).get("config", {})
+    return str(config.get("map", "town01_t")), config.get("ego", {}).get("junction")
+
+
+def dataset_of(model, fallback: Path) -> Path:  # type: ignore[no-untyped-def]
+    """The dataset folder the model was trained on when it is still there (its scenes are on
+    the model's map), else `fallback`."""
+    recorded = model.metadata.get("dataset", {}).get("path")
+    if recorded and (Path(recorded) / "shards").is_dir():
+        return Path(recorded)
+    return fallback

@@ -14,15 +14,23 @@ the per-object target, which is for a model trained at the paper's size
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from bench_models import FULL_SIZE_ROWS, full_size_model, training_rows
+from bench_models import (
+    FULL_SIZE_ROWS,
+    dataset_of,
+    full_size_model,
+    model_junction,
+    training_rows,
+)
 from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compile_model, load_data
-from model.heatmap import PAPER_FIGURES, HeatmapBuilder
+from model.heatmap import HeatmapBuilder
+from model.paper_scenes import figure_egos
 from model.train import save_model, train_model
 
 
@@ -48,7 +56,9 @@ def model(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> RelevanceM
 
 @pytest.fixture(scope="module")
 def features(dataset: Path, model: RelevanceModel) -> np.ndarray:
-    return load_data(dataset, model.feature_set, model.feature_config).features
+    """The feature rows of the model's own dataset when it is there, else the benchmarks'."""
+    data = load_data(dataset_of(model, dataset), model.feature_set, model.feature_config)
+    return data.features[:20_000]
 
 
 def test_predict_one_object(benchmark, record_target, model, features) -> None:
@@ -73,29 +83,34 @@ def test_predict_a_batch_of_1100_objects(benchmark, record_target, model, featur
 
 
 def test_whole_heatmap(benchmark, record_target, model) -> None:
-    ego = PAPER_FIGURES["fig5_top_straight_50kmh"]
+    """The Fig. 5 (50 km/h) heatmap on the model's map, at its junction (model.paper_scenes)."""
+    map_name, junction = model_junction(model)
+    ego = figure_egos(map_name, junction)["fig5_top_straight_50kmh"]
     builder = HeatmapBuilder(model)
     start = time.perf_counter()
-    grid = builder.grid("town01_t", ego)
+    grid = builder.grid(map_name, ego, junction)
     cold = time.perf_counter() - start
     assert np.isfinite(grid.relevance).sum() > 400
-    benchmark(builder.grid, "town01_t", ego)
-    record_target("heatmap, whole grid, warm (median)", benchmark.stats.stats.median, 50e-3, "ms")
+    benchmark(builder.grid, map_name, ego, junction)
+    cells = int(np.isfinite(grid.relevance).sum())
+    where = f"{map_name}, {cells} cells, {grid.hypotheticals:,} cars"
+    record_target(f"heatmap ({where}), warm", benchmark.stats.stats.median, 50e-3, "ms")
     record_target("  heatmap cold: map template + features (no target)", cold, float("inf"), "ms")
     # The use the target is for: a heatmap per planning cycle while the ego drives on (a new
     # ego pose each time; the map's cells and hypothetical objects stay cached).
     times = []
     for k in range(1, 11):
-        moved = dataclasses.replace(ego, y=ego.y - 1.4 * k, speed=ego.speed - 0.1 * k)
+        d = 1.4 * k
+        moved = dataclasses.replace(
+            ego,
+            x=ego.x + d * math.cos(ego.heading),
+            y=ego.y + d * math.sin(ego.heading),
+            speed=ego.speed - 0.1 * k,
+        )
         start = time.perf_counter()
-        builder.grid("town01_t", moved)
+        builder.grid(map_name, moved, junction)
         times.append(time.perf_counter() - start)
-    record_target(
-        "heatmap, whole grid, new ego pose each time (median)",
-        float(np.median(times)),
-        50e-3,
-        "ms",
-    )
+    record_target("heatmap, new ego pose each time (median)", float(np.median(times)), 50e-3, "ms")
 
 
 def test_learned_model_against_online_counterfactuals(benchmark, record_target, model, dataset):
@@ -105,7 +120,7 @@ def test_learned_model_against_online_counterfactuals(benchmark, record_target, 
     from counterfactual.dataset import scenarios_from_table
     from model.data import read_rows
 
-    table, _ = read_rows(dataset)
+    table, _ = read_rows(dataset_of(model, dataset))
     scenes = [s for _, s in scenarios_from_table(table)][:10]
     objects = sum(len(s.objects) for s in scenes)
     config = LabelConfig(prune=False)

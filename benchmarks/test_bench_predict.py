@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bench_models import FULL_SIZE_ROWS, full_size_model, training_rows
+from bench_models import FULL_SIZE_ROWS, dataset_of, full_size_model, training_rows
 from model import FeatureSet, LightGBMConfig, RelevanceModel, TrainConfig, compile_model, load_data
 from model.train import save_model, train_model
 from planner import Scenario
@@ -69,14 +69,16 @@ def _objects(scene: Scenario, n: int) -> Scenario:
 
 
 @pytest.fixture(scope="module")
-def scene(dataset: Path) -> Scenario:
-    """The dataset's scene with the most objects, made to hold at least 30 (repeated objects
-    renamed)."""
+def scene(dataset: Path, model: RelevanceModel) -> Scenario:
+    """The biggest scene among the first 200 of the model's own dataset when it is there (the
+    model's map), else of the benchmarks' dataset; made to hold at least 30 objects (repeated
+    objects renamed)."""
     from counterfactual.dataset import scenarios_from_table
     from model.data import read_rows
 
-    table, _ = read_rows(dataset)
-    biggest = max((s for _, s in scenarios_from_table(table)), key=lambda s: len(s.objects))
+    table, _ = read_rows(dataset_of(model, dataset))
+    scenes = (s for k, (_, s) in enumerate(scenarios_from_table(table)) if k < 200)
+    biggest = max(scenes, key=lambda s: len(s.objects))
     return biggest if len(biggest.objects) >= 30 else _objects(biggest, 30)
 
 

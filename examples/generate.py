@@ -1,4 +1,5 @@
-"""Writes the interaction examples (the paper's figures and Autoware's behaviours) as JSON.
+"""Writes the interaction examples (the paper's figures and Autoware's behaviours) as JSON, on
+the built-in map, and the paper's Fig. 3 and 4 at Town01 junction 278 in examples/town01/.
 
     .venv/bin/python examples/generate.py
 
@@ -95,6 +96,13 @@ def main() -> None:
         doc = {"map": "town01_t", "ego": ego_state, "objects": objects}
         (HERE / f"{name}.json").write_text(json.dumps(doc, indent=1) + "\n")
         print(f"wrote examples/{name}.json")
+    # The paper's Fig. 3 and 4 at CARLA's Town01 junction 278 (model.paper_scenes).
+    from model.paper_scenes import pair_scene_dicts
+
+    (HERE / "town01").mkdir(exist_ok=True)
+    for name, doc in pair_scene_dicts("town01", "278").items():
+        (HERE / "town01" / f"{name}.json").write_text(json.dumps(doc, indent=1) + "\n")
+        print(f"wrote examples/town01/{name}.json")
 
 
 if __name__ == "__main__":

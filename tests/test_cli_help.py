@@ -16,8 +16,8 @@ COMMANDS = {
     "model.train": ["(default: paper)", "(default: 0)", "(default: 600)"],
     "model.evaluate": ["(default: all)"],
     "model.heatmap": ["cell size [m] (default: ", "window half-size [m] (default: "],
-    "model.demo": ["[scenarios] (default: 300)", "(default: 0)"],
-    "model.reproduce": ["[scenarios] (default: 10000)", "(default: town01_t)"],
+    "model.demo": ["[scenarios] (default: 300)", "(default: 0)", "(default: town01)"],
+    "model.reproduce": ["[scenarios] (default: 10000)", "(default: town01)", "278 on town01"],
 }
 
 

@@ -1,7 +1,7 @@
 """`make demo`: the whole pipeline at a small size, everything under one folder.
 
     python -m model.demo [--out artifacts] [--scenarios 300] [--seed 0] [--workers K]
-        [--map town01_t] [--junction ID]
+        [--map town01] [--junction 278]
 
 1. generates a causal dataset (SUMO traffic, counterfactual labels): OUT/dataset;
 2. trains the paper's and our extended features on the same split: OUT/models/{paper,extended}
@@ -9,15 +9,15 @@
 3. evaluates both on the held-out scenarios: OUT/evaluation.json and
    OUT/predictions/{paper,extended}.parquet;
 4. plans the examples (planner.demo): OUT/plans;
-5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states: OUT/heatmaps (on the
-   built-in map only: their ego states are its; skipped on another --map);
+5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states at the junction
+   (model.paper_scenes): OUT/heatmaps;
 6. drives the ego in closed loop through SUMO traffic on the built-in map, 2 episodes of 10 s
    each with all objects and with those the paper-feature model or a distance keeps
    (counterfactual.closed_loop.tiny_run): OUT/closed_loop/report.md.
 
---map names the map (default the built-in town01_t; `--map town01 --junction 278` is CARLA's
-Town01 at the paper's T) and --junction the junction every ego approaches (default: drawn per
-scenario).
+--map names the map (default CARLA's Town01, `maps/town01`; `--map town01_t` the built-in
+T-junction) and --junction the junction every ego approaches (default: 278 on town01, the
+paper's T; on another map drawn per scenario).
 
 Re-running with the same arguments resumes the dataset (generated anew when another version
 of the planner or labeller made it) and redoes the rest. Prints where everything is; a
@@ -35,12 +35,14 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from counterfactual.authors import PAPER_JUNCTION
 from model.config import FeatureSet
 from model.inference import RelevanceModel
+from model.paper_scenes import SceneError
 from model.pipeline import draw_heatmaps, generate_step, step, train_and_evaluate
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-MAP = "town01_t"
+MAP = "town01"  # CARLA's Town01, the paper's map
 
 
 def run_demo(
@@ -49,7 +51,7 @@ def run_demo(
     seed: int,
     workers: int,
     map_name: str = MAP,
-    junction: str | None = None,
+    junction: str | None = PAPER_JUNCTION,
 ) -> dict[str, Any]:
     """Runs the pipeline (module doc) on `map_name` (egos at `junction` when given); returns a
     summary of what was written where."""
@@ -84,13 +86,13 @@ def run_demo(
     run_examples(REPO_ROOT / "examples", out)
     summary["plans"] = str(out / "plans")
 
-    if map_name == MAP:
-        step("4. relevance heatmaps (the paper's Fig. 5 and 6)")
-        folder = out / "heatmaps"
-        draw_heatmaps(models[FeatureSet.EXTENDED], folder, map_name)
+    step("4. relevance heatmaps (the paper's Fig. 5 and 6)")
+    folder = out / "heatmaps"
+    try:
+        draw_heatmaps(models[FeatureSet.EXTENDED], folder, map_name, junction)
         summary["heatmaps"] = str(folder)
-    else:
-        step("4. relevance heatmaps: skipped (the Fig. 5 and 6 ego states are town01_t's)")
+    except SceneError as e:  # a junction the figures cannot be placed at (not a T)
+        print(f"skipped: {e}")
 
     from counterfactual.closed_loop import tiny_run
 
@@ -123,9 +125,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument("--map", default=MAP, help="map name or .net.xml")
     parser.add_argument(
-        "--junction", metavar="ID", help="junction every ego approaches (default: drawn)"
+        "--junction",
+        metavar="ID",
+        help=f"junction every ego approaches (default: {PAPER_JUNCTION} on {MAP}, the paper's"
+        " T; on another map one drawn per scenario)",
     )
     args = parser.parse_args(argv)
+    if args.junction is None and args.map == MAP:
+        args.junction = PAPER_JUNCTION
     if args.scenarios < 10:
         fail(f"--scenarios must be >= 10, got {args.scenarios}")
     if args.workers < 1:

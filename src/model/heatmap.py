@@ -422,23 +422,31 @@ def plot_heatmap(
 
 
 def draw_paper_figures(
-    builder: HeatmapBuilder, folder: str | Path, map_name: str = "town01_t"
+    builder: HeatmapBuilder,
+    folder: str | Path,
+    map_name: str = "town01_t",
+    junction: str | None = None,
 ) -> dict[str, dict[str, float]]:
-    """Heatmaps of the PAPER_FIGURES ego states: NAME.png, NAME.npz and the ego as a scenario
-    NAME.json in `folder`; the heatmaps of one figure share a colour scale.
+    """Heatmaps of the paper's Fig. 5 and 6 ego states at the junction
+    (model.paper_scenes.figure_egos: PAPER_FIGURES on the built-in map): NAME.png, NAME.npz
+    and the ego as a scenario NAME.json in `folder`; the heatmaps of one figure share a colour
+    scale.
 
     Returns:
         {name: {"max_m", "cold_ms", "warm_ms"}}.
     """
+    from model.paper_scenes import figure_egos
+
+    egos = figure_egos(map_name, junction)
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     grids: dict[str, HeatmapGrid] = {}
     report: dict[str, dict[str, float]] = {}
-    for name, ego in PAPER_FIGURES.items():
+    for name, ego in egos.items():
         t0 = time.perf_counter()
-        grids[name] = builder.grid(map_name, ego)
+        grids[name] = builder.grid(map_name, ego, junction)
         t1 = time.perf_counter()
-        builder.grid(map_name, ego)
+        builder.grid(map_name, ego, junction)
         t2 = time.perf_counter()
         report[name] = {
             "max_m": float(np.nanmax(grids[name].relevance)),
@@ -446,7 +454,7 @@ def draw_paper_figures(
             "warm_ms": (t2 - t1) * 1e3,
         }
     for name, grid in grids.items():
-        ego = PAPER_FIGURES[name]
+        ego = egos[name]
         figure = name.split("_")[0]  # one colour scale per figure of the paper
         top = max(1.0, *(r["max_m"] for n, r in report.items() if n.startswith(figure)))
         title = name.replace("_", " ")

@@ -207,10 +207,12 @@ def train_and_evaluate(
     return evaluated
 
 
-def draw_heatmaps(model: RelevanceModel, folder: Path, map_name: str) -> dict[str, Any]:
-    """The paper's Fig. 5 and 6 heatmaps (model.heatmap.draw_paper_figures) in `folder`;
-    prints and returns {name: {"max_m", "cold_ms", "warm_ms"}}."""
-    report = draw_paper_figures(HeatmapBuilder(model), folder, map_name)
+def draw_heatmaps(
+    model: RelevanceModel, folder: Path, map_name: str, junction: str | None = None
+) -> dict[str, Any]:
+    """The paper's Fig. 5 and 6 heatmaps at the junction (model.heatmap.draw_paper_figures) in
+    `folder`; prints and returns {name: {"max_m", "cold_ms", "warm_ms"}}."""
+    report = draw_paper_figures(HeatmapBuilder(model), folder, map_name, junction)
     for name, r in report.items():
         print(
             f"{name:34s} max {r['max_m']:5.2f} m  cold {r['cold_ms']:6.1f} ms"

@@ -1,7 +1,7 @@
 """`make reproduce`: the paper's experiment at its size, side by side with the paper's numbers.
 
     python -m model.reproduce [--out artifacts/reproduce] [--scenarios 10000] [--seed 0]
-        [--workers K] [--map town01_t] [--junction ID] [--reference CSV]
+        [--workers K] [--map town01] [--junction 278] [--reference CSV]
 
 1. generates (or resumes) the causal dataset: SUMO traffic at 50-400 veh/km^2, the
    counterfactual labels of every object (OUT/dataset; a killed run loses no finished shard);
@@ -12,17 +12,19 @@
    object) on the same objects; heatmap time per grid;
 4. figures (OUT/figures): the paper's Fig. 3 and 4 (the ego's plan with and without one car),
    Fig. 5 and 6 (heatmaps), predicted against labelled relevance, error by distance;
-5. our labels beside the authors' released sample (counterfactual.compare), skipped with a
+5. our labels beside the authors' released sample (counterfactual.compare) and the sample's
+   rows relabelled at the paper's junction (counterfactual.compare --relabel), skipped with a
    note when the CSV is absent (default ../shared/reference/ beside the repository);
 6. OUT/report.md (a table "quantity | paper | this run", the comparison, the figures, the
    settings and the wall time per step) and OUT/report.json with the same numbers.
 
---junction ID samples every ego at that junction (e.g. `--map town01 --junction 278`, the
-paper's T on CARLA's Town01 once imported: README, "Maps"); the Fig. 3-6 ego states are those
-of the built-in map, so on another map Fig. 3 and 4 are planned on the built-in one and the
-heatmaps are skipped. Re-running with the same arguments resumes the dataset (generated anew
-when another version of the planner or labeller made it) and redoes the rest. Invalid
-arguments: one line `error: ...` on stderr, exit code 2.
+The default map is CARLA's Town01 (`maps/town01`) with every ego at junction 278, the paper's T
+(README, "Maps"); `--map town01_t` runs the built-in map (egos at its one junction),
+`--junction ID` samples every ego at another junction. Fig. 3-6 are placed at the run's
+junction (model.paper_scenes; on the built-in map the example scenes and PAPER_FIGURES).
+Re-running with the same arguments resumes the dataset (generated anew when another version of
+the planner or labeller made it) and redoes the rest. Invalid arguments: one line `error: ...` on
+stderr, exit code 2.
 """
 
 from __future__ import annotations
@@ -44,8 +46,10 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 
+from counterfactual.authors import PAPER_JUNCTION
 from counterfactual.compare import RELEVANT, comparison_columns, markdown, markdown_table
 from model.config import FeatureSet, LightGBMConfig
+from model.paper_scenes import PAIR_FIGURES, SceneError, pair_scenes
 from model.pipeline import (
     Evaluated,
     draw_heatmaps,
@@ -55,6 +59,7 @@ from model.pipeline import (
 )
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_MAP = "town01"  # CARLA's Town01 (maps/town01), the paper's map; its T is PAPER_JUNCTION
 DEFAULT_REFERENCE = REPO_ROOT.parent / "shared" / "reference" / "authors-causal-dataset-sample.csv"
 BUDGET_S = 30 * 60.0  # [s] the whole run's target on these 2-core machines (issue #6)
 LATENCY_SCENES = 100  # held-out scenes timed per object (online analysis ~0.4 ms per object)
@@ -77,18 +82,6 @@ PAPER: dict[str, Any] = {
     "r2": 0.79,
     "ms_per_object": 0.9,
     "heatmap_hz": 1.0,
-}
-
-# The scenes of the paper's Fig. 3 and 4 (examples/, on the built-in map): file, title.
-PAIR_FIGURES: dict[str, tuple[str, str]] = {
-    "fig3_crossing_left_turn": (
-        "fig3_crossing_left_turn.json",
-        "Fig. 3: a car crossing to turn left, the ego yields",
-    ),
-    "fig4_waiting_at_stop_line": (
-        "fig4_waiting_at_stop_line.json",
-        "Fig. 4: a car standing at the stop line, plans identical",
-    ),
 }
 
 
@@ -258,28 +251,30 @@ def measure_latency(
     return out
 
 
-def measure_heatmaps(result: Evaluated, map_name: str) -> dict[str, Any]:
+def measure_heatmaps(result: Evaluated, map_name: str, junction: str | None) -> dict[str, Any]:
     """Time per heatmap grid with a fresh builder: the first (cold: the map window's cells and
     hypothetical objects), a new ego pose each time (the per-cycle case: each ego state of the
     paper's Fig. 5 and 6 moved forward 1.4 m at a time), the same pose again (warm)."""
-    from model.heatmap import PAPER_FIGURES, HeatmapBuilder
+    from model.heatmap import HeatmapBuilder
+    from model.paper_scenes import figure_egos
 
+    egos = figure_egos(map_name, junction)
     builder = HeatmapBuilder(result.model)
-    first = next(iter(PAPER_FIGURES.values()))
+    first = next(iter(egos.values()))
     t0 = time.perf_counter()
-    grid = builder.grid(map_name, first)
+    grid = builder.grid(map_name, first, junction)
     cold_s = time.perf_counter() - t0
     new_pose, warm = [], []
-    for ego in PAPER_FIGURES.values():
+    for ego in egos.values():
         for k in range(1, HEATMAP_POSES + 1):
             d = 1.4 * k
             moved = dataclasses.replace(
                 ego, x=ego.x + d * math.cos(ego.heading), y=ego.y + d * math.sin(ego.heading)
             )
             t0 = time.perf_counter()
-            builder.grid(map_name, moved)
+            builder.grid(map_name, moved, junction)
             new_pose.append(time.perf_counter() - t0)
-        warm.append(_median_time(lambda e=moved: builder.grid(map_name, e), 3))
+        warm.append(_median_time(lambda e=moved: builder.grid(map_name, e, junction), 3))
     per_grid = float(np.median(new_pose))
     return {
         "cells": int(np.isfinite(grid.relevance).sum()),
@@ -292,31 +287,39 @@ def measure_heatmaps(result: Evaluated, map_name: str) -> dict[str, Any]:
     }
 
 
-def draw_figures(out: Path, models: dict[FeatureSet, Evaluated], map_name: str) -> dict[str, Any]:
-    """OUT/figures: Fig. 3 and 4 (planner), Fig. 5 and 6 (heatmaps, extended model), predicted
-    against labelled relevance and RMSE by distance (both models)."""
+def draw_figures(
+    out: Path, models: dict[FeatureSet, Evaluated], map_name: str, junction: str | None
+) -> dict[str, Any]:
+    """OUT/figures: Fig. 3 and 4 (planner), Fig. 5 and 6 (heatmaps, extended model), at the
+    run's junction (model.paper_scenes), predicted against labelled relevance and RMSE by
+    distance (both models)."""
     from model.figures import (
         error_by_distance,
         plot_counterfactual_pair,
         plot_error_by_distance,
         plot_predicted_vs_label,
     )
-    from planner import Scenario
 
     folder = out / "figures"
     folder.mkdir(parents=True, exist_ok=True)
     report: dict[str, Any] = {"files": {}}
-    for name, (example, title) in PAIR_FIGURES.items():
-        scenario = Scenario.load(REPO_ROOT / "examples" / example)
+    try:
+        scenes = pair_scenes(map_name, junction)
+    except SceneError as e:  # no T to place the figures at
+        print(f"Fig. 3-6 skipped: {e}")
+        scenes = {}
+    for name, scenario in scenes.items():
+        title = PAIR_FIGURES[name][0]
         report[name] = plot_counterfactual_pair(scenario, folder / f"{name}.png", title)
         report["files"][name] = f"figures/{name}.png"
         print(f"{name:34s} ADE {report[name]['ade_m']:5.2f} m  {report[name]['decisions']}")
-    if map_name == "town01_t":
-        heatmaps = draw_heatmaps(models[FeatureSet.EXTENDED].model, folder, map_name)
-        report["heatmaps"] = heatmaps
-        report["files"] |= {name: f"figures/{name}.png" for name in heatmaps}
-    else:
-        report["heatmaps"] = None
+    heatmaps = (
+        draw_heatmaps(models[FeatureSet.EXTENDED].model, folder, map_name, junction)
+        if scenes
+        else None
+    )
+    report["heatmaps"] = heatmaps
+    report["files"] |= {name: f"figures/{name}.png" for name in heatmaps or {}}
     truth = models[FeatureSet.EXTENDED].test.relevance
     predicted = {kind.value: r.predicted for kind, r in models.items()}
     for r in models.values():
@@ -331,6 +334,28 @@ def draw_figures(out: Path, models: dict[FeatureSet, Evaluated], map_name: str) 
     report["files"]["predicted_vs_label"] = "figures/predicted_vs_label.png"
     report["files"]["error_by_distance"] = "figures/error_by_distance.png"
     return report
+
+
+def relabel_agreement(reference: Path) -> dict[str, Any]:
+    """The authors' rows rebuilt as one-object scenes at the paper's junction and labelled
+    (counterfactual.compare --relabel): the agreement overall and beyond NEAR_CENTRE."""
+    from counterfactual.authors import (
+        NEAR_CENTRE,
+        RebuildConfig,
+        agreement_groups,
+        read_authors_csv,
+        relabel,
+    )
+
+    result = relabel(read_authors_csv(reference), RebuildConfig())
+    groups = agreement_groups(result)
+    return {
+        "rows": len(result.reasons),
+        "rebuilt": int(result.rebuilt.sum()),
+        "all": dataclasses.asdict(groups["all"]),
+        "beyond_near_centre": dataclasses.asdict(groups[f"object beyond {NEAR_CENTRE:g} m"]),
+        "near_centre_m": NEAR_CENTRE,
+    }
 
 
 def authors_comparison(table: pa.Table, reference: Path, seed: int) -> dict[str, Any]:
@@ -354,6 +379,7 @@ def authors_comparison(table: pa.Table, reference: Path, seed: int) -> dict[str,
     return {
         "available": True,
         "reference": str(reference),
+        "relabel": relabel_agreement(reference),
         "markdown": markdown(columns),
         "columns": {name: dataclasses.asdict(s) for name, s in columns.items()},
         "sample_model": {
@@ -371,9 +397,9 @@ def run_reproduce(
     scenarios: int,
     seed: int,
     workers: int,
-    map_name: str = "town01_t",
+    map_name: str = DEFAULT_MAP,
     reference: Path = DEFAULT_REFERENCE,
-    junction: str | None = None,
+    junction: str | None = PAPER_JUNCTION,
 ) -> dict[str, Any]:
     """Runs the whole experiment (module doc); returns the report's numbers (report.json)."""
     from model.data import read_rows
@@ -429,17 +455,17 @@ def run_reproduce(
 
     t0 = step(f"3. latency: model against online counterfactual analysis ({LATENCY_SCENES} scenes)")
     report["latency"] = measure_latency(table, models)
-    report["heatmap"] = (
-        measure_heatmaps(models[FeatureSet.EXTENDED], map_name)
-        if (map_name == "town01_t")
-        else None
-    )
+    try:
+        report["heatmap"] = measure_heatmaps(models[FeatureSet.EXTENDED], map_name, junction)
+    except SceneError as e:  # no T to place the figures at: reported as skipped
+        print(f"heatmaps skipped: {e}")
+        report["heatmap"] = None
     wall["3_latency"] = time.perf_counter() - t0
     print(json.dumps(report["latency"]))
     print(json.dumps(report["heatmap"]))
 
     t0 = step("4. figures (the paper's Fig. 3-6, predictions, error by distance)")
-    report["figures"] = draw_figures(out, models, map_name)
+    report["figures"] = draw_figures(out, models, map_name, junction)
     wall["4_figures"] = time.perf_counter() - t0
 
     t0 = step(f"5. the authors' released labels: {reference}")
@@ -712,6 +738,8 @@ def render_report(report: dict[str, Any]) -> str:
         " coincide (ADE {ade:.2f} m).",
     }
     for name, caption in captions.items():
+        if name not in figs:  # skipped (no T at the run's junction)
+            continue
         lines += [
             f"![{name}]({figs['files'][name]})",
             "",
@@ -796,11 +824,16 @@ def _map_note(map_name: str, junction: str | None) -> str:
             " CARLA's."
         )
     at = f" at junction {junction}" if junction else " at junctions drawn per scenario"
+    paper = (
+        " (CARLA's Town01 imported by netconvert; junction 278 is the authors' T, its centre"
+        " 5.4 m from theirs)"
+        if map_name == DEFAULT_MAP and junction == PAPER_JUNCTION
+        else ""
+    )
     return (
-        f"- **Map.** This run's dataset and models are on `{map_name}`{at}, with SUMO traffic"
-        " instead of CARLA's. Fig. 3 and 4 are the example scenes of the built-in `town01_t`;"
-        " the Fig. 5 and 6 heatmaps and their timing are skipped (their ego states are the"
-        " built-in map's)."
+        f"- **Map.** This run's dataset and models are on `{map_name}`{at}{paper}, with SUMO"
+        " traffic over the whole map instead of CARLA's. Fig. 3-6 are placed on the"
+        " junction's arms by the paper's description (model.paper_scenes)."
     )
 
 
@@ -842,6 +875,26 @@ def _agreement(latency: dict[str, Any]) -> str:
     return f"its labels differ from the dataset's by up to {diff:.2g} m"
 
 
+def _relabel_lines(r: dict[str, Any]) -> list[str]:
+    a, far = r["all"], r["beyond_near_centre"]
+    return [
+        f"**The authors' rows relabelled** (`counterfactual.compare --relabel`: each row rebuilt"
+        f" as a one-object scene at Town01 junction {PAPER_JUNCTION} and labelled by our planner;"
+        f" {r['rebuilt']:,} of {r['rows']:,} rows rebuilt):",
+        "",
+        "| rows | n | relevant theirs / ours / both | precision | recall | F1 | Spearman |"
+        " RMSE [m] |",
+        "|---|---|---|---|---|---|---|---|",
+        *(
+            f"| {name} | {g['n']:,} | {g['relevant_theirs']} / {g['relevant_ours']} /"
+            f" {g['relevant_both']} | {_num(g['precision'], 2)} | {_num(g['recall'], 2)} |"
+            f" {_num(g['f1'], 2)} | {_num(g['spearman'], 2)} | {_num(g['rmse'], 2)} |"
+            for name, g in (("all", a), (f"object beyond {r['near_centre_m']:g} m", far))
+        ),
+        "",
+    ]
+
+
 def _authors_section(authors: dict[str, Any]) -> list[str]:
     head = "## Our labels beside the authors' released sample"
     if not authors["available"]:
@@ -862,6 +915,7 @@ def _authors_section(authors: dict[str, Any]) -> list[str]:
         "",
         authors["markdown"],
         "",
+        *_relabel_lines(authors["relabel"]),
         "The paper's features trained with our protocol on the authors' sample itself"
         f" ({sm['test_objects']} test objects): RMSE {_num(sm['rmse_m'])} m, R^2"
         f" {_num(sm['r2'])} (the paper, on the full file: 0.5 m, 0.79); the sample is small,"
@@ -892,9 +946,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--workers", type=int, default=os.cpu_count() or 1, help="processes (default: the CPUs)"
     )
-    parser.add_argument("--map", default="town01_t", help="map name or .net.xml")
     parser.add_argument(
-        "--junction", metavar="ID", help="junction every ego approaches (default: drawn)"
+        "--map", default=DEFAULT_MAP, help="map name or .net.xml (town01: CARLA's Town01)"
+    )
+    parser.add_argument(
+        "--junction",
+        metavar="ID",
+        help=f"junction every ego approaches (default: {PAPER_JUNCTION} on {DEFAULT_MAP}, the"
+        " paper's T; on another map one drawn per scenario)",
     )
     parser.add_argument(
         "--reference",
@@ -903,6 +962,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="the authors' released CSV (its comparison is skipped when absent)",
     )
     args = parser.parse_args(argv)
+    if args.junction is None and args.map == DEFAULT_MAP:
+        args.junction = PAPER_JUNCTION
     if args.scenarios < 10:
         fail(
             f"--scenarios must be >= 10 (the split needs test and validation scenarios),"

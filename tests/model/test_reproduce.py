@@ -102,7 +102,7 @@ def test_a_small_run_reports_beside_the_paper_and_a_second_run_resumes(tmp_path:
         (["--workers", "0"], "--workers must be >= 1"),
         (["--seed", "-1"], "--seed must be >= 0"),
         (["--map", "no_such_map"], "no_such_map"),
-        (["--junction", "no_such_junction"], "is not a junction of map town01_t"),
+        (["--junction", "no_such_junction"], "is not a junction of map town01"),
     ],
 )
 def test_invalid_arguments_exit_2_with_one_line(
