@@ -134,7 +134,10 @@ class RebuildConfig:
         tolerance: A placed point lies within this of the row's distance [m].
         max_path: Longest path searched for a final point or goal [m].
         goal_beyond: The goal lies this far [m] past the row's goal point along the lanes
-            (the straightest way on at a junction); 0: at the row's goal, the ego 10 s ahead.
+            (the straightest way on at a junction). The row's goal point is where the ego was
+            10 s later, still driving at its speed (issue #20), so the authors' planning goal
+            lay beyond it: 200 m, the least goal distance of our own egos
+            (EgoConfig.goal_distance_range); 0 puts the goal there and the ego stops at it.
         length: Box length of ego and object [m] (the paper's one car, 5 x 2.1 m).
         width: Box width [m].
     """
@@ -151,7 +154,7 @@ class RebuildConfig:
     max_speed_factor: float = 3.0
     tolerance: float = 0.25
     max_path: float = 400.0
-    goal_beyond: float = 0.0
+    goal_beyond: float = 200.0
     length: float = 5.0
     width: float = 2.1
 

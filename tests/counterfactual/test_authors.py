@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -30,8 +31,10 @@ from counterfactual.authors import (
 )
 from counterfactual.compare import main
 from counterfactual.network import lane_point
+from planner import plan
 from planner.frenet import build_reference_path
 from planner.lanemap import LaneMap, load_map
+from planner.obstacles import Decision
 
 CONFIG = RebuildConfig()
 REFERENCE = (
@@ -166,6 +169,38 @@ def test_a_car_stopped_ahead_on_the_egos_lane_is_relevant(town01: LaneMap) -> No
     obj = rebuilt.scenario.objects
     assert np.allclose(obj.traj[0], [obj.x[0], obj.y[0]])  # it stays where it is
     assert relevance(rebuilt.scenario, mode="add")["o"] > 1.0
+
+
+def test_the_goal_lies_past_the_egos_point_10_s_on(town01: LaneMap) -> None:
+    """Row 1046 of the sample in shape: a slow ego from the bottom going straight on (10 s
+    later 5 m past the centre) and a slow car ahead on the top arm, past that point. The
+    authors' ego drove on (its 10 s point matches its speed), so the goal lies 200 m further:
+    the ego's free plan speeds up and the car is an obstacle on its way; with the goal at the
+    10 s point the plan is held back by the goal and the car, beyond the route's end, is
+    ignored."""
+    slow = row(
+        ego_distance=24.0,
+        ego_angle=BOTTOM,
+        ego_speed=2.3,
+        ego_orientation=NORTH,
+        goal_distance=5.0,
+        goal_angle=TOP,
+        obj_initial_distance=18.0,
+        obj_initial_angle=TOP,
+        obj_initial_orientation=NORTH,
+        obj_initial_speed=1.6,
+        obj_final_distance=35.0,
+        obj_final_angle=TOP,
+    )
+    beyond = rebuild_row(slow, town01, CONFIG).scenario
+    at_point = rebuild_row(slow, town01, dataclasses.replace(CONFIG, goal_beyond=0.0)).scenario
+    assert beyond is not None and at_point is not None
+    assert beyond.ego.goal_y > beyond.objects.y[0] + 50.0  # up the top arm, past the car
+    free = plan(beyond.empty()).trajectory.speed[-1]
+    assert free > 5.0  # drives on
+    assert plan(at_point.empty()).trajectory.speed[-1] < free - 1.0  # slowed by the goal
+    assert plan(beyond).decisions[0].decision is Decision.STOP  # slower than 3 m/s
+    assert plan(at_point).decisions[0].decision is Decision.IGNORE
 
 
 def test_a_car_behind_the_ego_is_irrelevant(town01: LaneMap) -> None:
