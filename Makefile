@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo reproduce test lint typecheck pytest fuzz map map-town01 benchmark clean
+.PHONY: demo reproduce closed-loop test lint typecheck pytest fuzz map map-town01 benchmark clean
 
 $(STAMP): pyproject.toml setup.py src/planner/_kernels.c
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -21,6 +21,18 @@ demo: $(STAMP)
 # artifacts/reproduce/report.md. Re-running resumes the dataset (anew after a planner change).
 reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce
+
+# Relevance in use (docs/closed_loop.md): a paper-feature model trained on 1,500 scenarios at
+# Town01 junction 278, then 200 closed-loop episodes per filter there (a few minutes on 2 cores):
+# artifacts/closed_loop/runs/report.md. Re-running resumes the dataset and the episodes.
+CL := artifacts/closed_loop
+closed-loop: $(STAMP)
+	$(BIN)/python -m counterfactual.generate --map town01 --junction 278 --scenarios 1500 \
+	    --seed 7 --out $(CL)/data --workers 2
+	$(BIN)/python -m model.train --data $(CL)/data --out $(CL)/model --no-compile
+	$(BIN)/python -m counterfactual.closed_loop --map town01 --junction 278 --episodes 200 \
+	    --seed 1 --filter all --filter model:0.1 --filter topk:3 --filter distance:match \
+	    --filter oracle:0.1 --model $(CL)/model --out $(CL)/runs --workers 2
 
 test: $(STAMP) lint typecheck pytest
 

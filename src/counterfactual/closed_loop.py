@@ -69,7 +69,7 @@ from counterfactual.dataset import (
     ray_executor,
     unit_seeds,
 )
-from counterfactual.filters import FilterContext, FilterSpec, parse_filter, select
+from counterfactual.filters import FilterContext, FilterKind, FilterSpec, parse_filter, select
 from counterfactual.loop_metrics import Boxes as _Boxes
 from counterfactual.loop_metrics import (
     behind,
@@ -808,6 +808,49 @@ def tiny_run(out: str | Path, model_dir: str | None = None, episodes: int = 2) -
     )
 
 
+def resolve_matching_distance(texts: Sequence[str], model_dir: str | None) -> list[str]:
+    """The filters with `distance:match` replaced by distance:R, R the radius that keeps as
+    many objects on average as the first model:TAU filter given (else model:0.1) on the first
+    MATCH_SCENES scenes of the model's dataset (filters.matching_radius); the others as given.
+
+    Raises:
+        ConfigError: distance:match without --model, or the model's dataset is not there.
+    """
+    from counterfactual.filters import MATCH, MATCH_SCENES, matching_radius
+
+    if f"{FilterKind.DISTANCE.value}:{MATCH}" not in [t.strip() for t in texts]:
+        return list(texts)
+    if model_dir is None:
+        raise ConfigError("distance:match needs --model (it matches the model filter)")
+    from model.data import DataError, read_rows
+    from model.inference import RelevanceModel
+
+    specs = [parse_filter(t) for t in texts if not t.strip().endswith(f":{MATCH}")]
+    tau = next((f.value for f in specs if f.kind is FilterKind.MODEL), 0.1)
+    model = RelevanceModel.load(model_dir)
+    dataset = model.metadata.get("dataset", {}).get("path")
+    try:
+        table, _ = read_rows(str(dataset))
+    except DataError as e:
+        raise ConfigError(f"distance:match: the model's dataset: {e}") from None
+    from counterfactual.dataset import scenarios_from_table
+
+    counts, distances = [], []
+    for k, (_, scene) in enumerate(scenarios_from_table(table)):
+        if k >= MATCH_SCENES:
+            break
+        predicted = np.array(list(model.predict(scene).values()))
+        counts.append(int((predicted > tau).sum()))
+        objects = scene.objects
+        distances.append(np.hypot(objects.x - scene.ego.x, objects.y - scene.ego.y))
+    radius = matching_radius(np.array(counts), distances)
+    sys.stderr.write(
+        f"distance:match -> distance:{radius:g} (keeps {np.mean(counts):.2f} objects per scene"
+        f" as model:{tau:g} does, {len(counts)} scenes of {dataset})\n"
+    )
+    return [f"distance:{radius:g}" if t.strip() == f"distance:{MATCH}" else t for t in texts]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit code."""
     from counterfactual.generate import map_argument
@@ -826,7 +869,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--filter",
         action="append",
         required=True,
-        help="all | model:TAU | topk:K | distance:R | oracle:TAU (repeat for several)",
+        help="all | model:TAU | topk:K | distance:R | distance:match (R keeping as many"
+        " objects as model:TAU on the model's dataset) | oracle:TAU (repeat for several)",
     )
     parser.add_argument("--model", help="relevance model directory (model and topk filters)")
     parser.add_argument("--out", required=True, help="results directory (created or resumed)")
@@ -861,7 +905,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     from model.inference import ModelError
 
     try:
-        filters = list(dict.fromkeys(parse_filter(f) for f in args.filter))
+        texts = resolve_matching_distance(args.filter, args.model)
+        filters = list(dict.fromkeys(parse_filter(f) for f in texts))
         config = ClosedLoopConfig(
             map=map_argument(args.map),
             seed=args.seed,

@@ -7,6 +7,9 @@ A filter is written NAME or NAME:VALUE:
 - ``model:TAU``: the objects whose predicted relevance (model.RelevanceModel) exceeds TAU [m];
 - ``topk:K``: the K objects of highest predicted relevance (ties in the scene's order);
 - ``distance:R``: the objects whose centre lies within R [m] (Euclidean) of the ego's centre;
+  ``distance:match`` (closed_loop's command line) is R chosen so that it keeps, on average over
+  the scenes of the model's dataset, as many objects as ``model:TAU`` (matching_radius; the
+  TAU of the first model filter given, else 0.1);
 - ``oracle:TAU``: the objects whose exact add-one relevance (counterfactual.labels, computed
   on the spot from the same predicted scene) exceeds TAU [m].
 
@@ -176,3 +179,32 @@ def select(spec: FilterSpec, scenario: Scenario, context: FilterContext) -> Sele
         order = np.argsort(-scores, kind="stable")
         keep = np.sort(order[: int(spec.value)])
     return Selection(keep, scores, time.perf_counter() - start)
+
+
+MATCH = "match"  # distance:match, resolved by matching_radius
+MATCH_SCENES = 500  # scenes of the model's dataset the radius is matched on
+
+
+def matching_radius(counts: np.ndarray, distances: list[np.ndarray], step: float = 1.0) -> float:
+    """The least radius R [m] on a `step` grid whose mean number of objects within R of the
+    ego, over scenes, reaches the mean of `counts` (the objects another filter keeps per
+    scene).
+
+    Args:
+        counts: (S,) objects kept per scene by the filter to match.
+        distances: S arrays of the scene's objects' centre distances from the ego [m].
+        step: Resolution of R [m].
+
+    Returns:
+        R [m]; 0 when the filter keeps nothing on average.
+    """
+    target = float(np.mean(counts)) if len(counts) else 0.0
+    if target <= 0.0:
+        return 0.0
+    every = np.sort(np.concatenate(distances)) if distances else np.zeros(0)
+    # mean count within R = (objects within R over all scenes) / S: the k-th smallest distance,
+    # k = ceil(target * S), is the least R that reaches the target.
+    k = int(np.ceil(target * len(distances) - 1e-9))
+    if k > every.size:
+        raise ConfigError(f"no radius keeps {target:.2f} objects per scene on average")
+    return float(np.ceil(every[k - 1] / step) * step)

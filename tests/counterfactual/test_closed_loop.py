@@ -122,6 +122,7 @@ def test_clopper_pearson_known_values() -> None:
         (["--filter", "nearest:3"], "unknown filter"),
         (["--filter", "topk:2.5"], "K must be an integer"),
         (["--filter", "model:0.1"], "needs --model"),
+        (["--filter", "distance:match"], "distance:match needs --model"),
         (["--filter", "all", "--replan-interval", "0.15"], "multiple of"),
         (["--filter", "all", "--junction", "nowhere"], "not a junction"),
     ],
@@ -167,3 +168,18 @@ def test_distance_filter_keeps_objects_within_r() -> None:
     kept = select(parse_filter("distance:30"), scene, FilterContext())
     assert kept.keep.tolist() == [0, 1]
     assert kept.scores[1] == pytest.approx(math.hypot(2.0, 29.0))
+
+
+def test_the_matching_radius_keeps_as_many_objects_on_average() -> None:
+    from counterfactual.filters import matching_radius
+
+    # Two scenes; the filter to match keeps 1 and 2 objects (1.5 on average): three objects
+    # in all must lie within R, the third nearest at 12.2 m, so R = 13 m on a 1 m grid.
+    distances = [np.array([5.0, 30.0]), np.array([12.2, 8.0, 50.0])]
+    radius = matching_radius(np.array([1, 2]), distances)
+    assert radius == 13.0
+    within = np.mean([(d <= radius).sum() for d in distances])
+    assert within >= 1.5 and np.mean([(d <= radius - 1.0).sum() for d in distances]) < 1.5
+    assert matching_radius(np.array([0, 0]), distances) == 0.0
+    with pytest.raises(ConfigError, match="no radius"):
+        matching_radius(np.array([5, 5]), distances)
