@@ -62,6 +62,29 @@ class FeatureError(ValueError):
     """Rows that features cannot be computed from (missing columns, wrong shapes)."""
 
 
+@dataclass(frozen=True, eq=False)
+class ObjectArrays:
+    """N objects around one ego, as ObjectRows.for_ego takes them.
+
+    Attributes:
+        ids: (N,) object ids (object array of str).
+        length: (N,) box length [m].
+        width: (N,) box width [m].
+        xy: (N, 2) centre now [m].
+        heading: (N,) [rad].
+        speed: (N,) [m/s].
+        traj: (N, TRAJ_STEPS, 2) predicted centres at t = 0.5, ..., 10 s [m].
+    """
+
+    ids: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    xy: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    traj: np.ndarray
+
+
 @dataclass(frozen=True)
 class ObjectRows:
     """N (ego, object) pairs: each object with its scene's ego and junction.
@@ -203,19 +226,17 @@ class ObjectRows:
         n = len(objs)
         t = np.arange(1, TRAJ_STEPS + 1) * TRAJ_DT
         traj = objs.positions_at(t) if n else np.zeros((0, TRAJ_STEPS, 2))
-        return cls.for_ego(
-            scenario.map,
-            ego,
-            junction_id,
-            junction_xy,
-            object_id=np.asarray(objs.ids, dtype=object),
-            obj_length=np.asarray(objs.length, float),
-            obj_width=np.asarray(objs.width, float),
-            obj_xy=np.stack([objs.x, objs.y], axis=-1).reshape(n, 2),
-            obj_heading=np.asarray(objs.heading, float),
-            obj_speed=np.asarray(objs.speed, float),
+        arrays = ObjectArrays(
+            ids=np.asarray(objs.ids, dtype=object),
+            length=np.asarray(objs.length, float),
+            width=np.asarray(objs.width, float),
+            xy=np.stack([objs.x, objs.y], axis=-1).reshape(n, 2),
+            heading=np.asarray(objs.heading, float),
+            speed=np.asarray(objs.speed, float),
             traj=np.asarray(traj, float).reshape(n, TRAJ_STEPS, 2),
-            scenario_id=scenario_id,
+        )
+        return cls.for_ego(
+            scenario.map, ego, (junction_id, junction_xy), arrays, scenario_id=scenario_id
         )
 
     @classmethod
@@ -223,19 +244,14 @@ class ObjectRows:
         cls,
         map_name: str,
         ego: EgoState,
-        junction_id: str,
-        junction_xy: np.ndarray,
-        object_id: np.ndarray,
-        obj_length: np.ndarray,
-        obj_width: np.ndarray,
-        obj_xy: np.ndarray,
-        obj_heading: np.ndarray,
-        obj_speed: np.ndarray,
-        traj: np.ndarray,
+        junction: tuple[str, np.ndarray],
+        objects: ObjectArrays,
         scenario_id: int = 0,
     ) -> ObjectRows:
-        """Rows of N objects around one ego (arrays as in the class attributes)."""
-        n = len(obj_xy)
+        """Rows of N objects around one ego; `junction` is the (id, centre (2,) [m]) the
+        features are centred on."""
+        n = len(objects.xy)
+        junction_id, junction_xy = junction
 
         def full(value: float) -> np.ndarray:
             return np.full(n, float(value))
@@ -243,7 +259,7 @@ class ObjectRows:
         return cls(
             map=map_name,
             scenario_id=np.full(n, scenario_id, dtype=np.int64),
-            object_id=object_id,
+            object_id=objects.ids,
             junction_id=np.full(n, junction_id, dtype=object),
             junction_xy=np.tile(np.asarray(junction_xy, float), (n, 1)),
             ego_xy=np.tile([ego.x, ego.y], (n, 1)).astype(float),
@@ -252,12 +268,12 @@ class ObjectRows:
             ego_length=full(ego.length),
             ego_width=full(ego.width),
             goal_xy=np.tile([ego.goal_x, ego.goal_y], (n, 1)).astype(float),
-            obj_length=obj_length,
-            obj_width=obj_width,
-            obj_xy=obj_xy,
-            obj_heading=obj_heading,
-            obj_speed=obj_speed,
-            traj=traj,
+            obj_length=objects.length,
+            obj_width=objects.width,
+            obj_xy=objects.xy,
+            obj_heading=objects.heading,
+            obj_speed=objects.speed,
+            traj=objects.traj,
         )
 
 

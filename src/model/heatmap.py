@@ -49,7 +49,7 @@ from counterfactual.arguments import OneLineParser
 from counterfactual.files import PathError, check_output_file, one_line
 from counterfactual.sampling import within_clearance
 from model.config import HeatmapConfig
-from model.features import ObjectRows, select_junction
+from model.features import ObjectArrays, ObjectRows, select_junction
 from model.inference import RelevanceModel
 from planner.lanemap import Lane, LaneMap, load_map
 from planner.scenario import EgoState
@@ -333,19 +333,16 @@ class HeatmapBuilder:
         _, objects, junction_id, centre = self.template(map_name, ego, junction)
         h = len(objects)
         cfg = self.config
-        rows = ObjectRows.for_ego(
-            map_name,
-            ego,
-            junction_id,
-            centre,
-            object_id=np.arange(h).astype(str).astype(object),
-            obj_length=np.full(h, cfg.length),
-            obj_width=np.full(h, cfg.width),
-            obj_xy=objects.xy,
-            obj_heading=objects.heading,
-            obj_speed=objects.speed,
+        arrays = ObjectArrays(
+            ids=np.arange(h).astype(str).astype(object),
+            length=np.full(h, cfg.length),
+            width=np.full(h, cfg.width),
+            xy=objects.xy,
+            heading=objects.heading,
+            speed=objects.speed,
             traj=objects.traj,
         )
+        rows = ObjectRows.for_ego(map_name, ego, (junction_id, centre), arrays)
         features = self.model.features_of(rows)
         self._features[key] = features
         while len(self._features) > _FEATURE_CACHE_SIZE:

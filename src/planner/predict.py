@@ -20,12 +20,12 @@ def along_route(
     heading: float,
     goal_xy: ArrayLike,
     speed: float,
-    dt: float = 0.5,
-    steps: int = 20,
+    grid: tuple[float, int] = (0.5, 20),
     accel: float = 0.0,
     delay: float = 0.0,
 ) -> np.ndarray:
-    """Centre positions (steps, 2) [m] at t = dt, 2 dt, ... of an object driving its lane route.
+    """Centre positions (steps, 2) [m] at t = dt, 2 dt, ... of an object driving its lane route
+    (grid = (dt [s], steps)).
 
     The object follows the lane centre lines from its position to goal_xy: it waits `delay`
     seconds, then moves at `speed` [m/s] changing at `accel` [m/s^2] (never below 0), and stops
@@ -38,6 +38,7 @@ def along_route(
     path = build_reference_path(lane_map, route.lane_ids)
     s0, _ = path.to_frenet(np.asarray(xy, float))
     s_goal = float(path.lane_start_s[-1] + route.goal_s)
+    dt, steps = grid
     t = np.arange(1, steps + 1) * dt
     moving = np.maximum(t - delay, 0.0)
     if accel < 0.0 and speed > 0.0:
@@ -75,17 +76,16 @@ def object_dict(
     speed: float,
     points: ArrayLike,
     dt: float = 0.5,
-    length: float = 5.0,
-    width: float = 2.1,
-    cls: str = "vehicle",
+    size: tuple[float, float] = (5.0, 2.1),
 ) -> dict[str, object]:
-    """One object of the scenario JSON format (a 5.0 x 2.1 m car by default, the paper's only
-    object type), with its predicted centre positions `points` (K, 2) [m] at t = dt, 2 dt, ..."""
+    """One vehicle of the scenario JSON format (a 5.0 x 2.1 m car by default, the paper's only
+    object type; size = (length, width) [m]), with its predicted centre positions `points`
+    (K, 2) [m] at t = dt, 2 dt, ..."""
     return {
         "id": oid,
-        "class": cls,
-        "length": length,
-        "width": width,
+        "class": "vehicle",
+        "length": size[0],
+        "width": size[1],
         "x": x,
         "y": y,
         "heading": heading,

@@ -39,7 +39,7 @@ class IDMPlanner:
     def plan(self, scenario: Scenario) -> IDMPlan:
         ego, objects = scenario.ego, scenario.objects
         ahead = along_route(
-            load_map(scenario.map), ego.xy, ego.heading, ego.goal_xy, speed=1.0, dt=0.5, steps=400
+            load_map(scenario.map), ego.xy, ego.heading, ego.goal_xy, speed=1.0, grid=(0.5, 400)
         )  # the route every 0.5 m, 200 m
         route = np.vstack([ego.xy, ahead])  # (R, 2) [m]
         arc = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route, axis=0).T))]  # (R,) [m]

@@ -13,6 +13,7 @@ from model.features import (
     PAPER_FEATURES,
     TRAJ_STEPS,
     FeatureError,
+    ObjectArrays,
     _time_to_reach,
     ego_motion,
     heading_bin,
@@ -35,19 +36,16 @@ def rows_for(objects: list[dict[str, float]], ego: EgoState = EGO) -> ObjectRows
     t = np.arange(1, TRAJ_STEPS + 1) * 0.5
     step = np.stack([np.cos(heading), np.sin(heading)], axis=-1) * speed[:, None]
     traj = xy[:, None, :] + t[None, :, None] * step[:, None, :]
-    return ObjectRows.for_ego(
-        "town01_t",
-        ego,
-        "C",
-        np.zeros(2),
-        object_id=np.array([f"o{i}" for i in range(n)], dtype=object),
-        obj_length=np.full(n, 5.0),
-        obj_width=np.full(n, 2.1),
-        obj_xy=xy,
-        obj_heading=heading,
-        obj_speed=speed,
+    objects = ObjectArrays(
+        ids=np.array([f"o{i}" for i in range(n)], dtype=object),
+        length=np.full(n, 5.0),
+        width=np.full(n, 2.1),
+        xy=xy,
+        heading=heading,
+        speed=speed,
         traj=traj,
     )
+    return ObjectRows.for_ego("town01_t", ego, ("C", np.zeros(2)), objects)
 
 
 def named(rows: ObjectRows, kind: str = "extended") -> dict[str, np.ndarray]:
@@ -157,19 +155,16 @@ def test_a_car_that_stops_keeps_its_heading() -> None:
     rows = rows_for([{"x": -8.0, "y": 20.0, "heading": 0.0, "speed": 4.0}])
     traj = rows.traj.copy()
     traj[0, 2:] = traj[0, 1]  # standing from t = 1 s on, at x = -4
-    still = ObjectRows.for_ego(
-        "town01_t",
-        EGO,
-        "C",
-        np.zeros(2),
-        object_id=rows.object_id,
-        obj_length=rows.obj_length,
-        obj_width=rows.obj_width,
-        obj_xy=rows.obj_xy,
-        obj_heading=rows.obj_heading,
-        obj_speed=rows.obj_speed,
+    objects = ObjectArrays(
+        ids=rows.object_id,
+        length=rows.obj_length,
+        width=rows.obj_width,
+        xy=rows.obj_xy,
+        heading=rows.obj_heading,
+        speed=rows.obj_speed,
         traj=traj,
     )
+    still = ObjectRows.for_ego("town01_t", EGO, ("C", np.zeros(2)), objects)
     f = named(still)
     # At 5 s: centre 2 m right of the path (x = -4 against -2), box 2.5 m to each side.
     assert f["obj_lat_gap_5s"][0] == pytest.approx(2.0 - 2.5 - 1.05, abs=1e-6)

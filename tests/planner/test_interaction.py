@@ -118,7 +118,7 @@ def test_a_stopped_car_ahead_makes_the_ego_stop_5_m_behind_it() -> None:
 def test_a_slower_lead_is_followed_at_the_rss_distance() -> None:
     # 45 m bumper to bumper: just above RSS(10, 8) = 20 + 50 - 32 + 6 = 44 m.
     ego_state = ego(-2.0, 110.0, SOUTH, 10.0, GOAL_BOTTOM)
-    lead = car("lead", -2.0, 60.0, SOUTH, 8.0, GOAL_BOTTOM, steps=40)  # predicted for 20 s
+    lead = car("lead", -2.0, 60.0, SOUTH, 8.0, GOAL_BOTTOM, grid=(0.5, 40))  # predicted for 20 s
     result = plan(scene(ego_state, lead), LONG)
     assert decision(result, "lead") is Decision.FOLLOW
     tr = result.trajectory
