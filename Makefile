@@ -22,14 +22,15 @@ demo: $(STAMP)
 reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce
 
-# Relevance in use (docs/closed_loop.md): a paper-feature model trained on 1,500 scenarios at
-# Town01 junction 278, then 200 closed-loop episodes per filter there (a few minutes on 2 cores):
-# artifacts/closed_loop/runs/report.md. Re-running resumes the dataset and the episodes.
+# Relevance in use (docs/closed_loop.md): our extended-feature model trained on 10,000 scenarios
+# at Town01 junction 278, then 200 closed-loop episodes per filter there (about 10 minutes on
+# 2 cores): artifacts/closed_loop/runs/report.md. Re-running resumes the dataset and episodes.
 CL := artifacts/closed_loop
 closed-loop: $(STAMP)
-	$(BIN)/python -m counterfactual.generate --map town01 --junction 278 --scenarios 1500 \
+	$(BIN)/python -m counterfactual.generate --map town01 --junction 278 --scenarios 10000 \
 	    --seed 7 --out $(CL)/data --workers 2
-	$(BIN)/python -m model.train --data $(CL)/data --out $(CL)/model --no-compile
+	$(BIN)/python -m model.train --data $(CL)/data --out $(CL)/model --features extended \
+	    --no-compile
 	$(BIN)/python -m counterfactual.closed_loop --map town01 --junction 278 --episodes 200 \
 	    --seed 1 --filter all --filter model:0.1 --filter topk:3 --filter distance:match \
 	    --filter oracle:0.1 --model $(CL)/model --out $(CL)/runs --workers 2
