@@ -818,14 +818,15 @@ def resolve_matching_distance(texts: Sequence[str], model_dir: str | None) -> li
     """
     from counterfactual.filters import MATCH, MATCH_SCENES, matching_radius
 
-    if f"{FilterKind.DISTANCE.value}:{MATCH}" not in [t.strip() for t in texts]:
+    match = f"{FilterKind.DISTANCE.value}:{MATCH}"
+    if match not in [t.strip() for t in texts]:
         return list(texts)
     if model_dir is None:
         raise ConfigError("distance:match needs --model (it matches the model filter)")
     from model.data import DataError, read_rows
     from model.inference import RelevanceModel
 
-    specs = [parse_filter(t) for t in texts if not t.strip().endswith(f":{MATCH}")]
+    specs = [parse_filter(t) for t in texts if t.strip() != match]
     tau = next((f.value for f in specs if f.kind is FilterKind.MODEL), 0.1)
     model = RelevanceModel.load(model_dir)
     dataset = model.metadata.get("dataset", {}).get("path")
@@ -848,7 +849,7 @@ def resolve_matching_distance(texts: Sequence[str], model_dir: str | None) -> li
         f"distance:match -> distance:{radius:g} (keeps {np.mean(counts):.2f} objects per scene"
         f" as model:{tau:g} does, {len(counts)} scenes of {dataset})\n"
     )
-    return [f"distance:{radius:g}" if t.strip() == f"distance:{MATCH}" else t for t in texts]
+    return [f"distance:{radius:g}" if t.strip() == match else t for t in texts]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

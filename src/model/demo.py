@@ -35,14 +35,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from counterfactual.authors import PAPER_JUNCTION
 from model.config import FeatureSet
 from model.inference import RelevanceModel
-from model.paper_scenes import SceneError
+from model.paper_scenes import PAPER_JUNCTION, PAPER_MAP, SceneError, default_junction
 from model.pipeline import draw_heatmaps, generate_step, step, train_and_evaluate
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-MAP = "town01"  # CARLA's Town01, the paper's map
+MAP = PAPER_MAP
 
 
 def run_demo(
@@ -131,8 +130,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         " T; on another map one drawn per scenario)",
     )
     args = parser.parse_args(argv)
-    if args.junction is None and args.map == MAP:
-        args.junction = PAPER_JUNCTION
+    args.junction = default_junction(args.map, args.junction)
     if args.scenarios < 10:
         fail(f"--scenarios must be >= 10, got {args.scenarios}")
     if args.workers < 1:

@@ -26,12 +26,14 @@ from typing import Any
 
 import numpy as np
 
+from counterfactual.authors import PAPER_JUNCTION  # the paper's T on PAPER_MAP
 from planner import EgoState, Scenario
 from planner.lanemap import load_map
 from planner.predict import along_route, object_dict, standing
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 BUILT_IN = "town01_t"
+PAPER_MAP = "town01"  # CARLA's Town01 (maps/town01), the paper's map: the CLIs' default
 _KMH = 1.0 / 3.6  # [m/s] per km/h
 
 FIGURE_DISTANCE = 30.0  # [m] ego centre from the junction centre, Fig. 5 and 6
@@ -63,6 +65,14 @@ PAIR_FIGURES: dict[str, tuple[str, str]] = {
         "fig4_waiting_at_stop_line.json",
     ),
 }
+
+
+def default_junction(map_name: str, junction: str | None) -> str | None:
+    """The junction a run's egos approach: `junction` when given, else PAPER_JUNCTION on the
+    paper's map and None (one drawn per scenario) elsewhere."""
+    if junction is None and map_name == PAPER_MAP:
+        return PAPER_JUNCTION
+    return junction
 
 
 class SceneError(ValueError):

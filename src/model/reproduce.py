@@ -46,10 +46,16 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 
-from counterfactual.authors import PAPER_JUNCTION
 from counterfactual.compare import RELEVANT, comparison_columns, markdown, markdown_table
 from model.config import FeatureSet, LightGBMConfig
-from model.paper_scenes import PAIR_FIGURES, SceneError, pair_scenes
+from model.paper_scenes import (
+    PAIR_FIGURES,
+    PAPER_JUNCTION,
+    PAPER_MAP,
+    SceneError,
+    default_junction,
+    pair_scenes,
+)
 from model.pipeline import (
     Evaluated,
     draw_heatmaps,
@@ -59,7 +65,7 @@ from model.pipeline import (
 )
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_MAP = "town01"  # CARLA's Town01 (maps/town01), the paper's map; its T is PAPER_JUNCTION
+DEFAULT_MAP = PAPER_MAP
 DEFAULT_REFERENCE = REPO_ROOT.parent / "shared" / "reference" / "authors-causal-dataset-sample.csv"
 BUDGET_S = 30 * 60.0  # [s] the whole run's target on these 2-core machines (issue #6)
 LATENCY_SCENES = 100  # held-out scenes timed per object (online analysis ~0.4 ms per object)
@@ -962,8 +968,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="the authors' released CSV (its comparison is skipped when absent)",
     )
     args = parser.parse_args(argv)
-    if args.junction is None and args.map == DEFAULT_MAP:
-        args.junction = PAPER_JUNCTION
+    args.junction = default_junction(args.map, args.junction)
     if args.scenarios < 10:
         fail(
             f"--scenarios must be >= 10 (the split needs test and validation scenarios),"
