@@ -4,7 +4,7 @@ filter keeps (docs/closed_loop.md).
     python -m counterfactual.closed_loop --map MAP [--junction ID] --episodes N --seed S
         --filter FILTER [--filter FILTER ...] [--model DIR] --out DIR [--workers K]
         [--executor local|ray] [--ray-address ADDR] [--time-limit SECONDS]
-        [--progress | --no-progress]
+        [--replan-interval SECONDS] [--start-headway SECONDS] [--progress | --no-progress]
 
 An episode (:func:`run_episode`), a pure function of the seed, the episode index and the
 filter:
@@ -18,8 +18,11 @@ filter:
 3. Every step dt = 0.1 s (the planner's and SUMO's step): the vehicles within D_max of road
    distance are perceived with their boxes and a 10 s prediction at constant speed along their
    lane and route (counterfactual.predictor); the filter (counterfactual.filters) keeps some;
-   the planner plans with those; the ego moves to the plan's first point (0.1 s) in SUMO
-   (moveToXY), SUMO steps, and the ego's box is checked against every vehicle's.
+   the planner plans with those, from the speed and acceleration the ego has (the last plan's
+   at this step, as Autoware's motion_velocity_smoother stitches its initial motion); the ego
+   moves to the plan's first point (0.1 s) in SUMO (moveToXY), SUMO steps, and the ego's box
+   is checked against every vehicle's. (--replan-interval plans less often and drives the
+   plan in between.)
 4. It ends at the goal (the ego's centre within ClosedLoopConfig.goal_tolerance of it), at a
    collision, or at the time limit (30 s).
 
@@ -89,6 +92,10 @@ from planner.lanemap import LaneMap, MapError, load_map, resolve_map_path
 from planner.planner import clear_ego_caches, road_context
 
 EPISODE_DIR = "episodes"
+# [s] the time gap an episode's ego starts with to the cars ahead and behind in its lane
+# (EgoConfig.headway): the dataset's placements, 1 m from a car at any speed, leave no plan a
+# way out.
+CLOSED_LOOP_HEADWAY = 1.0
 MANIFEST = "manifest.json"
 RESULTS = "results.parquet"
 FORMAT_VERSION = 1
@@ -128,14 +135,14 @@ class ClosedLoopConfig:
         seed: Seed of the whole evaluation.
         time_limit: An episode ends after this long [s].
         replan_interval: The ego plans every this long [s] (a multiple of the step, at most
-            the plan's horizon) and drives its plan in between (docs/closed_loop.md: the
-            planner starts every plan at zero acceleration, so at 0.1 s the ego can hardly
-            change its speed).
+            the plan's horizon) and drives its plan in between; each plan starts from the
+            speed and acceleration the last one reached (EgoState.acceleration).
         goal_tolerance: The goal is reached when the ego's centre is this close [m].
         gap_range: Gaps and times to collision are measured to the vehicles whose centres lie
             within this distance of the ego's [m].
         traffic: The SUMO traffic (as the dataset's).
-        ego: The ego's placement (as the dataset's; ego.object_range is D_max).
+        ego: The ego's placement (as the dataset's, with a time gap of 1 s to the cars ahead
+            and behind in its lane: EgoConfig.headway; ego.object_range is D_max).
         planner: The planner.
         predictor: The prediction grid.
         scripted: A hand-made scene for every episode instead of random traffic (tests).
@@ -144,11 +151,11 @@ class ClosedLoopConfig:
     map: str = "town01_t"
     seed: int = 0
     time_limit: float = 30.0
-    replan_interval: float = 1.0
+    replan_interval: float = 0.1
     goal_tolerance: float = 2.0
     gap_range: float = 50.0
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
-    ego: EgoConfig = field(default_factory=EgoConfig)
+    ego: EgoConfig = field(default_factory=lambda: EgoConfig(headway=CLOSED_LOOP_HEADWAY))
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     predictor: PredictorConfig = field(default_factory=PredictorConfig)
     scripted: ScriptedScene | None = None
@@ -305,23 +312,23 @@ def timed_plan(scenario: Scenario, config: PlannerConfig) -> Any:
     return plan(scenario, config)
 
 
-def _plan_both(
-    scenario: Scenario, keep: np.ndarray, config: ClosedLoopConfig, step: int
+def plan_both(
+    scenario: Scenario, keep: np.ndarray, config: PlannerConfig, step: int
 ) -> tuple[Any, float]:
     """The plan with the kept objects, and the planning time [s] of the same scene with all
     of them, timed back to back (first one, then the other, alternating with the step), so
     that their ratio does not depend on how busy the machine was; for a filter that keeps
     everything the one plan and its time."""
     if keep.size == len(scenario.objects):
-        result = timed_plan(scenario, config.planner)
+        result = timed_plan(scenario, config)
         return result, result.plan_time_s
     filtered = scenario.with_objects(keep)
     if step % 2:
-        full = timed_plan(scenario, config.planner)
-        result = timed_plan(filtered, config.planner)
+        full = timed_plan(scenario, config)
+        result = timed_plan(filtered, config)
     else:
-        result = timed_plan(filtered, config.planner)
-        full = timed_plan(scenario, config.planner)
+        result = timed_plan(filtered, config)
+        full = timed_plan(scenario, config)
     return result, full.plan_time_s
 
 
@@ -419,7 +426,7 @@ def run_episode(
                     objects = predict(lane_map, subset_states(states, idx), config.predictor)
                     scenario = Scenario(map=config.map, ego=state, objects=objects)
                     selection = select(spec, scenario, context)
-                    result, full_time = _plan_both(scenario, selection.keep, config, step)
+                    result, full_time = plan_both(scenario, selection.keep, config.planner, step)
                     trace.plan_time_full.append(full_time)
                     trace.perceived.append(len(objects))
                     trace.planned.append(int(selection.keep.size))
@@ -438,6 +445,7 @@ def run_episode(
                     goal_y=state.goal_y,
                     length=state.length,
                     width=state.width,
+                    acceleration=float(traj.accel[since]),
                 )
                 since += 1
                 trace.distance += math.hypot(new.x - state.x, new.y - state.y)
@@ -890,7 +898,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--replan-interval",
         type=float,
         default=ClosedLoopConfig.replan_interval,
-        help="[s] between two plans, a multiple of 0.1 (default 1.0; docs/closed_loop.md)",
+        help="[s] between two plans, a multiple of 0.1 (default 0.1: every step)",
+    )
+    parser.add_argument(
+        "--start-headway",
+        type=float,
+        default=CLOSED_LOOP_HEADWAY,
+        metavar="SECONDS",
+        help="the time gap the ego starts with to the cars ahead and behind in its lane "
+        "(default 1.0; 0: placed as in the dataset)",
     )
     parser.add_argument(
         "--progress",
@@ -913,7 +929,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             seed=args.seed,
             time_limit=args.time_limit,
             replan_interval=args.replan_interval,
-            ego=EgoConfig(junction=args.junction),
+            ego=EgoConfig(junction=args.junction, headway=args.start_headway),
         )
         from counterfactual.sampling import ego_junctions
 

@@ -193,6 +193,12 @@ class EgoConfig:
         width: Ego box width [m].
         clearance: A sampled ego whose box comes closer than this [m], lengthwise, to a
             vehicle's box in the same lane is drawn again (the ego does not sit on a car).
+        headway: [s] A sampled ego is also drawn again where a vehicle in its lane is closer
+            than clearance plus this many seconds at the speed of the one behind (the ego's to
+            a car ahead, the car's to one behind). 0 (the dataset's, as the paper's
+            data places its egos): no such check. The closed loop uses 1 s, so that an
+            episode does not start where no plan avoids the car ahead or the car behind cannot
+            avoid the ego (counterfactual.closed_loop).
         max_attempts: Draws per snapshot before the scenario is recorded as failed.
         attempts_per_lane: Position draws on one drawn lane before another lane is drawn: a
             lane is redrawn only when it has no room, so that lanes with queues (the stem's
@@ -206,6 +212,7 @@ class EgoConfig:
     length: float = 5.0
     width: float = 2.1
     clearance: float = 1.0
+    headway: float = 0.0
     max_attempts: int = 200
     attempts_per_lane: int = 20
 
@@ -227,6 +234,8 @@ class EgoConfig:
             raise ConfigError(
                 "ego: need clearance >= 0, max_attempts >= 1 and attempts_per_lane >= 1"
             )
+        if not (math.isfinite(self.headway) and self.headway >= 0.0):
+            raise ConfigError(f"ego.headway must be >= 0 s, got {self.headway}")
 
 
 @dataclass(frozen=True)

@@ -105,7 +105,7 @@ def summary(table: pa.Table) -> pd.DataFrame:
 
 def _time_ratio(df: pd.DataFrame) -> float:
     """Planning time with the kept objects over the same scenes' with all of them, timed back
-    to back in each plan (closed_loop._plan_both), summed over the episodes' plans."""
+    to back in each plan (closed_loop.plan_both), summed over the episodes' plans."""
     mine = float((df["plan_time_mean_s"] * df["plans"]).sum())
     full = float((df["plan_time_full_mean_s"] * df["plans"]).sum())
     return _ratio(mine, full)

@@ -8,9 +8,9 @@ Per scene and filter (counterfactual.filters; the oracle reads the dataset's exa
 labels instead of computing them again): the ADE [m] between the filtered and the full plan,
 the dropped objects whose predicted boxes the filtered plan overlaps while the full plan does
 not (a conflict the filter caused), and the planning time of both (timed as in the closed loop:
-the route made beforehand, the per-ego caches cold). Writes DIR/open_loop.parquet (one row per
-scene and filter) and DIR/open_loop.md (one row per filter). Invalid input: one line
-`error: ...` on stderr, exit code 2.
+the route made beforehand, the per-ego caches cold, the two back to back in alternating
+order). Writes DIR/open_loop.parquet (one row per scene and filter) and DIR/open_loop.md (one
+row per filter). Invalid input: one line `error: ...` on stderr, exit code 2.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ import pandas as pd
 import pyarrow as pa
 
 from counterfactual import shards
-from counterfactual.closed_loop import timed_plan
+from counterfactual.closed_loop import plan_both, timed_plan
 from counterfactual.config import ConfigError, LabelConfig
 from counterfactual.dataset import scenarios_from_table
 from counterfactual.filters import (
@@ -79,12 +79,14 @@ def scene_rows(
     full_hits = hit_objects(full.trajectory, ego.length, ego.width, scenario.objects)
     n = len(scenario.objects)
     rows = []
-    for spec in filters:
+    for k, spec in enumerate(filters):
         if spec.kind is FilterKind.ORACLE:
             selection = Selection(np.flatnonzero(labels > spec.value), labels, 0.0)
         else:
             selection = select(spec, scenario, context)
-        filtered = timed_plan(scenario.with_objects(selection.keep), cfg)
+        # Timed back to back with the full scene, in alternating order (closed_loop.plan_both):
+        # the plan made second would otherwise find what the first left warm.
+        filtered, full_time = plan_both(scenario, selection.keep, cfg, scene_id + k)
         dropped = np.setdiff1d(np.arange(n), selection.keep)
         hits = hit_objects(
             filtered.trajectory, ego.length, ego.width, scenario.objects.subset(dropped)
@@ -103,7 +105,7 @@ def scene_rows(
                 "conflict_objects": [scenario.objects.ids[i] for i in dropped[new_hits]],
                 "status_full": full.status.value,
                 "status": filtered.status.value,
-                "plan_time_full_s": full.plan_time_s,
+                "plan_time_full_s": full_time,
                 "plan_time_s": filtered.plan_time_s,
                 "filter_time_s": selection.time_s,
             }

@@ -17,7 +17,9 @@ The ego is sampled as the paper and its released data do:
   map every exit arm is long enough. The planner's own route to that goal must be at least the
   range's lower end, else the goal is drawn again;
 - drawn again when its box would overlap a vehicle's (EgoConfig.clearance): the ego is not a
-  SUMO vehicle and traffic does not see it, but it does not sit on a car.
+  SUMO vehicle and traffic does not see it, but it does not sit on a car; with
+  EgoConfig.headway (the closed loop's), also when a vehicle in its lane is closer than that
+  time gap at the speed of the one behind (headway_short).
 
 Its objects are the vehicles within EgoConfig.object_range (D_max = 300 m) of road distance
 (counterfactual.network) of the ego.
@@ -215,6 +217,30 @@ def overlaps(
     return bool(np.any(hits))
 
 
+def headway_short(
+    point: LanePoint,
+    speed: float,
+    size: tuple[float, float],
+    snapshot: Snapshot,
+    gap: tuple[float, float],
+) -> bool:
+    """Whether a vehicle in the lane of an ego at `point` with `speed` [m/s] and size (length,
+    width) [m] is closer, box to box lengthwise, than clearance + headway * the speed of the
+    one behind, gap = (clearance [m], headway [s]): the ego's speed to a car ahead, the car's
+    to one behind (boxes taken as aligned with the ego, as within_clearance does)."""
+    if not len(snapshot):
+        return False
+    length, width = size
+    clearance, headway = gap
+    c, s = math.cos(point.heading), math.sin(point.heading)
+    dx, dy = snapshot.x - point.x, snapshot.y - point.y
+    along = dx * c + dy * s
+    side = np.abs(-dx * s + dy * c) < 0.5 * (width + snapshot.width)
+    box_gap = np.abs(along) - 0.5 * (length + snapshot.length)
+    follower_speed = np.where(along > 0.0, speed, snapshot.speed)
+    return bool(np.any(side & (box_gap < clearance + headway * follower_speed)))
+
+
 def sample_ego(
     lane_map: LaneMap,
     map_name: str,
@@ -254,6 +280,14 @@ def sample_ego(
         ):
             continue
         speed = speed_fraction * lane_map.lanes[start.lane_id].speed_limit
+        if config.headway > 0.0 and headway_short(
+            start,
+            speed,
+            (config.length, config.width),
+            snapshot,
+            gap=(config.clearance, config.headway),
+        ):
+            continue
         goal = place_goal(lane_map, start, goal_distance, rng)
         try:
             route = find_route(

@@ -79,7 +79,7 @@ def _state_key(map_name: str, ego: EgoState, junction: str) -> tuple[Any, ...]:
     """Every input of the empty-scene plan (the map as loaded, the whole ego state) and the
     junction."""
     state = (ego.x, ego.y, ego.heading, ego.speed, ego.goal_x, ego.goal_y, ego.length, ego.width)
-    return (load_map(map_name), map_name, *state, junction)
+    return (load_map(map_name), map_name, *state, ego.acceleration, junction)
 
 
 class EgoCache:

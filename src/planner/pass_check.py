@@ -53,7 +53,7 @@ def _failed_passes(
     # continuation where it has the usual form.)
     continuation = _continuation(road, solution, cfg) if continued else None
     if continuation is not None:
-        stop = hardest_stop(road, ego.speed, cfg, tier_named(cfg.limits, "hard").limits)
+        stop = hardest_stop(road, *prepared.initial, cfg, tier_named(cfg.limits, "hard").limits)
         decisions = continued_pass_decisions(
             prepared.context,
             analysis.occupancy,
@@ -63,7 +63,7 @@ def _failed_passes(
             ego.length,
         )
     else:
-        timing = timing_of(road, ego.speed, solution, cfg, ego.length, ego.width, continued)
+        timing = timing_of(road, prepared.initial, solution, cfg, ego.length, ego.width, continued)
         decisions = object_decisions(prepared.context, analysis.occupancy, passing, timing)
     return [j for j, d in zip(passing, decisions, strict=True) if d is not Decision.PASS]
 

@@ -201,7 +201,7 @@ def _plan_with_objects(
         constraints = combine(analysis)
     solution = free
     if constraints.active and not _satisfies(free, constraints, road, cfg):
-        solution = solve_speed(road, ego.speed, cfg, constraints)
+        solution = solve_speed(road, *prepared.initial, cfg, constraints)
     # The QP time and iterations of every solve made for this plan (not only the last).
     spent, iterations, solved_again = solution.solve_time_s, solution.iterations, False
     # The pass decisions were taken against the free plan. Where other objects slow the ego
@@ -223,7 +223,7 @@ def _plan_with_objects(
         before, constraints = constraints, combine(analysis)
         if _same_speed_problem(before, constraints):
             break
-        solution = solve_speed(road, ego.speed, cfg, constraints)
+        solution = solve_speed(road, *prepared.initial, cfg, constraints)
         spent, iterations = spent + solution.solve_time_s, iterations + solution.iterations
         solved_again = True
     if solved_again:

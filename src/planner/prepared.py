@@ -24,6 +24,7 @@ from planner.scenario import Scenario
 from planner.speed_solve import (
     SpeedSolution,
     free_plan,
+    initial_accel,
 )
 from planner.timing import (
     ego_timing,
@@ -55,6 +56,12 @@ class PreparedScene:
     t: np.ndarray
     lane_map: LaneMap
 
+    @property
+    def initial(self) -> tuple[float, float]:
+        """The state every plan of the scene starts from: the ego's speed [m/s] and its
+        acceleration within the hard limits [m/s^2] (speed_solve.initial_accel)."""
+        return initial_state(self.scenario, self.config)
+
     @functools.cached_property
     def context(self) -> DecisionContext:
         """What the objects' decisions read of the scene besides the objects and the timing."""
@@ -84,15 +91,23 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
         cfg.limits,
     )
     t = np.arange(cfg.horizon.steps + 1) * cfg.horizon.dt
-    free = free_plan(road, ego.speed, cfg)
+    initial = initial_state(scenario, cfg)
+    free = free_plan(road, *initial, cfg)
     timing: EgoTiming | None = None
     analysis: SceneAnalysis | None = None
     lane_map = road.lane_map
     if len(scenario.objects):
-        timing = ego_timing(road, ego.speed, cfg, ego.length, ego.width)
+        timing = ego_timing(road, initial, cfg, ego.length, ego.width)
         context = decision_context(road, t, cfg, ego.length)
         analysis = analyse(context, scenario.objects, timing)
     return PreparedScene(scenario, cfg, road, free, timing, analysis, t, lane_map)
+
+
+def initial_state(scenario: Scenario, config: PlannerConfig) -> tuple[float, float]:
+    """The ego's speed [m/s] and its acceleration within the hard limits [m/s^2], the state
+    every plan of `scenario` starts from."""
+    ego = scenario.ego
+    return ego.speed, initial_accel(ego.acceleration, config.limits)
 
 
 _DEFAULT_CONFIG = PlannerConfig()

@@ -122,6 +122,11 @@ class EgoState:
         goal_y: Goal y [m].
         length: Box length [m].
         width: Box width [m].
+        acceleration: Longitudinal acceleration at t = 0 [m/s^2] (0: a fresh plan, as every
+            labelled scene has it; in closed loop the previous plan's at the stitching point,
+            as Autoware's motion_velocity_smoother takes its initial motion). Every plan starts
+            from it; the planner clamps it to the hard limits (LimitsConfig.hard_min_accel,
+            hard_max_accel) and skips a limit tier whose limits exclude it.
     """
 
     x: float
@@ -132,6 +137,7 @@ class EgoState:
     goal_y: float
     length: float = DEFAULT_EGO_LENGTH
     width: float = DEFAULT_EGO_WIDTH
+    acceleration: float = 0.0
 
     @property
     def xy(self) -> np.ndarray:
@@ -381,6 +387,9 @@ class Scenario:
                 "goal": {"x": ego.goal_x, "y": ego.goal_y},
                 "length": ego.length,
                 "width": ego.width,
+                # Written only where it is not 0, so that the files of fresh plans stay as
+                # they were.
+                **({"acceleration": ego.acceleration} if ego.acceleration != 0.0 else {}),
             },
             "objects": objs,
         }
@@ -447,7 +456,9 @@ def check_within(scenario: Scenario, bounds: tuple[float, float, float, float]) 
 def _parse_ego(data: Any) -> EgoState:
     if not isinstance(data, Mapping):
         raise ScenarioError("ego", "must be an object")
-    _reject_unknown(data, {"x", "y", "heading", "speed", "goal", "length", "width"}, "ego")
+    _reject_unknown(
+        data, {"x", "y", "heading", "speed", "goal", "length", "width", "acceleration"}, "ego"
+    )
     goal = _require(data, "goal", "ego.goal")
     if not isinstance(goal, Mapping):
         raise ScenarioError("ego.goal", "must be an object with x and y")
@@ -462,6 +473,9 @@ def _parse_ego(data: Any) -> EgoState:
         goal_y=_number(goal, "y", "ego.goal.y", xy),
         length=_number(data, "length", "ego.length", size, DEFAULT_EGO_LENGTH),
         width=_number(data, "width", "ego.width", size, DEFAULT_EGO_WIDTH),
+        acceleration=_number(
+            data, "acceleration", "ego.acceleration", validation.ACCELERATION, 0.0
+        ),
     )
 
 

@@ -98,9 +98,13 @@ def tier_named(limits: LimitsConfig, name: str) -> Tier:
     raise KeyError(f"no limit tier {name!r}")
 
 
-def _stop_times(v0: float, lim: MotionLimits, dt: float, horizon: float) -> np.ndarray:
-    """Sample times [s] covering the horizon and a whole jerk-limited stop from v0."""
-    duration = v0 / -lim.min_accel - lim.min_accel / lim.max_jerk + dt
+def _stop_times(v0: float, a0: float, lim: MotionLimits, dt: float, horizon: float) -> np.ndarray:
+    """Sample times [s] covering the horizon and a whole jerk-limited stop from (v0 [m/s],
+    a0 [m/s^2]): an acceleration first taken back to 0 at max_jerk (a0 / j, gaining
+    a0^2 / (2 j) of speed), then the stop."""
+    rise = max(a0, 0.0)
+    v_peak = v0 + rise * rise / (2.0 * lim.max_jerk)
+    duration = rise / lim.max_jerk + v_peak / -lim.min_accel - lim.min_accel / lim.max_jerk + dt
     return np.arange(int(np.ceil(max(duration, horizon) / dt)) + 1) * dt
 
 
@@ -183,15 +187,15 @@ class TierStart:
 
 @functools.lru_cache(maxsize=4096)
 def hardest_stop(
-    road: RoadContext, v0: float, config: PlannerConfig, lim: MotionLimits
+    road: RoadContext, v0: float, a0: float, config: PlannerConfig, lim: MotionLimits
 ) -> JerkLimitedProfile:
-    """The hardest jerk-limited stop under `lim` from the initial state (speed v0 [m/s], at
-    rest in acceleration), sampled at dt until standstill or the horizon, whichever is later
-    (read-only; cached per ego)."""
+    """The hardest jerk-limited stop under `lim` from the initial state (speed v0 [m/s],
+    acceleration a0 [m/s^2]), sampled at dt until standstill or the horizon, whichever is
+    later (read-only; cached per ego)."""
     dt = config.horizon.dt
     horizon = config.horizon.steps * dt
     stop = emergency_stop(
-        _stop_times(v0, lim, dt, horizon), road.s0, v0, 0.0, lim.min_accel, lim.max_jerk
+        _stop_times(v0, a0, lim, dt, horizon), road.s0, v0, a0, lim.min_accel, lim.max_jerk
     )
     for array in (stop.t, stop.s, stop.v, stop.a):
         array.setflags(write=False)
@@ -199,14 +203,16 @@ def hardest_stop(
 
 
 @functools.lru_cache(maxsize=4096)
-def tier_start(road: RoadContext, v0: float, config: PlannerConfig, tier_name: str) -> TierStart:
-    """The ego-only part of a tier (cached like the free plan: every counterfactual of an ego
-    starts from the same)."""
+def tier_start(
+    road: RoadContext, v0: float, a0: float, config: PlannerConfig, tier_name: str
+) -> TierStart:
+    """The ego-only part of a tier from the initial speed v0 [m/s] and acceleration a0
+    [m/s^2] (cached like the free plan: every counterfactual of an ego starts from the
+    same)."""
     tier = tier_named(config.limits, tier_name)
     lim, n, dt = tier.limits, config.horizon.steps, config.horizon.dt
     t = np.arange(n + 1) * dt
-    a0 = 0.0
-    brake_full = hardest_stop(road, v0, config, lim)
+    brake_full = hardest_stop(road, v0, a0, config, lim)
     ramp = guess_ramp(road.path, t, (road.s0, v0, a0), lim, config.numerics.guess_extra_time)
     guess = initial_guess(road.path, road.envelopes[-lim.min_accel], t, road.s0, v0, a0, lim, ramp)
     for array in guess:
@@ -233,16 +239,16 @@ def stop_envelope(road: RoadContext, stop: float, decel: float, jerk: float) -> 
 
 @functools.lru_cache(maxsize=4096)
 def stopping_start(
-    road: RoadContext, v0: float, config: PlannerConfig, tier_name: str, stop: float
+    road: RoadContext, v0: float, a0: float, config: PlannerConfig, tier_name: str, stop: float
 ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """A tier's envelope with a stop at `stop` [m] (stop_envelope) and its initial guess from
-    speed v0 [m/s] under it, as tier_start has them without the stop (read-only; cached per
-    ego and stop)."""
-    start = tier_start(road, v0, config, tier_name)
+    speed v0 [m/s] and acceleration a0 [m/s^2] under it, as tier_start has them without the
+    stop (read-only; cached per ego and stop)."""
+    start = tier_start(road, v0, a0, config, tier_name)
     lim = tier_named(config.limits, tier_name).limits
     envelope = stop_envelope(road, stop, -lim.min_accel, -lim.min_jerk)
     t = np.arange(config.horizon.steps + 1) * config.horizon.dt
-    guess = initial_guess(road.path, envelope, t, road.s0, v0, 0.0, lim, start.ramp)
+    guess = initial_guess(road.path, envelope, t, road.s0, v0, a0, lim, start.ramp)
     for array in guess:
         array.setflags(write=False)
     return envelope, guess
@@ -251,11 +257,15 @@ def stopping_start(
 def solve_speed(
     road: RoadContext,
     v0: float,
+    a0: float,
     config: PlannerConfig,
     constraints: ObstacleConstraints | None = None,
     compiled: bool = True,
 ) -> SpeedSolution:
-    """The tiered speed QP (module docstring, step 4) with the objects' constraints, if any.
+    """The tiered speed QP (module docstring, step 4) from the initial speed v0 [m/s] and
+    acceleration a0 [m/s^2] (initial_accel: within the hard limits) with the objects'
+    constraints, if any. A tier whose acceleration limits exclude a0 is skipped: no plan of
+    its limits starts there.
 
     On a cached OSQP solver each tier past its checks is solved in one compiled call,
     planner._kernels.solve_tier, which makes the same solves with the same values as the
@@ -263,7 +273,6 @@ def solve_speed(
     two)."""
     path, s0 = road.path, road.s0
     n = config.horizon.steps
-    a0 = 0.0
     s_max = np.full(n + 1, max(road.s_goal, s0))
     follow_base = np.full(n + 1, np.inf)
     contact: np.ndarray | None = None
@@ -280,7 +289,9 @@ def solve_speed(
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
-        start = tier_start(road, v0, config, tier.name)
+        if not lim.min_accel <= a0 <= lim.max_accel:
+            continue
+        start = tier_start(road, v0, a0, config, tier.name)
         # The tier's hardest stop must keep to the road's own limits (unless the tier raises
         # the speed bound) and stop before s_stop.
         if not (tier.raise_speed_bound or start.keeps_road_limit):
@@ -319,11 +330,11 @@ def solve_speed(
         if math.isinf(stop_at):
             envelope, guess = road.envelopes[-lim.min_accel], start.guess
         else:
-            envelope, guess = stopping_start(road, v0, config, tier.name, stop_at)
+            envelope, guess = stopping_start(road, v0, a0, config, tier.name, stop_at)
         parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
         entry = cached_osqp(parts.template, config.solver) if compiled else None
         problem = TierProblem(
-            road, tier, start, envelope, guess, s_hold, hold, contact, follow_base, v0, config
+            road, tier, start, envelope, guess, s_hold, hold, contact, follow_base, (v0, a0), config
         )
         if entry is None:
             solution, spent, count = _python_tier(problem)
@@ -372,7 +383,7 @@ class TierProblem:
         box_hold: (N+1,) a followed box's hold [m] where the plan runs into it, or None.
         contact: (N+1,) the followed boxes' bounds [m], or None.
         follow_base: (N+1,) the RSS rows' right-hand sides [m] (inf where none).
-        v0: The ego's initial speed [m/s].
+        initial: The ego's initial speed [m/s] and acceleration [m/s^2].
         config: The planner configuration.
     """
 
@@ -385,7 +396,7 @@ class TierProblem:
     box_hold: np.ndarray | None
     contact: np.ndarray | None
     follow_base: np.ndarray
-    v0: float
+    initial: tuple[float, float]
     config: PlannerConfig
 
 
@@ -422,7 +433,8 @@ def _python_tier(problem: TierProblem) -> tuple[Arrays3 | None, float, int]:
     if solution is None:
         return None, solve_time, iterations
     dt = config.horizon.dt
-    return _reintegrate(solution[2], road.s0, problem.v0, 0.0, lim, dt), solve_time, iterations
+    v0, a0 = problem.initial
+    return _reintegrate(solution[2], road.s0, v0, a0, lim, dt), solve_time, iterations
 
 
 def _compiled_tier(
@@ -460,8 +472,7 @@ def _compiled_tier(
             config.obstacles.idle_time,
             -config.obstacles.ego_min_accel,
             num.interior_margin,
-            problem.v0,
-            0.0,
+            *problem.initial,
         ),
         (lim.min_accel, lim.max_accel, lim.min_jerk * dt, lim.max_jerk * dt, dt),
         loop_templates(parts),
@@ -481,13 +492,9 @@ def _solve_under_holds(
     v, a) [m, m/s, m/s^2] before reintegration, or None when a solve fails; the solver time [s]
     and iterations it took. (planner._kernels.solve_tier runs the same loop.)"""
     road, config, envelope = problem.road, problem.config, problem.envelope
-    brake, lim, follow_base, v0 = (
-        problem.start.brake,
-        problem.tier.limits,
-        problem.follow_base,
-        problem.v0,
-    )
-    path, s0, a0 = road.path, road.s0, 0.0
+    brake, lim, follow_base = problem.start.brake, problem.tier.limits, problem.follow_base
+    v0, a0 = problem.initial
+    path, s0 = road.path, road.s0
     follow_time = config.obstacles.idle_time
     rss_decel = -config.obstacles.ego_min_accel
     s_g0, v_g, a_g = problem.guess
@@ -576,10 +583,17 @@ def _solve_under_holds(
 
 
 @functools.lru_cache(maxsize=4096)
-def free_plan(road: RoadContext, v0: float, config: PlannerConfig) -> SpeedSolution:
-    """The plan of the empty scene (the counterfactual reference), cached: every object that
-    does not constrain the plan returns exactly this."""
-    return solve_speed(road, v0, config)
+def free_plan(road: RoadContext, v0: float, a0: float, config: PlannerConfig) -> SpeedSolution:
+    """The plan of the empty scene (the counterfactual reference) from speed v0 [m/s] and
+    acceleration a0 [m/s^2], cached: every object that does not constrain the plan returns
+    exactly this."""
+    return solve_speed(road, v0, a0, config)
+
+
+def initial_accel(acceleration: float, limits: LimitsConfig) -> float:
+    """The acceleration a plan starts from [m/s^2]: the ego's (EgoState.acceleration) within
+    the hard limits [hard_min_accel, hard_max_accel] (no tier plans beyond them)."""
+    return min(max(float(acceleration), limits.hard_min_accel), limits.hard_max_accel)
 
 
 def _reintegrate(

@@ -35,40 +35,47 @@ from planner.speed_solve import (
 
 @functools.lru_cache(maxsize=4096)
 def ego_timing(
-    road: RoadContext, v0: float, config: PlannerConfig, length: float, width: float
+    road: RoadContext,
+    initial: tuple[float, float],
+    config: PlannerConfig,
+    length: float,
+    width: float,
 ) -> EgoTiming:
-    """When the ego of the free plan reaches each s (timing_of the free plan, cached per ego)."""
-    return timing_of(road, v0, free_plan(road, v0, config), config, length, width)
+    """When the ego of the free plan from `initial` (speed [m/s], acceleration [m/s^2])
+    reaches each s (timing_of the free plan, cached per ego)."""
+    plan = free_plan(road, *initial, config)
+    return timing_of(road, initial, plan, config, length, width)
 
 
 def timing_of(
     road: RoadContext,
-    v0: float,
+    initial: tuple[float, float],
     plan: SpeedSolution,
     config: PlannerConfig,
     length: float,
     width: float,
     continued: bool = True,
 ) -> EgoTiming:
-    """When the ego of a speed plan from speed v0 [m/s] reaches each s: the plan, then a Ruckig
+    """When the ego of a speed plan from `initial` (speed [m/s], acceleration [m/s^2])
+    reaches each s: the plan, then a Ruckig
     continuation under the comfortable envelope from its last state up to the obstacle
     analysis horizon (beyond the horizon the plan is not known; a plan held at a stop goes on
     from there); with the ego's hardest stop. Not `continued`: the plan alone (the same times
     up to plan.s[-1], inf beyond)."""
     dt = config.horizon.dt
     if not continued:
-        return _timing(road, v0, plan.s, np.arange(plan.s.size) * dt, config, length, width)
+        return _timing(road, initial, plan.s, np.arange(plan.s.size) * dt, config, length, width)
     continuation = _continuation(road, plan, config)
     if continuation is None:
         lim = tier_named(config.limits, "comfortable").limits
         s_all, t_all = continued_positions(
             road, plan, _extension_times(config, plan.s.size), lim, config
         )
-        return _timing(road, v0, s_all, t_all, config, length, width)
+        return _timing(road, initial, s_all, t_all, config, length, width)
     size = plan.s.size + continuation[8].size - 1
     s_all, t_all = np.empty(size), np.empty(size)
     kept = _kernels.continued_timing(continuation, s_all, t_all)
-    return _kept_timing(road, v0, s_all[:kept], t_all[:kept], config, length, width)
+    return _kept_timing(road, initial, s_all[:kept], t_all[:kept], config, length, width)
 
 
 # A plan's continuation as planner._kernels.continued_timing reads it: Ruckig's phases
@@ -162,7 +169,7 @@ def _step_times(count: int, dt: float) -> np.ndarray:
 
 def _timing(
     road: RoadContext,
-    v0: float,
+    initial: tuple[float, float],
     s: np.ndarray,
     t: np.ndarray,
     config: PlannerConfig,
@@ -172,12 +179,12 @@ def _timing(
     """The EgoTiming of positions s (M,) [m] at times t (M,) [s] (the first time at each
     position: samples where the ego stands are dropped), with the hard tier's stop."""
     keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
-    return _kept_timing(road, v0, s[keep], t[keep], config, length, width)
+    return _kept_timing(road, initial, s[keep], t[keep], config, length, width)
 
 
 def _kept_timing(
     road: RoadContext,
-    v0: float,
+    initial: tuple[float, float],
     s: np.ndarray,
     t: np.ndarray,
     config: PlannerConfig,
@@ -188,5 +195,5 @@ def _kept_timing(
     tier's stop (s and t are made read-only)."""
     s.setflags(write=False)
     t.setflags(write=False)
-    stop = hardest_stop(road, v0, config, tier_named(config.limits, "hard").limits)
+    stop = hardest_stop(road, *initial, config, tier_named(config.limits, "hard").limits)
     return EgoTiming(s, t, length, width, stop.t, stop.s)

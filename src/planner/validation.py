@@ -242,6 +242,7 @@ MAX_ANALYSIS_SAMPLES = 6001
 # --- Scenarios (planner.scenario) and maps (planner.lanemap). ---------------------------------
 
 SPEED = Bound(0.0, 70.0, "m/s", "250 km/h, faster than any car on a public road")
+ACCELERATION = Bound(-10.0, 10.0, "m/s^2", "a car's longitudinal acceleration; 1 g brakes hard")
 BOX_SIZE = Bound(0.1, 30.0, "m", "from a post to an articulated truck")
 HEADING = Bound(-2 * math.pi, 2 * math.pi, "rad", "an angle; beyond two turns it loses precision")
 COORDINATE = Bound(

@@ -26,7 +26,7 @@ from counterfactual.filters import FilterContext, parse_filter
 from counterfactual.loop_report import clopper_pearson
 from counterfactual.shards import DatasetError
 
-SHORT = ClosedLoopConfig(map="town01_t", seed=3, time_limit=6.0)
+SHORT = ClosedLoopConfig(map="town01_t", seed=5, time_limit=6.0)
 
 
 def _same(a: dict, b: dict) -> list[str]:
@@ -125,6 +125,7 @@ def test_clopper_pearson_known_values() -> None:
         (["--filter", "distance:match"], "distance:match needs --model"),
         (["--filter", "all", "--replan-interval", "0.15"], "multiple of"),
         (["--filter", "all", "--junction", "nowhere"], "not a junction"),
+        (["--filter", "all", "--start-headway", "-1"], "ego.headway must be >= 0 s"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_code_2(

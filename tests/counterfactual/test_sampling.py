@@ -16,6 +16,7 @@ from counterfactual.sampling import (
     approach_lanes,
     build_scenario,
     ego_junctions,
+    headway_short,
     place_before_junction,
     place_goal,
     sample_ego,
@@ -141,6 +142,48 @@ def test_ego_is_never_placed_on_a_car(town01: LaneMap) -> None:
     for seed in range(10):
         ego = sample_ego(town01, "town01_t", snap, EgoConfig(), np.random.default_rng(seed))
         assert ego.start.lane_id == "bottom_in_0"
+
+
+def test_a_headway_keeps_the_time_gap_to_the_car_ahead_and_the_car_behind(
+    town01: LaneMap,
+) -> None:
+    # Ego at s = 200 m of top_in_0, 5 m long: boxes 5 m long meet at 5 m between centres.
+    ego = lane_point(town01.lanes["top_in_0"], 200.0)
+    size, gap = (5.0, 2.1), (1.0, 1.0)
+    # A standing car 17 m ahead (box gap 12 m): 1 m + 1 s at 10 m/s fits, at 12 m/s not.
+    ahead = snapshot(town01, [("top_in_0", 217.0, 0.0)])
+    assert not headway_short(ego, 10.0, size, ahead, gap)
+    assert headway_short(ego, 12.0, size, ahead, gap)
+    # A car 17 m behind: its own speed counts, not the ego's.
+    behind = snapshot(town01, [("top_in_0", 183.0, 12.0)])
+    assert headway_short(ego, 0.0, size, behind, gap)
+    assert not headway_short(ego, 13.0, size, snapshot(town01, [("top_in_0", 183.0, 10.0)]), gap)
+    # A car in another lane does not count.
+    assert not headway_short(ego, 13.0, size, snapshot(town01, [("left_in_0", 200.0, 13.0)]), gap)
+
+
+def test_the_headway_is_drawn_again_with_the_same_draws(town01: LaneMap) -> None:
+    # Without cars the headway changes nothing; with a fast car behind on every approach, no
+    # ego starts within its 1 s gap.
+    empty = snapshot(town01, [])
+    for seed in range(5):
+        a = sample_ego(town01, "town01_t", empty, EgoConfig(), np.random.default_rng(seed))
+        b = sample_ego(
+            town01, "town01_t", empty, EgoConfig(headway=1.0), np.random.default_rng(seed)
+        )
+        assert (a.start, a.speed, a.goal) == (b.start, b.speed, b.goal)
+    cars = [(lid, s, 13.0) for lid in ("top_in_0", "left_in_0", "bottom_in_0")
+            for s in (250.0, 230.0)]  # fmt: skip
+    snap = snapshot(town01, cars)
+    for seed in range(10):
+        ego = sample_ego(
+            town01, "town01_t", snap, EgoConfig(headway=1.0), np.random.default_rng(seed)
+        )
+        assert not headway_short(
+            ego.start, ego.speed, (5.0, 2.1), snapshot(town01, cars), (1.0, 1.0)
+        )
+    with pytest.raises(ConfigError, match="headway"):
+        EgoConfig(headway=-1.0).validate()
 
 
 def test_no_free_position_is_a_sampling_error(town01: LaneMap) -> None:

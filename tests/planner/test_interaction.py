@@ -199,8 +199,8 @@ def test_a_plan_solved_again_for_a_pass_reports_the_qp_time_of_every_solve(monke
     constrained = []
     solve_speed = planner_module.solve_speed
 
-    def recording(road, v0, config, constraints=None):
-        solution = solve_speed(road, v0, config, constraints)
+    def recording(road, v0, a0, config, constraints=None):
+        solution = solve_speed(road, v0, a0, config, constraints)
         if constraints is not None:
             constrained.append(solution)
         return solution

@@ -240,7 +240,8 @@ def _speed_calls(
     monkeypatch: pytest.MonkeyPatch, config: PlannerConfig
 ) -> list[tuple[object, ...]]:
     """The arguments of every solve_speed call the examples' plans make, and their plans with
-    the ego 30% slower and 15% faster."""
+    the ego 30% slower and 15% faster, and braking at 1.8 m/s^2 or accelerating at 0.6 m/s^2
+    (EgoState.acceleration)."""
     calls: list[tuple[object, ...]] = []
     original = planner_module.solve_speed
 
@@ -255,10 +256,10 @@ def _speed_calls(
         patch.setattr(speed_solve_module, "solve_speed", record)
         for path in EXAMPLES:
             scene = json.loads(path.read_text())
-            for factor in (1.0, 0.7, 1.15):
-                scene["ego"]["speed"] *= factor
+            speed = scene["ego"]["speed"]
+            for factor, accel in ((1.0, 0.0), (0.7, 0.0), (1.15, 0.0), (1.0, -1.8), (1.0, 0.6)):
+                scene["ego"]["speed"], scene["ego"]["acceleration"] = speed * factor, accel
                 plan(Scenario.from_dict(scene), config)
-                scene["ego"]["speed"] /= factor
     return calls
 
 

@@ -245,7 +245,7 @@ def test_the_compiled_timing_continuation_is_its_numpy_form_bit_for_bit() -> Non
             plan_end = SpeedSolution(
                 s, np.full(n1, v_end), np.full(n1, a_end), PlanStatus.OK, (), 0.0, 0
             )
-            got = timing_of(road, ego.speed, plan_end, cfg, ego.length, ego.width)
+            got = timing_of(road, (ego.speed, 0.0), plan_end, cfg, ego.length, ego.width)
             extra = max(cfg.obstacles.analysis_horizon - n1 * dt, 0.0) + 2.0
             t_ext = np.arange(int(np.ceil(extra / dt)) + 1) * dt
             s_all, t_all = continued_positions(road, plan_end, t_ext, lim, cfg)
@@ -261,7 +261,7 @@ def timing_of_positions(
 ) -> EgoTiming:
     """The EgoTiming of positions s at times t, as the numpy timing_of built it."""
     keep = np.concatenate([[True], np.diff(s) > 1.0e-9])
-    stop = hardest_stop(road, v0, cfg, tier_named(cfg.limits, "hard").limits)
+    stop = hardest_stop(road, v0, 0.0, cfg, tier_named(cfg.limits, "hard").limits)
     return EgoTiming(s[keep], t[keep], ego.length, ego.width, stop.t, stop.s)
 
 
@@ -272,7 +272,7 @@ def test_the_timing_of_a_plan_at_the_limit_goes_on_at_the_limit() -> None:
     sc = _timing_egos()[0]
     prepared = prepare(sc, cfg)
     free, road = prepared.free, prepared.road
-    timing = timing_of(road, sc.ego.speed, free, cfg, sc.ego.length, sc.ego.width)
+    timing = timing_of(road, (sc.ego.speed, 0.0), free, cfg, sc.ego.length, sc.ego.width)
     beyond = timing.s > free.s[-1]
     assert beyond.sum() > 50
     speed = np.diff(timing.s[beyond]) / np.diff(timing.t[beyond])
@@ -384,7 +384,7 @@ def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() ->
         if prepared.analysis is None:
             continue
         road, cfg, ego = prepared.road, prepared.config, prepared.scenario.ego
-        stop = hardest_stop(road, ego.speed, cfg, tier_named(cfg.limits, "hard").limits)
+        stop = hardest_stop(road, ego.speed, 0.0, cfg, tier_named(cfg.limits, "hard").limits)
         occ = prepared.analysis.occupancy
         rows = list(range(occ.inside.shape[0]))
         free = prepared.free
@@ -403,7 +403,7 @@ def test_the_pass_re_check_in_one_call_decides_as_the_continued_timing_does() ->
             got = continued_pass_decisions(
                 context, occ, rows, continuation, (stop.t, stop.s), ego.length
             )
-            timing = timing_of(road, ego.speed, plan_, cfg, ego.length, ego.width)
+            timing = timing_of(road, (ego.speed, 0.0), plan_, cfg, ego.length, ego.width)
             want = object_decisions(context, occ, rows, timing)
             assert got == want
             seen.update(d.value for d in want)
@@ -500,6 +500,7 @@ def test_the_road_limit_check_is_its_numpy_form() -> None:
                 brake = hardest_stop(
                     road,
                     factor * prepared.scenario.ego.speed,
+                    0.0,
                     cfg,
                     tier_named(cfg.limits, tier).limits,
                 )
@@ -509,3 +510,50 @@ def test_the_road_limit_check_is_its_numpy_form() -> None:
                     assert _keeps_road_limit(brake, limit, road.path, 0.5) == want
                     seen[want] += 1
     assert seen[True] > 10 and seen[False] > 10, seen
+
+
+def _example(name: str, **ego: float) -> Scenario:
+    data = json.loads((EXAMPLES / f"{name}.json").read_text())
+    data["ego"].update(ego)
+    return Scenario.from_dict(data)
+
+
+def test_a_plan_starts_from_the_egos_acceleration() -> None:
+    # Braking at 2 m/s^2 on a free road at the limit: the comfortable limits (1 m/s^2) cannot
+    # hold from there, so the hard tier plans; the braking eases at the hard jerk limit (1.5
+    # m/s^3: -1.85 m/s^2 after 0.1 s) and the ego is back at the limit within the 5 s.
+    braking = plan(_example("free_road", acceleration=-2.0))
+    tr = braking.trajectory
+    assert braking.status is PlanStatus.OK and braking.relaxed == ("accel_jerk",)
+    assert tr.accel[0] == pytest.approx(-1.85, abs=TOL_A)
+    assert np.all(np.abs(jerk(tr.accel, -2.0)) <= 1.5 + TOL_J)
+    assert tr.speed[:10].min() < V_LIMIT - 0.8 and tr.speed[-1] == pytest.approx(V_LIMIT, abs=0.1)
+    # Starting from standstill while already accelerating at 0.8 m/s^2 gets further than
+    # from rest (4.98 against 4.50 m/s after 5 s), within the comfortable limits.
+    going = plan(_example("standstill_start", acceleration=0.8))
+    rest = plan(_example("standstill_start"))
+    assert going.relaxed == () and going.trajectory.accel[0] == pytest.approx(0.9, abs=TOL_A)
+    assert going.trajectory.speed[-1] > rest.trajectory.speed[-1] + 0.4
+
+
+def test_a_plan_made_again_from_where_the_last_one_got_continues_it() -> None:
+    """Stopping for a standing car: planned again from the state the plan reaches after 0.5
+    and 1.0 s (with its acceleration), the new plan follows the old one within 3 cm on
+    average; from the same state at zero acceleration it drifts 0.29-0.41 m (the closed loop
+    replans every 0.1 s from the last plan's state, counterfactual.closed_loop)."""
+    first = plan(_example("stopped_car_ahead"))
+    tr = first.trajectory
+    for k in (4, 9):
+        n = tr.t.size - 1 - k
+        state = {
+            "x": float(tr.x[k]),
+            "y": float(tr.y[k]),
+            "heading": float(tr.heading[k]),
+            "speed": float(tr.speed[k]),
+        }
+        ades = []
+        for accel in (float(tr.accel[k]), 0.0):
+            again = plan(_example("stopped_car_ahead", **state, acceleration=accel)).trajectory
+            gap = np.hypot(again.x[:n] - tr.x[k + 1 :], again.y[:n] - tr.y[k + 1 :])
+            ades.append(float(gap.mean()))
+        assert ades[0] < 0.03 and ades[1] > 0.25

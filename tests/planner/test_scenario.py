@@ -105,3 +105,13 @@ def test_boxes_overlap_agrees_with_shapely_on_random_boxes() -> None:
     expected = shapely.intersects(poly_a, poly_b)
     assert 0.2 < expected.mean() < 0.8  # both outcomes are well represented
     np.testing.assert_array_equal(got, expected)
+
+
+def test_the_egos_acceleration_defaults_to_0_and_is_written_only_when_given() -> None:
+    doc = json.loads((EXAMPLES / "free_road.json").read_text())
+    fresh = Scenario.from_dict(doc)
+    assert fresh.ego.acceleration == 0.0 and "acceleration" not in fresh.to_dict()["ego"]
+    doc["ego"]["acceleration"] = -1.5
+    braking = Scenario.from_dict(doc)
+    assert braking.ego.acceleration == -1.5
+    assert Scenario.from_dict(braking.to_dict()).ego == braking.ego

@@ -140,6 +140,7 @@ def test_the_solver_names_are_osqp_and_the_installed_qpsolvers_backends() -> Non
         (("ego", "speed"), 1e6, "ego.speed", "1e+06 is outside [0, 70] m/s"),
         (("ego", "speed"), 1e300, "ego.speed", "outside [0, 70] m/s"),
         (("ego", "speed"), 10**400, "ego.speed", "an integer of 1329 bits"),
+        (("ego", "acceleration"), -11.0, "ego.acceleration", "-11 is outside [-10, 10] m/s^2"),
         (("ego", "goal", "x"), -1e308, "ego.goal.x", "outside [-1e+06, 1e+06] m"),
         (("ego", "length"), 0.0, "ego.length", "0 is outside [0.1, 30] m"),
         (("ego", "width"), 31.0, "ego.width", "31 is outside [0.1, 30] m"),
