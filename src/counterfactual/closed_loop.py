@@ -804,13 +804,25 @@ EPISODE_SCHEMA = pa.schema(
 # Command line
 
 
-def tiny_run(out: str | Path, model_dir: str | None = None, episodes: int = 2) -> pa.Table:
-    """A small closed-loop run for `make demo`: `episodes` episodes of 10 s on the built-in
-    map under all, distance:30 and, with a model, model:0.1 and topk:3 (about a minute)."""
+def tiny_run(
+    out: str | Path,
+    model_dir: str | None = None,
+    episodes: int = 2,
+    place: tuple[str, str | None] = ("town01_t", None),
+) -> pa.Table:
+    """A small closed-loop run for `make demo`: `episodes` episodes of 10 s under all,
+    distance:30 and, with a model, model:0.1 and topk:3, at place = (map, junction id or None:
+    EgoConfig.junction), the model's own (its features are centred on that junction)."""
     filters = [parse_filter(f) for f in ("all", "distance:30")]
     if model_dir is not None:
         filters += [parse_filter(f) for f in ("model:0.1", "topk:3")]
-    config = ClosedLoopConfig(map="town01_t", seed=0, time_limit=10.0)
+    map_name, junction = place
+    config = ClosedLoopConfig(
+        map=map_name,
+        seed=0,
+        time_limit=10.0,
+        ego=EgoConfig(junction=junction, headway=CLOSED_LOOP_HEADWAY),
+    )
     return run_closed_loop(
         config, filters, episodes, out, RunOptions(progress=False, model_dir=model_dir)
     )

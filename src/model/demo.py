@@ -11,8 +11,8 @@
 4. plans the examples (planner.demo): OUT/plans;
 5. draws the relevance heatmaps of the paper's Fig. 5 and 6 ego states at the junction
    (model.paper_scenes): OUT/heatmaps;
-6. drives the ego in closed loop through SUMO traffic on the built-in map, 2 episodes of 10 s
-   each with all objects and with those the paper-feature model or a distance keeps
+6. drives the ego in closed loop through SUMO traffic at the same junction, 2 episodes of
+   10 s each with all objects and with those the paper-feature model or a distance keeps
    (counterfactual.closed_loop.tiny_run): OUT/closed_loop/report.md.
 
 --map names the map (default CARLA's Town01, `maps/town01`; `--map town01_t` the built-in
@@ -97,7 +97,7 @@ def run_demo(
 
     step("5. closed loop: 2 episodes, all objects against the filtered ones")
     folder = out / "closed_loop"
-    tiny_run(folder, str(summary["model_paper"]))
+    tiny_run(folder, str(summary["model_paper"]), place=(map_name, junction))
     summary["closed_loop"] = str(folder / "report.md")
     return summary
 

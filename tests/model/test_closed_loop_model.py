@@ -11,7 +11,7 @@ from counterfactual.filters import FilterContext, parse_filter, select
 from counterfactual.open_loop import evaluate, write_results
 from model import RelevanceModel
 
-SHORT = ClosedLoopConfig(map="town01_t", seed=3, time_limit=5.0)
+SHORT = ClosedLoopConfig(map="town01_t", seed=5, time_limit=5.0)
 _PLANNED = {"planned_mean", "planned_total", "planned_per_plan"}
 
 
