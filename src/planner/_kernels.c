@@ -2094,27 +2094,40 @@ static double monotonic_seconds(void) {
     return (double)ts.tv_sec + 1.0e-9 * (double)ts.tv_nsec;
 }
 
-/* What the loop needs of the cached OSQP solver (planner.qp.CachedOsqp): its extension object,
- * the values of A it was last given (updated here), whether its last solve changed rho, the
- * initial rho, OSQP's infinity and the layer's map from OSQP's status text (lower case) to its
- * own status. */
+/* What the loop needs of the cached OSQP solver (planner.qp.CachedOsqp): the osqp.OSQP object
+ * (called through its public methods only), the values of A it was last given (updated here),
+ * whether its last solve changed rho, the initial rho, OSQP's infinity and the layer's map from
+ * OSQP's status text (lower case) to its own status. */
 typedef struct {
-    PyObject *ext, *statuses;
+    PyObject *solver, *statuses;
     double *a_last;
     int rho_changed;
     double rho, infinity;
 } Osqp;
 
-/* A method call on the extension object whose result is not used (as the QP layer ignores
- * the codes the calls return): 0, or -1 with the error set. */
-static int call_ext(PyObject *ext, const char *name, PyObject *a, PyObject *b, PyObject *c,
-                    PyObject *d) {
-    PyObject *r;
-    if (a == NULL) r = PyObject_CallMethod(ext, name, NULL);
-    else if (b == NULL) r = PyObject_CallMethod(ext, name, "O", a);
-    else if (c == NULL) r = PyObject_CallMethod(ext, name, "OO", a, b);
-    else if (d == NULL) r = PyObject_CallMethod(ext, name, "OOO", a, b, c);
-    else r = PyObject_CallMethod(ext, name, "OOOO", a, b, c, d);
+/* solver.name(**{keys[i]: values[i]}) for the first `count` pairs: the new reference to its
+ * result, or NULL with the error set. */
+static PyObject *call_public(PyObject *solver, const char *name, int count,
+                             const char *const *keys, PyObject *const *values) {
+    PyObject *method = PyObject_GetAttrString(solver, name);
+    if (method == NULL) return NULL;
+    PyObject *kwargs = PyDict_New(), *args = PyTuple_New(0), *result = NULL;
+    if (kwargs == NULL || args == NULL) goto done;
+    for (int i = 0; i < count; i++)
+        if (PyDict_SetItemString(kwargs, keys[i], values[i]) < 0) goto done;
+    result = PyObject_Call(method, args, kwargs);
+done:
+    Py_XDECREF(args);
+    Py_XDECREF(kwargs);
+    Py_DECREF(method);
+    return result;
+}
+
+/* call_public whose result is not used (as the QP layer ignores what the updates return): 0,
+ * or -1 with the error set. */
+static int call_update(PyObject *solver, const char *name, int count, const char *const *keys,
+                       PyObject *const *values) {
+    PyObject *r = call_public(solver, name, count, keys, values);
     if (r == NULL) return -1;
     Py_DECREF(r);
     return 0;
@@ -2143,9 +2156,11 @@ static int answer_vector(PyObject *solution, const char *name, Py_ssize_t count,
     return got;
 }
 
-/* One solve of planner.qp.solve_osqp on a cached solver: A's values where they changed, the
- * vectors (the bounds clipped to OSQP's infinity into lc, uc), rho back to its initial value
- * if the last solve changed it, the warm start from (x0, y0) and the solve. Writes x (n,; NaN
+/* One solve of planner.qp.solve_osqp on a cached solver, through the osqp.OSQP object's public
+ * methods as solve_osqp calls them: A's values where they changed (update(Ax=...)), the vectors
+ * (update(q=, l=, u=), the bounds clipped to OSQP's infinity into lc, uc), rho back to its
+ * initial value if the last solve changed it (update_settings(rho=...)), the warm start from
+ * (x0, y0) and solve(raise_error=False). Writes x (n,; NaN
  * without an answer of that size) and y (m,; zeros without a finite one of that size), the
  * status (0 solved, 1 max_iter, 2 other), the iterations and the time of OSQP's calls [s].
  * 0, or -1 with an error set. */
@@ -2162,29 +2177,32 @@ static int osqp_solve(Osqp *st, PyObject *q, PyObject *lower_obj, PyObject *uppe
         uc[i] = np_minimum(upper[i], st->infinity);
     }
     int a_changed = memcmp(a_data, st->a_last, sizeof(double) * (size_t)nnz) != 0;
+    static const char *const a_key[1] = {"Ax"}, *const vec_keys[3] = {"q", "l", "u"};
+    static const char *const rho_key[1] = {"rho"}, *const warm_keys[2] = {"x", "y"};
+    static const char *const solve_key[1] = {"raise_error"};
     double start = monotonic_seconds();
-    if (a_changed && call_ext(st->ext, "update_data_mat", Py_None, Py_None, a_obj, Py_None) < 0)
-        return -1;
-    if (call_ext(st->ext, "update_data_vec", q, lc_obj, uc_obj, NULL) < 0) return -1;
+    if (a_changed && call_update(st->solver, "update", 1, a_key, &a_obj) < 0) return -1;
+    PyObject *vectors[3] = {q, lc_obj, uc_obj};
+    if (call_update(st->solver, "update", 3, vec_keys, vectors) < 0) return -1;
     if (st->rho_changed) {
         PyObject *rho = PyFloat_FromDouble(st->rho);
         if (rho == NULL) return -1;
-        int bad = call_ext(st->ext, "update_rho", rho, NULL, NULL, NULL);
+        int bad = call_update(st->solver, "update_settings", 1, rho_key, &rho);
         Py_DECREF(rho);
         if (bad) return -1;
     }
     double updating = monotonic_seconds() - start;
     if (a_changed) memcpy(st->a_last, a_data, sizeof(double) * (size_t)nnz);
     start = monotonic_seconds();
-    if (call_ext(st->ext, "warm_start", x0_obj, y0_obj, NULL, NULL) < 0) return -1;
-    if (call_ext(st->ext, "solve", NULL, NULL, NULL, NULL) < 0) return -1;
+    PyObject *warm[2] = {x0_obj, y0_obj}, *no_raise = Py_False;
+    if (call_update(st->solver, "warm_start", 2, warm_keys, warm) < 0) return -1;
+    PyObject *solution = call_public(st->solver, "solve", 1, solve_key, &no_raise);
+    if (solution == NULL) return -1;
     *spent = updating + (monotonic_seconds() - start);
-    PyObject *info = PyObject_GetAttrString(st->ext, "info");
-    if (info == NULL) return -1;
-    PyObject *solution = PyObject_GetAttrString(st->ext, "solution");
+    PyObject *info = PyObject_GetAttrString(solution, "info");
     PyObject *text = NULL, *lowered = NULL, *iter = NULL, *updates = NULL;
     int result = -1;
-    if (solution == NULL) goto done;
+    if (info == NULL) goto done;
     int got = answer_vector(solution, "x", n, x);
     if (got < 0) goto done;
     if (!got)
@@ -2230,8 +2248,8 @@ done:
     Py_XDECREF(updates);
     Py_XDECREF(lowered);
     Py_XDECREF(text);
-    Py_XDECREF(solution);
-    Py_DECREF(info);
+    Py_XDECREF(info);
+    Py_DECREF(solution);
     return result;
 }
 
@@ -2377,7 +2395,7 @@ done:
  * one tier of planner.speed_solve.solve_speed past its checks (tier_holds), on a cached OSQP
  * solver, its solves made here (osqp_solve) instead of through planner.qp.solve: the same
  * calls with the same values.
- *   osqp = (ext, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
+ *   osqp = (solver, a_last, rho_changed, rho, infinity, statuses): planner.qp.CachedOsqp;
  *   limits = (max_solves, tolerance, usable_violation, comfortable);
  *   start = (s_guess, v_guess, a_guess, s_hold, box_hold, contact, brake_s, brake_v, path_s,
  *     envelope, path_ds, s0): the guess (N+1,) each, the position holds and the box's (an
@@ -2409,7 +2427,7 @@ static PyObject *solve_tier(PyObject *self, PyObject *args) {
      * 15 position_index 16 coef_index 17 a_indptr 18 a_indices | 19 .. out: s, v, a */
     PyObject *out_s, *out_v, *out_a;
     if (!PyArg_ParseTuple(args, "(OOpddO!)(nddp)(OOOOOOOOOOdd)(Oddddd)(ddddd)(ddOOOOOOO)(OOO)",
-                          &st.ext, &o[0], &st.rho_changed, &st.rho, &st.infinity, &PyDict_Type,
+                          &st.solver, &o[0], &st.rho_changed, &st.rho, &st.infinity, &PyDict_Type,
                           &st.statuses, &h.max_solves, &h.tol, &h.usable, &comfortable, &o[1],
                           &o[2], &o[3], &o[4], &o[5], &o[6], &o[7], &o[8], &o[9], &o[10],
                           &h.path_ds, &h.s0, &o[11], &h.follow_time, &h.rss_decel, &h.interior,

@@ -112,12 +112,11 @@ _OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
 
 @dataclass
 class CachedOsqp:
-    """An OSQP object, its extension object (None when the wrapper does not expose what this
-    layer calls), the values of A it was last given (a copy, (nnz,)), and whether its last
-    solve changed rho (adaptive rho): only then is rho reset before the next."""
+    """An osqp.OSQP object (called through its public methods only), the values of A it was
+    last given (a copy, (nnz,)), and whether its last solve changed rho (adaptive rho): only
+    then is rho reset before the next."""
 
     solver: Any
-    ext: Any | None
     a_values: np.ndarray
     rho_changed: bool = False
 
@@ -125,12 +124,12 @@ class CachedOsqp:
         self, settings: SolverConfig
     ) -> tuple[Any, np.ndarray, bool, float, float, dict[str, str]]:
         """What a compiled loop that makes this solver's solves itself reads of it, in its
-        order (planner._kernels.solve_tier): the extension object, A's last values
+        order (planner._kernels.solve_tier): the osqp.OSQP object, A's last values
         (updated there in place), whether rho must be reset, the initial rho, OSQP's
         infinity and the map from OSQP's status text (lower case) to this layer's status.
         The loop hands back rho_changed after its last solve."""
         return (
-            self.ext,
+            self.solver,
             self.a_values,
             self.rho_changed,
             settings.rho,
@@ -190,39 +189,18 @@ def _problem_key(problem: QuadraticProgram, settings: SolverConfig) -> tuple[obj
     return (pattern, *problem.shapes, settings)
 
 
-def _extension(solver: Any) -> Any | None:
-    """The wrapper's extension object when it exposes what this layer calls (osqp 1.x:
-    `_solver`); its methods skip the wrapper's re-validation of every setting and its
-    rebuilding of the result (about 80 us and 40 us a solve)."""
-    ext = getattr(solver, "_solver", None)
-    needed = ("update_data_vec", "update_data_mat", "update_rho", "solve", "info", "solution")
-    if ext is None or not all(hasattr(ext, name) for name in needed):
-        return None
-    return ext
-
-
 def _update_osqp(entry: CachedOsqp, problem: QuadraticProgram, rho: float) -> float:
     """A cached solver given the problem: the values of A where they changed (bit for bit), the
     vectors, and rho back to its initial value if the last solve changed it (setting the same
     rho again would refactorise the same matrix). Returns the time OSQP's calls took [s]."""
-    solver, ext = entry.solver, entry.ext
+    solver = entry.solver
     a_changed = problem.A.data.tobytes() != entry.a_values.tobytes()
-    if ext is None:
-        start = time.perf_counter()
-        if a_changed:
-            solver.update(Ax=problem.A.data)
-        solver.update(q=problem.q, l=problem.l, u=problem.u)
-        if entry.rho_changed:
-            solver.update_settings(rho=rho)
-    else:
-        infinity = _OSQP_INFINITY
-        lower, upper = np.maximum(problem.l, -infinity), np.minimum(problem.u, infinity)
-        start = time.perf_counter()
-        if a_changed:
-            ext.update_data_mat(P_x=None, P_i=None, A_x=problem.A.data, A_i=None)
-        ext.update_data_vec(q=problem.q, l=lower, u=upper)
-        if entry.rho_changed:
-            ext.update_rho(rho)
+    start = time.perf_counter()
+    if a_changed:
+        solver.update(Ax=problem.A.data)
+    solver.update(q=problem.q, l=problem.l, u=problem.u)
+    if entry.rho_changed:
+        solver.update_settings(rho=rho)
     spent = time.perf_counter() - start
     if a_changed:
         entry.a_values[:] = problem.A.data
@@ -236,18 +214,12 @@ def _run_osqp(
     time the warm start and the solve took [s]."""
     start = time.perf_counter()
     entry.solver.warm_start(x=x0, y=y0)
-    if entry.ext is None:
-        result = entry.solver.solve(raise_error=False)
-        spent = time.perf_counter() - start
-        info, x, y = result.info, result.x, result.y
-    else:
-        entry.ext.solve()
-        spent = time.perf_counter() - start
-        info, solution = entry.ext.info, entry.ext.solution
-        x, y = solution.x, solution.y
+    result = entry.solver.solve(raise_error=False)
+    spent = time.perf_counter() - start
+    info = result.info
     # Without the count, assume rho changed: resetting it is then merely redundant.
     entry.rho_changed = int(getattr(info, "rho_updates", 1)) > 0
-    return str(info.status), int(info.iter), x, y, spent
+    return str(info.status), int(info.iter), result.x, result.y, spent
 
 
 def _osqp_status(text: str) -> str:
@@ -270,10 +242,12 @@ def solve_osqp(
     if entry is None:
         start = time.perf_counter()
         solver = osqp.OSQP()
+        # Copies: the wrapper keeps the matrices it is set up with and, on update(Ax=...),
+        # points the kept A's data at the array it is given; ours must stay ours.
         solver.setup(
-            problem.P,
+            problem.P.copy(),
             problem.q,
-            problem.A,
+            problem.A.copy(),
             problem.l,
             problem.u,
             verbose=False,
@@ -289,7 +263,7 @@ def solve_osqp(
             scaling=0,
         )
         spent = time.perf_counter() - start
-        entry = CachedOsqp(solver, _extension(solver), np.array(problem.A.data, dtype=float))
+        entry = CachedOsqp(solver, np.array(problem.A.data, dtype=float))
         cache[key] = entry
         if len(cache) > _OSQP_CACHE_SIZE:
             cache.popitem(last=False)
@@ -311,14 +285,14 @@ def solve_osqp(
 def cached_osqp(problem: QuadraticProgram, settings: SolverConfig) -> CachedOsqp | None:
     """The cached OSQP solver of the problem's P, pattern of A and settings, for a compiled
     loop that makes its solves itself with the same calls solve_osqp makes (a solve's values
-    are the loop's own); None when the backend is not OSQP, the wrapper exposes no extension
-    object, or no such solver is cached yet (solve sets one up)."""
+    are the loop's own); None when the backend is not OSQP or no such solver is cached yet
+    (solve sets one up)."""
     if settings.name != "osqp":
         return None
     key = _problem_key(problem, settings)
     cache = _osqp_cache()
     entry = cache.get(key)
-    if entry is None or entry.ext is None:
+    if entry is None:
         return None
     cache.move_to_end(key)
     return entry
