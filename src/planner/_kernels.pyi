@@ -275,16 +275,6 @@ def tier_holds(
     box_hold_out: np.ndarray,
     /,
 ) -> tuple[bool, bool, bool]: ...
-def solve_tier(
-    osqp: tuple[Any, np.ndarray, bool, float, float, dict[str, str]],
-    limits: tuple[int, float, float, bool],
-    start: tuple[Any, ...],
-    rows: tuple[np.ndarray, float, float, float, float, float],
-    motion: tuple[float, float, float, float, float],
-    templates: tuple[Any, ...],
-    out: tuple[np.ndarray, np.ndarray, np.ndarray],
-    /,
-) -> tuple[bool, float, int, bool]: ...
 def replace_speed_bounds(
     x: np.ndarray,
     s0: float,

@@ -106,10 +106,6 @@ _OSQP_STATUS = {
 }
 
 
-# OSQP's infinity: bounds beyond it are clipped to it, as the wrapper's own update does.
-_OSQP_INFINITY = float(osqp.OSQP().constant("OSQP_INFTY"))
-
-
 @dataclass
 class CachedOsqp:
     """An osqp.OSQP object (called through its public methods only), the values of A it was
@@ -119,23 +115,6 @@ class CachedOsqp:
     solver: Any
     a_values: np.ndarray
     rho_changed: bool = False
-
-    def loop_state(
-        self, settings: SolverConfig
-    ) -> tuple[Any, np.ndarray, bool, float, float, dict[str, str]]:
-        """What a compiled loop that makes this solver's solves itself reads of it, in its
-        order (planner._kernels.solve_tier): the osqp.OSQP object, A's last values
-        (updated there in place), whether rho must be reset, the initial rho, OSQP's
-        infinity and the map from OSQP's status text (lower case) to this layer's status.
-        The loop hands back rho_changed after its last solve."""
-        return (
-            self.solver,
-            self.a_values,
-            self.rho_changed,
-            settings.rho,
-            _OSQP_INFINITY,
-            _OSQP_STATUS,
-        )
 
 
 # OSQP objects, one per (P, sparsity pattern of A, settings), least recently used first. New
@@ -280,22 +259,6 @@ def solve_osqp(
     if y is None or y.shape != (problem.num_constraints,) or not np.isfinite(y).all():
         y = np.zeros(problem.num_constraints)
     return QPSolution(x=x, y=y, status=status, iterations=iterations, solve_time_s=elapsed)
-
-
-def cached_osqp(problem: QuadraticProgram, settings: SolverConfig) -> CachedOsqp | None:
-    """The cached OSQP solver of the problem's P, pattern of A and settings, for a compiled
-    loop that makes its solves itself with the same calls solve_osqp makes (a solve's values
-    are the loop's own); None when the backend is not OSQP or no such solver is cached yet
-    (solve sets one up)."""
-    if settings.name != "osqp":
-        return None
-    key = _problem_key(problem, settings)
-    cache = _osqp_cache()
-    entry = cache.get(key)
-    if entry is None:
-        return None
-    cache.move_to_end(key)
-    return entry
 
 
 def solve_qpsolvers(

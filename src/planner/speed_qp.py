@@ -325,10 +325,6 @@ class SpeedQPParts:
         upper: (M,) likewise.
         q_scale: The linear cost's factor on v_ref, -2 dt w_v.
         row_norm: The follow rows' Euclidean norm (CostConfig.follow_row_norm; 0: unscaled).
-        a_pattern: A's column pointers (n+1,) and row indices (nnz,) as int64.
-        template: The QP of the matrices and templates (q = 0), whose P and pattern of A
-            identify the solver every problem of the parts is solved with
-            (planner.qp.cached_osqp).
     """
 
     layout: SpeedLayout
@@ -337,8 +333,6 @@ class SpeedQPParts:
     upper: np.ndarray
     q_scale: float
     row_norm: float
-    a_pattern: tuple[np.ndarray, np.ndarray]
-    template: QuadraticProgram
 
 
 @functools.lru_cache(maxsize=64)
@@ -347,10 +341,6 @@ def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits
     lower, upper = _bound_templates(steps, limits)
     layout = speed_layout(steps)
     matrices = speed_qp_matrices(steps, dt, cost)
-    pattern = tuple(np.array(v, dtype=np.int64) for v in (matrices.A.indptr, matrices.A.indices))
-    no_cost = np.zeros(layout.size)
-    for array in (*pattern, no_cost):
-        array.setflags(write=False)
     return SpeedQPParts(
         layout=layout,
         matrices=matrices,
@@ -358,15 +348,6 @@ def speed_qp_parts(steps: int, dt: float, cost: CostConfig, limits: MotionLimits
         upper=upper,
         q_scale=-2.0 * dt * cost.speed_weight,
         row_norm=float(cost.follow_row_norm),
-        a_pattern=(pattern[0], pattern[1]),
-        template=QuadraticProgram(
-            P=matrices.P,
-            q=no_cost,
-            A=matrices.A,
-            l=lower,
-            u=upper,
-            pattern_key=matrices.pattern_key,
-        ),
     )
 
 
@@ -475,16 +456,6 @@ def fill_follow_speed_qp(
         *_fill_outputs(qp),
         follow_max,
     )
-
-
-def loop_templates(
-    parts: SpeedQPParts,
-) -> tuple[
-    float, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
-]:
-    """What the compiled speed solve (planner._kernels.solve_tier) reads of the parts:
-    the filling kernels' templates, then A's pattern (int64)."""
-    return (*_fill_templates(parts), *parts.a_pattern)
 
 
 def _fill_templates(

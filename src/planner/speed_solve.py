@@ -30,8 +30,6 @@ from planner.profiles import (
     envelope_with_stop,
 )
 from planner.qp import (
-    CachedOsqp,
-    cached_osqp,
     constraint_violation,
     solve,
 )
@@ -41,10 +39,8 @@ from planner.road import (
 from planner.speed_qp import (
     FollowRows,
     MotionLimits,
-    SpeedQPParts,
     empty_speed_qp,
     fill_follow_speed_qp,
-    loop_templates,
     speed_qp_parts,
 )
 
@@ -260,17 +256,11 @@ def solve_speed(
     a0: float,
     config: PlannerConfig,
     constraints: ObstacleConstraints | None = None,
-    compiled: bool = True,
 ) -> SpeedSolution:
     """The tiered speed QP (module docstring, step 4) from the initial speed v0 [m/s] and
     acceleration a0 [m/s^2] (initial_accel: within the hard limits) with the objects'
     constraints, if any. A tier whose acceleration limits exclude a0 is skipped: no plan of
-    its limits starts there.
-
-    On a cached OSQP solver each tier past its checks is solved in one compiled call,
-    planner._kernels.solve_tier, which makes the same solves with the same values as the
-    Python form (_python_tier; not `compiled`: that form always; tests/planner compares the
-    two)."""
+    its limits starts there. Each tier past its checks is solved by _solve_tier."""
     path, s0 = road.path, road.s0
     n = config.horizon.steps
     s_max = np.full(n + 1, max(road.s_goal, s0))
@@ -331,15 +321,10 @@ def solve_speed(
             envelope, guess = road.envelopes[-lim.min_accel], start.guess
         else:
             envelope, guess = stopping_start(road, v0, a0, config, tier.name, stop_at)
-        parts = speed_qp_parts(config.horizon.steps, config.horizon.dt, config.cost, lim)
-        entry = cached_osqp(parts.template, config.solver) if compiled else None
         problem = TierProblem(
             road, tier, start, envelope, guess, s_hold, hold, contact, follow_base, (v0, a0), config
         )
-        if entry is None:
-            solution, spent, count = _python_tier(problem)
-        else:
-            solution, spent, count = _compiled_tier(entry, parts, problem)
+        solution, spent, count = _solve_tier(problem)
         solve_time += spent
         iterations += count
         if solution is not None:
@@ -359,7 +344,7 @@ def solve_speed(
     )
 
 
-# (0,): no bound (planner._kernels.tier_holds, solve_tier).
+# (0,): no bound (planner._kernels.tier_holds).
 _NO_BOUND = np.empty(0)
 
 
@@ -400,7 +385,7 @@ class TierProblem:
     config: PlannerConfig
 
 
-def _python_tier(problem: TierProblem) -> tuple[Arrays3 | None, float, int]:
+def _solve_tier(problem: TierProblem) -> tuple[Arrays3 | None, float, int]:
     """A tier past its checks: its QP under the holds s_hold (N+1,) [m] (the box's box_hold,
     if any, where the plan runs into it), from the guess (s, v, a) under the envelope (K,)
     [m/s], reintegrated; None where no solution came. With the solver time [s] and
@@ -437,51 +422,6 @@ def _python_tier(problem: TierProblem) -> tuple[Arrays3 | None, float, int]:
     return _reintegrate(solution[2], road.s0, v0, a0, lim, dt), solve_time, iterations
 
 
-def _compiled_tier(
-    entry: CachedOsqp, parts: SpeedQPParts, problem: TierProblem
-) -> tuple[Arrays3 | None, float, int]:
-    """_python_tier in one compiled call on the cached OSQP solver `entry`: the same
-    result."""
-    road, tier, start, config = problem.road, problem.tier, problem.start, problem.config
-    s_hold, box_hold, contact = problem.s_hold, problem.box_hold, problem.contact
-    n1, dt, lim, path = s_hold.size, config.horizon.dt, tier.limits, road.path
-    s, v, a = np.empty(n1), np.empty(n1), np.empty(n1)
-    num = config.numerics
-    found, solve_time, iterations, rho_changed = _kernels.solve_tier(
-        entry.loop_state(config.solver),
-        (
-            num.max_bound_iterations,
-            num.bound_tolerance,
-            num.usable_violation,
-            tier.name == "comfortable",
-        ),
-        (
-            *problem.guess,
-            s_hold,
-            _NO_BOUND if box_hold is None else box_hold,
-            _NO_BOUND if contact is None else contact,
-            start.brake.s,
-            start.brake.v,
-            path.s,
-            problem.envelope,
-            path.ds,
-            road.s0,
-        ),
-        (
-            problem.follow_base,
-            config.obstacles.idle_time,
-            -config.obstacles.ego_min_accel,
-            num.interior_margin,
-            *problem.initial,
-        ),
-        (lim.min_accel, lim.max_accel, lim.min_jerk * dt, lim.max_jerk * dt, dt),
-        loop_templates(parts),
-        (s, v, a),
-    )
-    entry.rho_changed = rho_changed
-    return ((s, v, a) if found else None), solve_time, iterations
-
-
 def _solve_under_holds(
     problem: TierProblem, s_hold: np.ndarray
 ) -> tuple[tuple[np.ndarray, np.ndarray, np.ndarray] | None, float, int]:
@@ -490,7 +430,7 @@ def _solve_under_holds(
     with the speed bounds re-placed at the solution's positions and the RSS rows iterated to the
     exact distance (up to NumericsConfig.max_bound_iterations solves). Returns the solution (s,
     v, a) [m, m/s, m/s^2] before reintegration, or None when a solve fails; the solver time [s]
-    and iterations it took. (planner._kernels.solve_tier runs the same loop.)"""
+    and iterations it took."""
     road, config, envelope = problem.road, problem.config, problem.envelope
     brake, lim, follow_base = problem.start.brake, problem.tier.limits, problem.follow_base
     v0, a0 = problem.initial

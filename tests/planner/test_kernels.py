@@ -4,18 +4,11 @@ stop, holds and RSS bases, some unbounded)."""
 
 from __future__ import annotations
 
-import collections
-import json
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-import planner.planner as planner_module
-import planner.speed_solve as speed_solve_module
-from planner import PlannerConfig, Scenario, _kernels, plan
-from planner.config import CostConfig, SolverConfig
-from planner.planner import clear_caches
+from planner import _kernels
+from planner.config import CostConfig
 from planner.qp import QuadraticProgram
 from planner.speed_qp import (
     FollowRows,
@@ -24,7 +17,6 @@ from planner.speed_qp import (
     build_speed_qp,
     empty_speed_qp,
     fill_follow_speed_qp,
-    loop_templates,
     speed_qp_parts,
 )
 
@@ -233,67 +225,6 @@ def test_a_kernel_names_the_argument_of_the_wrong_length() -> None:
         _follow_qp(x)
 
 
-EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.json"))
-
-
-def _speed_calls(
-    monkeypatch: pytest.MonkeyPatch, config: PlannerConfig
-) -> list[tuple[object, ...]]:
-    """The arguments of every solve_speed call the examples' plans make, and their plans with
-    the ego 30% slower and 15% faster, and braking at 1.8 m/s^2 or accelerating at 0.6 m/s^2
-    (EgoState.acceleration)."""
-    calls: list[tuple[object, ...]] = []
-    original = planner_module.solve_speed
-
-    def record(*args: object, **kwargs: object) -> object:
-        calls.append(args)
-        return original(*args, **kwargs)
-
-    clear_caches()
-    with monkeypatch.context() as patch:
-        # The scene's plans and the free plans (planner.speed_solve.free_plan).
-        patch.setattr(planner_module, "solve_speed", record)
-        patch.setattr(speed_solve_module, "solve_speed", record)
-        for path in EXAMPLES:
-            scene = json.loads(path.read_text())
-            speed = scene["ego"]["speed"]
-            for factor, accel in ((1.0, 0.0), (0.7, 0.0), (1.15, 0.0), (1.0, -1.8), (1.0, 0.6)):
-                scene["ego"]["speed"], scene["ego"]["acceleration"] = speed * factor, accel
-                plan(Scenario.from_dict(scene), config)
-    return calls
-
-
-@pytest.mark.parametrize("max_iter", [SolverConfig().max_iter, 15])
-def test_the_compiled_tiers_are_the_python_tiers_bit_for_bit(
-    monkeypatch: pytest.MonkeyPatch, max_iter: int
-) -> None:
-    """The speed solve's tiers in one compiled call each (planner._kernels.solve_tier, on a
-    cached OSQP solver) against the same tiers through planner.qp.solve, on every speed solve
-    of the examples' plans and their variants: the same plans, statuses, relaxations and
-    iterations. At 15 iterations many solves stop at the limit: their iterates are used or
-    not (the violation) as the loop decides, and tiers fail over to the next or to the
-    emergency stop."""
-    config = PlannerConfig(solver=SolverConfig(max_iter=max_iter))
-    calls = _speed_calls(monkeypatch, config)
-    assert len(calls) >= 40
-    statuses: collections.Counter[str] = collections.Counter()
-    for args in calls:
-        expected = planner_module.solve_speed(*args, compiled=False)  # type: ignore[arg-type]
-        got = planner_module.solve_speed(*args)  # type: ignore[arg-type]
-        for name in ("s", "v", "a"):
-            np.testing.assert_array_equal(getattr(got, name), getattr(expected, name))
-        assert (got.status, got.relaxed, got.iterations) == (
-            expected.status,
-            expected.relaxed,
-            expected.iterations,
-        )
-        assert (got.solve_time_s > 0.0) == (expected.solve_time_s > 0.0)
-        statuses[f"{got.status.value} {got.relaxed}"] += 1
-    assert statuses["ok ()"] > 0
-    if max_iter == 15:
-        assert len(statuses) >= 3, statuses
-
-
 @pytest.mark.parametrize("seed", range(20))
 def test_a_tiers_checks_are_their_numpy_form(seed: int) -> None:
     """tier_holds against the numpy checks it replaced: the hardest stop within the holds,
@@ -313,32 +244,3 @@ def test_a_tiers_checks_are_their_numpy_form(seed: int) -> None:
         assert got == (fits, short, bound.size > 0)
         if bound.size:
             np.testing.assert_array_equal(box, np.minimum(s_max, np.maximum(bound, brake_s + 0.1)))
-
-
-def test_a_compiled_tier_refuses_a_pattern_that_does_not_fit() -> None:
-    """A's row indices beyond its rows are a ValueError before any solve."""
-    n1 = 6
-    parts = speed_qp_parts(n1 - 1, DT, CostConfig(), LIMITS)
-    indptr, indices = parts.a_pattern
-    bad = indices.copy()
-    bad[0] = parts.layout.num_constraints
-    a_last = np.array(parts.matrices.A.data)
-    templates = (*loop_templates(parts)[:7], indptr, bad)
-    x = _inputs(np.random.default_rng(0), n1)
-    path_s = np.arange(100.0)
-    out = (np.empty(n1), np.empty(n1), np.empty(n1))
-    guess = (x["brake_s"], x["v_hat"], np.zeros(n1))
-    start = (*guess, x["s_hold"], np.empty(0), np.empty(0), x["brake_s"], x["brake_v"])
-    start += (path_s, np.full(100, 10.0), 1.0, x["s0"])
-    rows = (x["follow_base"], 2.0, 1.0, 0.3, 5.0, 0.0)
-    motion = (-1.0, 1.0, -0.1, 0.1, DT)
-    with pytest.raises(ValueError, match="A's pattern"):
-        _kernels.solve_tier(
-            (object(), a_last, False, 0.1, 1e30, {}),
-            (3, 0.1, 0.05, True),
-            start,
-            rows,
-            motion,
-            templates,
-            out,
-        )
