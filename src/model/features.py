@@ -878,6 +878,25 @@ def frenet_features(
     return out
 
 
+# The columns following_ego reads (the extended set has them; the paper's does not).
+FOLLOWING_COLUMNS = ("obj_s_0s", "obj_lat_gap_0s")
+
+
+def following_ego(features: np.ndarray, names: Sequence[str]) -> np.ndarray | None:
+    """(N,) whether each object of an (N, F) feature matrix (columns `names`) follows the
+    ego: now, its centre at or behind the ego's along the ego's path (obj_s_0s <= 0) and its
+    box across the ego's (obj_lat_gap_0s < 0). Its front is then behind the ego's rear (else
+    the two boxes overlap now), so the planner ignores it (planner.rules.corridor
+    .following_traffic, `obstacles.behind_tolerance` 0 m: traffic behind the ego) and its
+    add-one label is exactly 0 (7,850 such rows of the 178,363 of `make closed-loop`'s
+    dataset, every label 0). None for a feature set without those columns."""
+    if not all(name in names for name in FOLLOWING_COLUMNS):
+        return None
+    along = features[:, list(names).index("obj_s_0s")]
+    lateral = features[:, list(names).index("obj_lat_gap_0s")]
+    return np.asarray((along <= 0.0) & (lateral < 0.0))
+
+
 def free_plan_gap_features(
     rows: ObjectRows, frenet: ObjectFrenet, motion: EgoMotion, scene: np.ndarray, cfg: FeatureConfig
 ) -> dict[str, np.ndarray]:

@@ -28,6 +28,7 @@ from __future__ import annotations
 import hashlib
 import json
 import platform
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -42,6 +43,7 @@ from model.features import (
     compute_features,
     feature_matrix,
     feature_names,
+    following_ego,
     junction_arms,
     route_features,
     scene_paper_features,
@@ -103,6 +105,21 @@ class CompiledPredictor:
     def predict(self, features: np.ndarray) -> np.ndarray:
         threads = self.threads if len(features) >= _PARALLEL_ROWS else 1
         return np.asarray(self.compiled.predict(features, n_jobs=threads), dtype=float)
+
+
+def reported_relevance(
+    raw: np.ndarray, features: np.ndarray, names: Sequence[str], threshold: float
+) -> np.ndarray:
+    """(N,) the relevance a model reports [m] from its raw predictions (N,) of an (N, F)
+    feature matrix: 0 below `threshold` [m], and exactly 0 for the objects the planner ignores
+    by rule, whose labels are exactly 0 (features.following_ego: traffic behind the ego; the
+    trees only approach 0 there, and hypothetical cars just behind a slow ego, which the
+    dataset hardly has, got up to 3.4 m in the heatmaps)."""
+    out = np.where(raw < threshold, 0.0, raw)
+    behind = following_ego(features, names)
+    if behind is not None:
+        out[behind] = 0.0
+    return out
 
 
 def sha256_of(path: Path) -> str:
@@ -340,8 +357,9 @@ class RelevanceModel:
             )
         if len(x) == 0:
             return np.zeros(0)
-        raw = self._predictor.predict(x)
-        return np.where(raw < self.relevant_threshold, 0.0, raw)
+        return reported_relevance(
+            self._predictor.predict(x), x, self.feature_names, self.relevant_threshold
+        )
 
     def features_of(self, rows: ObjectRows) -> np.ndarray:
         """(N, F) feature matrix of rows in this model's feature set."""

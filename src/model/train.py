@@ -49,6 +49,7 @@ from model.inference import (
     PROBE_FILE,
     ModelError,
     compile_model,
+    reported_relevance,
     sha256_of,
 )
 from model.metrics import evaluate_predictions
@@ -222,7 +223,7 @@ def train_model(
     booster, _ = fit_booster(data, fit, valid, lgb_cfg, config.seed)
     best = int(booster.best_iteration) or booster.current_iteration()
     raw = booster.predict(data.features[test], num_iteration=best)
-    predicted = np.where(raw < config.relevant_threshold, 0.0, raw)
+    predicted = reported_relevance(raw, data.features[test], data.names, config.relevant_threshold)
     metrics = evaluate_predictions(
         data.relevance[test],
         predicted,

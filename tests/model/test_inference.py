@@ -92,3 +92,31 @@ def test_a_probe_that_disagrees_is_rejected(extended_model: Path, tmp_path: Path
     np.savez(folder / "probe.npz", features=features, predictions=predictions + 1.0)
     with pytest.raises(ModelError, match="does not reproduce"):
         RelevanceModel.load(folder)
+
+
+def test_traffic_behind_the_ego_is_reported_as_exactly_0(
+    causal_dataset: Path, extended_model: Path
+) -> None:
+    """Objects whose centre is behind the ego's along its path and whose box is across the
+    ego's are ignored by the planner (following traffic): every such label of the dataset is
+    exactly 0, and the model reports exactly 0 for them, whatever its trees say."""
+    from model.data import load_data
+    from model.features import following_ego
+    from model.inference import reported_relevance
+
+    data = load_data(causal_dataset, "extended")
+    behind = following_ego(data.features, data.names)
+    assert behind is not None and behind.sum() > 20
+    assert (data.relevance[behind] == 0.0).all()
+    model = RelevanceModel.load(extended_model)
+    predicted = model.predict_features(data.features)
+    assert (predicted[behind] == 0.0).all()
+    assert (predicted[~behind] > 0.0).any()
+    # The rule's edges: at the ego's centre and overlapping laterally is behind; ahead by a
+    # centimetre, or clear of the ego's box laterally, is not.
+    names = ("obj_s_0s", "obj_lat_gap_0s")
+    x = np.array([[0.0, -0.1], [0.01, -0.1], [-20.0, 0.0], [-20.0, -2.0]])
+    assert following_ego(x, names).tolist() == [True, False, False, True]
+    raw = np.array([3.0, 3.0, 0.04, 3.0])
+    assert reported_relevance(raw, x, names, 0.05).tolist() == [0.0, 3.0, 0.0, 0.0]
+    assert following_ego(x, ("obj_s_0s", "other")) is None
