@@ -2,6 +2,7 @@
 
     python -m model.reproduce [--out artifacts/reproduce] [--scenarios 10000] [--seed 0]
         [--workers K] [--map town01] [--junction 278] [--reference CSV]
+        [--generalisation-scenarios 200]
 
 1. generates (or resumes) the causal dataset: SUMO traffic at 50-400 veh/km^2, the
    counterfactual labels of every object (OUT/dataset; a killed run loses no finished shard);
@@ -15,7 +16,10 @@
 5. our labels beside the authors' released sample (counterfactual.compare) and the sample's
    rows relabelled at the paper's junction (counterfactual.compare --relabel), skipped with a
    note when the CSV is absent (default ../shared/reference/ beside the repository);
-6. OUT/report.md (a table "quantity | paper | this run", the comparison, the figures, the
+6. with egos at one junction, the trained models scored at the map's other T-junctions
+   (model.generalisation: --generalisation-scenarios each, OUT/generalisation/; at Town01 the
+   11 T's besides 278);
+7. OUT/report.md (a table "quantity | paper | this run", the comparison, the figures, the
    settings and the wall time per step) and OUT/report.json with the same numbers.
 
 The default map is CARLA's Town01 (`maps/town01`) with every ego at junction 278, the paper's T
@@ -69,6 +73,9 @@ DEFAULT_MAP = PAPER_MAP
 DEFAULT_REFERENCE = REPO_ROOT.parent / "shared" / "reference" / "authors-causal-dataset-sample.csv"
 BUDGET_S = 30 * 60.0  # [s] the whole run's target on these 2-core machines (issue #6)
 LATENCY_SCENES = 100  # held-out scenes timed per object (online analysis ~0.4 ms per object)
+# Scenarios at each of the map's other T-junctions the trained models are scored at
+# (model.generalisation; 0: none).
+GENERALISATION_SCENARIOS = 200
 SINGLE_CALLS = 300  # single-object predictions timed
 HEATMAP_POSES = 10  # new ego poses per figure ego state timed
 LOW_DENSITY = (50.0, 100.0)  # [veh/km^2] the extra column of the comparison with the authors
@@ -406,8 +413,11 @@ def run_reproduce(
     map_name: str = DEFAULT_MAP,
     reference: Path = DEFAULT_REFERENCE,
     junction: str | None = PAPER_JUNCTION,
+    generalisation: int = GENERALISATION_SCENARIOS,
 ) -> dict[str, Any]:
-    """Runs the whole experiment (module doc); returns the report's numbers (report.json)."""
+    """Runs the whole experiment (module doc); returns the report's numbers (report.json).
+    With egos at one `junction` and `generalisation` > 0, also the models at the map's other
+    T-junctions, that many scenarios each (model.generalisation)."""
     from model.data import read_rows
 
     started = time.perf_counter()
@@ -480,11 +490,26 @@ def run_reproduce(
         print(f"not found: {reference}; the comparison is skipped")
     wall["5_authors"] = time.perf_counter() - t0
 
+    report["generalisation"] = None
+    if junction is not None and generalisation > 0:
+        from model.generalisation import evaluate_junctions
+
+        t0 = step(f"6. the models at the map's other T-junctions, {generalisation} scenarios each")
+        report["generalisation"] = evaluate_junctions(
+            {kind: out / "models" / kind.value for kind in models},
+            out / "generalisation",
+            (map_name, junction),
+            (generalisation, seed + 1),
+            workers,
+        )
+        wall["6_generalisation"] = time.perf_counter() - t0
+        print(f"{len(report['generalisation'])} junctions, {wall['6_generalisation']:.0f} s")
+
     wall["total"] = time.perf_counter() - started
     report["wall_s"] = wall
     report["settings"]["load_average_end"] = list(os.getloadavg())
     report["within_budget"] = wall["total"] <= BUDGET_S
-    step("6. report")
+    step("7. report")
     (out / "report.json").write_text(json.dumps(_jsonable(report), indent=1) + "\n")
     (out / "report.md").write_text(render_report(report))
     return report
@@ -736,6 +761,7 @@ def render_report(report: dict[str, Any]) -> str:
             "",
         ]
     lines += _authors_section(report["authors"])
+    lines += _generalisation_section(report)
     lines += ["## Figures", ""]
     captions = {
         "fig3_crossing_left_turn": "Fig. 3: the ego's plan without and with a car crossing"
@@ -881,6 +907,51 @@ def _agreement(latency: dict[str, Any]) -> str:
     return f"its labels differ from the dataset's by up to {diff:.2g} m"
 
 
+def _generalisation_section(report: dict[str, Any]) -> list[str]:
+    """The models at the map's other T-junctions, beside their test scores at their own."""
+    rows = report.get("generalisation")
+    if not rows:
+        return []
+    s, m = report["settings"], report["models"]
+    own = {"paper": m["paper"], "extended": m["extended"]}
+
+    def cells(r: dict[str, Any]) -> list[str]:
+        return [
+            f"{_num(r['r2'])} / {_num(r['f1_relevant_0_1m'])} / {_num(r['ap_relevant'])}"
+            for r in (r["paper"], r["extended"])
+        ]
+
+    table = [
+        (
+            f"{s['junction']} (trained here; its test split)",
+            f"{own['extended']['test_objects']:,}",
+            "-",
+            *cells(own),
+        )
+    ]
+    for row in rows:
+        table.append(
+            (
+                row["junction"],
+                f"{row['extended']['objects']:,}",
+                _pct(row["extended"]["relevant_share"]),
+                *cells(row),
+            )
+        )
+    return [
+        "",
+        "## The models at the map's other T-junctions",
+        "",
+        f"The models trained at {s['junction']}, scored on datasets with every ego approaching"
+        " another T-junction of the map (the features centred there; `model.generalisation`,"
+        f" OUT/generalisation/). R^2 / F1 / AP of the relevant (> 0.1 m).",
+        "",
+        *markdown_table(
+            ("junction", "objects", "relevant", "paper features", "extended features"), table
+        ),
+    ]
+
+
 def _relabel_lines(r: dict[str, Any]) -> list[str]:
     a, far = r["all"], r["beyond_near_centre"]
     return [
@@ -962,6 +1033,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         " paper's T; on another map one drawn per scenario)",
     )
     parser.add_argument(
+        "--generalisation-scenarios",
+        type=int,
+        default=GENERALISATION_SCENARIOS,
+        metavar="N",
+        help="scenarios at each of the map's other T-junctions the models are scored at (0: none)",
+    )
+    parser.add_argument(
         "--reference",
         type=Path,
         default=DEFAULT_REFERENCE,
@@ -976,6 +1054,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
     if args.seed < 0:
         fail(f"--seed must be >= 0, got {args.seed}")
+    if args.generalisation_scenarios < 0:
+        fail(f"--generalisation-scenarios must be >= 0, got {args.generalisation_scenarios}")
     if args.workers < 1:
         fail(f"--workers must be >= 1, got {args.workers}")
     if args.out.exists() and not args.out.is_dir():
@@ -994,6 +1074,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.map,
             args.reference,
             args.junction,
+            args.generalisation_scenarios,
         )
     except (DatasetError, ConfigError, DataError, ModelError) as e:
         fail(str(e))

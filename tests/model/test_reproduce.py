@@ -23,7 +23,7 @@ def _shards(dataset: Path) -> dict[str, tuple[int, int]]:
 def test_a_small_run_reports_beside_the_paper_and_a_second_run_resumes(tmp_path: Path) -> None:
     out = tmp_path / "reproduce"
     args = ["--out", str(out), "--scenarios", "40", "--seed", "0", "--workers", "2"]
-    assert main(args) == 0
+    assert main([*args, "--generalisation-scenarios", "4"]) == 0
 
     report = json.loads((out / "report.json").read_text())
     text = (out / "report.md").read_text()
@@ -79,13 +79,22 @@ def test_a_small_run_reports_beside_the_paper_and_a_second_run_resumes(tmp_path:
         assert f"]({relative})" in text
     assert set(report["wall_s"]) >= {"1_dataset", "3_latency", "total"}
     assert report["authors"]["available"] == DEFAULT_REFERENCE.is_file()
+    # The models at Town01's 11 other T-junctions, each on its own small dataset.
+    others = report["generalisation"]
+    assert sorted(r["junction"] for r in others) == sorted(
+        ["26", "54", "87", "110", "143", "171", "194", "222", "255", "306", "332"]
+    )
+    for r in others:
+        assert (out / "generalisation" / r["junction"] / "_manifest.json").is_file()
+        assert r["extended"]["objects"] == r["paper"]["objects"] > 0
+    assert text.count("| 194 | ") == 1 and "other T-junctions" in text
     if report["authors"]["available"]:
         assert "| | ours, add (paper) | ours, remove (baseline) | authors |" in text
 
     # A second run resumes the dataset: no shard is written again; the reference is absent.
     before = _shards(out / "dataset")
     absent = tmp_path / "no-reference.csv"
-    assert main([*args, "--reference", str(absent)]) == 0
+    assert main([*args, "--reference", str(absent), "--generalisation-scenarios", "0"]) == 0
     again = json.loads((out / "report.json").read_text())
     assert again["dataset"]["units_run"] == 0 and again["dataset"]["units_resumed"] == 2
     assert _shards(out / "dataset") == before
@@ -101,6 +110,7 @@ def test_a_small_run_reports_beside_the_paper_and_a_second_run_resumes(tmp_path:
         (["--scenarios", "9"], "--scenarios must be >= 10"),
         (["--workers", "0"], "--workers must be >= 1"),
         (["--seed", "-1"], "--seed must be >= 0"),
+        (["--generalisation-scenarios", "-1"], "--generalisation-scenarios must be >= 0"),
         (["--map", "no_such_map"], "no_such_map"),
         (["--junction", "no_such_junction"], "is not a junction of map town01"),
     ],
