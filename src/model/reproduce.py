@@ -949,6 +949,7 @@ def _generalisation_section(report: dict[str, Any]) -> list[str]:
         *markdown_table(
             ("junction", "objects", "relevant", "paper features", "extended features"), table
         ),
+        "",
     ]
 
 
