@@ -192,11 +192,11 @@ def within_clearance(
     y: np.ndarray,
     length: np.ndarray | float,
     width: np.ndarray | float,
-    clearance: float,
+    clearance: np.ndarray | float,
 ) -> np.ndarray:
-    """(M,) whether boxes centred at (x, y) (M,) [m] come within `clearance` [m] (lengthwise)
-    of the ego's box = (x, y, heading, length, width) [m, rad], all boxes taken as aligned with
-    the ego (good enough on lanes)."""
+    """(M,) whether boxes centred at (x, y) (M,) [m] come within `clearance` [m] (lengthwise;
+    one for all, or (M,) one each) of the ego's box = (x, y, heading, length, width) [m, rad],
+    all boxes taken as aligned with the ego (good enough on lanes)."""
     bx, by, heading, b_length, b_width = box
     c, s = math.cos(heading), math.sin(heading)
     dx, dy = x - bx, y - by
@@ -230,15 +230,21 @@ def headway_short(
     to one behind (boxes taken as aligned with the ego, as within_clearance does)."""
     if not len(snapshot):
         return False
-    length, width = size
     clearance, headway = gap
-    c, s = math.cos(point.heading), math.sin(point.heading)
-    dx, dy = snapshot.x - point.x, snapshot.y - point.y
-    along = dx * c + dy * s
-    side = np.abs(-dx * s + dy * c) < 0.5 * (width + snapshot.width)
-    box_gap = np.abs(along) - 0.5 * (length + snapshot.length)
-    follower_speed = np.where(along > 0.0, speed, snapshot.speed)
-    return bool(np.any(side & (box_gap < clearance + headway * follower_speed)))
+    ahead = (snapshot.x - point.x) * math.cos(point.heading) + (snapshot.y - point.y) * math.sin(
+        point.heading
+    ) > 0.0
+    follower_speed = np.where(ahead, speed, snapshot.speed)
+    box = (point.x, point.y, point.heading, *size)
+    hits = within_clearance(
+        box,
+        snapshot.x,
+        snapshot.y,
+        snapshot.length,
+        snapshot.width,
+        clearance + headway * follower_speed,
+    )
+    return bool(np.any(hits))
 
 
 def sample_ego(

@@ -62,6 +62,7 @@ def evaluate_junctions(
     model's scores there (junction_scores, keyed by feature set)."""
     map_name, trained_at = place
     scenarios, seed = size
+    loaded = {kind: RelevanceModel.load(model_dir) for kind, model_dir in models.items()}
     rows = []
     for junction in t_junctions(map_name):
         if junction == trained_at:
@@ -69,8 +70,7 @@ def evaluate_junctions(
         dataset = out / junction
         generate_step(dataset, map_name, scenarios, seed, workers, junction)
         row: dict[str, Any] = {"junction": junction}
-        for kind, model_dir in models.items():
-            model = RelevanceModel.load(model_dir)
+        for kind, model in loaded.items():
             data = load_data(dataset, kind, model.feature_config)
             predicted = model.predict_features(data.features)
             row[kind.value] = junction_scores(data.relevance, predicted, model.relevant_threshold)
