@@ -204,6 +204,18 @@ class ObstacleConfig:
         contact_margin: The ego's front stays this far behind a followed object's box even
             where the RSS distance is given up (a lead too close for the hard limits) [m] (our
             choice: more than the QP's tolerance and the reintegration's centimetres).
+        cruise_kp: The cruise's velocity limit for a lead at t = 0 (rules.cruise.cruise_speed):
+            the ego's speed plus this times the squared, signed relative RSS gap error [m/s]
+            (obstacle_cruise_planner pid_based_planner, velocity_limit_based_planner kp 10.0,
+            error_function_type quadratic).
+        cruise_accel_ratio: ... that addition scaled by this where the gap is larger than the
+            RSS distance [-] (output_ratio_during_accel 0.6).
+        cruise_min_accel: The deceleration the velocity limit is reached with [m/s^2] < 0
+            (min_accel_during_cruise -2.0).
+        cruise_min_speed: The velocity limit is never below this [m/s]
+            (min_cruise_target_vel 0.0).
+        velocity_limit_margin: The limit holds from this far beyond where that deceleration
+            reaches it [m] (velocity_smoother margin_to_insert_external_velocity_limit 0.3).
         lead_heading_threshold: An object moves along the path when its heading is within this
             of the path's [rad] (45 degrees; obstacle_cruise_planner's
             crossing_obstacle_traj_angle_threshold plays the same role).
@@ -242,6 +254,11 @@ class ObstacleConfig:
     object_min_accel: float = -1.0
     safe_distance_margin: float = 6.0
     contact_margin: float = 0.2
+    cruise_kp: float = 10.0
+    cruise_accel_ratio: float = 0.6
+    cruise_min_accel: float = -2.0
+    cruise_min_speed: float = 0.0
+    velocity_limit_margin: float = 0.3
     lead_heading_threshold: float = 0.7853981633974483
     priority_margin_before: float = 3.0
     priority_margin_after: float = 2.0
@@ -267,6 +284,8 @@ class ObstacleConfig:
             )
         if self.ego_min_accel >= 0.0 or self.object_min_accel >= 0.0:
             raise ConfigError("obstacles: ego_min_accel and object_min_accel must be < 0")
+        if self.cruise_min_accel >= 0.0:
+            raise ConfigError("obstacles: cruise_min_accel must be < 0")
         if self.contact_margin < 0.0:
             raise ConfigError("obstacles: contact_margin must be >= 0")
         if self.analysis_dt <= 0.0 or self.analysis_horizon <= 0.0 or self.idle_time < 0.0:

@@ -14,7 +14,9 @@ tests/planner/reference_decisions.py, which the tests compare with it bit for bi
      free plan;
    - stop: on the path, moving along it slower than stop_speed_threshold: stop stop_margin
      behind it (obstacle_stop_planner);
-   - follow: on the path, moving along it: keep the RSS distance (obstacle_cruise_planner);
+   - follow: on the path, moving along it: keep the RSS distance (obstacle_cruise_planner),
+     and, for a lead in the corridor now, the PID cruise's velocity limit from the gap now
+     (cruise_caps);
    - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
      junction link is minor) until the object has left it plus the after-margin; except past
@@ -50,10 +52,12 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from planner import _kernels
-from planner.config import ObstacleConfig
+from planner.config import LimitsConfig, ObstacleConfig
 from planner.frenet import ReferencePath
 from planner.lanemap import LaneMap
+from planner.profiles import slowdown_distance
 from planner.rules.corridor import ignored_objects as _ignored_objects
+from planner.rules.cruise import cruise_speed
 from planner.rules.decide import decide_rows
 from planner.rules.types import (
     EgoTimes,
@@ -186,6 +190,70 @@ class ObstacleConstraints:
         return bool(
             np.isfinite(self.s_max).any() or np.isfinite(self.follow_base).any() or self.stop_s
         )
+
+
+@dataclass(frozen=True)
+class SpeedCap:
+    """A speed limit along the path from a followed lead (rules.cruise.cruise_speed): at most
+    `before` up to s_from, at most `after` from there on.
+
+    Attributes:
+        s_from: Where `after` starts [m] along the path.
+        before: The limit before s_from [m/s].
+        after: The limit from s_from on [m/s].
+    """
+
+    s_from: float
+    before: float
+    after: float
+
+
+def cruise_caps(
+    constraints: ObstacleConstraints,
+    s0: float,
+    half_len: float,
+    initial: tuple[float, float],
+    limits: LimitsConfig,
+    config: ObstacleConfig,
+) -> tuple[SpeedCap, ...]:
+    """The velocity limits of the followed leads in the corridor at t = 0 moving along it at
+    stop_speed_threshold or faster (rules.cruise.cruise_speed), as Autoware's velocity smoother
+    applies an external velocity limit below the ego's speed v0: the whole plan at or below v0
+    (v0 + a0^2 / (2 |min_jerk|) while it still accelerates, a0 > 0), and from where a
+    jerk-limited slowdown at cruise_min_accel and the comfortable jerk reaches the limit, plus
+    velocity_limit_margin, at or below it; a limit at or above that speed holds from the start.
+    s0 [m] is the ego centre's position, half_len [m] half its length, initial its (v0 [m/s],
+    a0 [m/s^2])."""
+    occ = constraints.occupancy
+    v0, a0 = initial
+    peak = v0 + max(a0, 0.0) ** 2 / (2.0 * -limits.min_jerk)
+    caps: list[SpeedCap] = []
+    for i, decision in enumerate(constraints.decisions):
+        if decision.decision is not Decision.FOLLOW:
+            continue
+        if not (occ.inside[i, 0] and occ.aligned[i, 0]):
+            continue
+        v_obj = float(occ.speed_along[i, 0])
+        if v_obj < config.stop_speed_threshold:
+            continue
+        gap = float(occ.s_lo[i, 0]) - (s0 + half_len)
+        limit = cruise_speed(gap, v0, v_obj, config)
+        if limit >= peak:
+            caps.append(SpeedCap(s0, limit, limit))
+            continue
+        reach = slowdown_distance(
+            v0, a0, limit, limits.max_accel, config.cruise_min_accel, limits.max_jerk
+        )
+        caps.append(SpeedCap(s0 + reach + config.velocity_limit_margin, peak, limit))
+    return tuple(caps)
+
+
+def cap_limit(s: np.ndarray, caps: Sequence[SpeedCap]) -> np.ndarray:
+    """(K,) the tightest of the caps at the path's positions s (K,) [m/s] (inf for none)."""
+    limit = np.full(s.size, np.inf)
+    for cap in caps:
+        np.minimum(limit, np.where(s >= cap.s_from, cap.after, cap.before), out=limit)
+    return limit
 
 
 @dataclass(frozen=True)

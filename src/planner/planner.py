@@ -37,7 +37,9 @@ from planner.obstacles import (
     ObjectDecision,
     ObstacleConstraints,
     SceneAnalysis,
+    SpeedCap,
     combine,
+    cruise_caps,
 )
 from planner.pass_check import (
     _decide_again,
@@ -65,6 +67,8 @@ from planner.speed_solve import (
     PlanStatus,
     SpeedSolution,
     _bounds_at,
+    capped_envelope,
+    capped_start,
     free_plan,
     hardest_stop,
     solve_speed,
@@ -78,10 +82,15 @@ from planner.timing import (
 
 
 def _satisfies(
-    free: SpeedSolution, constraints: ObstacleConstraints, road: RoadContext, cfg: PlannerConfig
+    free: SpeedSolution,
+    constraints: ObstacleConstraints,
+    caps: tuple[SpeedCap, ...],
+    road: RoadContext,
+    cfg: PlannerConfig,
 ) -> bool:
-    """Whether the free plan already keeps every object constraint. Then adding them leaves the
-    (convex) problem's optimum where it was, and the plan is exactly the free plan."""
+    """Whether the free plan already keeps every object constraint and speed cap. Then adding
+    them leaves the (convex) problem's optimum where it was, and the plan is exactly the free
+    plan."""
     if free.status is not PlanStatus.OK:
         return False
     if (free.s > constraints.s_max).any() or (free.s > constraints.contact).any():
@@ -94,6 +103,12 @@ def _satisfies(
     if constraints.stop_s:
         decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
         envelope = stop_envelope(road, min(constraints.stop_s), decel, jerk)
+        tolerance = cfg.numerics.bound_tolerance
+        if (free.v > _bounds_at(envelope, road.path, free.s) + tolerance).any():
+            return False
+    if caps:
+        decel, jerk = -cfg.limits.min_accel, -cfg.limits.min_jerk
+        envelope = capped_envelope(road, math.inf, caps, decel, jerk)
         tolerance = cfg.numerics.bound_tolerance
         if (free.v > _bounds_at(envelope, road.path, free.s) + tolerance).any():
             return False
@@ -200,8 +215,11 @@ def _plan_with_objects(
         analysis = redo(nudged, "nudged")
         constraints = combine(analysis)
     solution = free
-    if constraints.active and not _satisfies(free, constraints, road, cfg):
-        solution = solve_speed(road, *prepared.initial, cfg, constraints)
+    caps = cruise_caps(
+        constraints, road.s0, 0.5 * ego.length, prepared.initial, cfg.limits, cfg.obstacles
+    )
+    if constraints.active and not _satisfies(free, constraints, caps, road, cfg):
+        solution = solve_speed(road, *prepared.initial, cfg, constraints, caps)
     # The QP time and iterations of every solve made for this plan (not only the last).
     spent, iterations, solved_again = solution.solve_time_s, solution.iterations, False
     # The pass decisions were taken against the free plan. Where other objects slow the ego
@@ -223,7 +241,10 @@ def _plan_with_objects(
         before, constraints = constraints, combine(analysis)
         if _same_speed_problem(before, constraints):
             break
-        solution = solve_speed(road, *prepared.initial, cfg, constraints)
+        caps = cruise_caps(
+            constraints, road.s0, 0.5 * ego.length, prepared.initial, cfg.limits, cfg.obstacles
+        )
+        solution = solve_speed(road, *prepared.initial, cfg, constraints, caps)
         spent, iterations = spent + solution.solve_time_s, iterations + solution.iterations
         solved_again = True
     if solved_again:
@@ -293,6 +314,8 @@ def clear_ego_caches() -> None:
     tier_start.cache_clear()
     stopping_start.cache_clear()
     stop_envelope.cache_clear()
+    capped_start.cache_clear()
+    capped_envelope.cache_clear()
     hardest_stop.cache_clear()
     ego_timing.cache_clear()
 

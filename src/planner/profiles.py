@@ -231,6 +231,21 @@ def velocity_trajectory(
     return traj
 
 
+def slowdown_distance(
+    v0: float, a0: float, v_target: float, max_accel: float, min_accel: float, max_jerk: float
+) -> float:
+    """Distance [m] a time-optimal jerk-limited change of speed from (v0 [m/s], a0 [m/s^2])
+    to v_target [m/s] (acceleration back to 0) covers, with the limits of velocity_profile
+    (Ruckig's velocity interface; Autoware's velocity smoother computes the same distance for
+    an external velocity limit, trajectory_utils calcStopDistWithJerkConstraints). 0 where
+    Ruckig raises."""
+    traj = velocity_trajectory(0.0, v0, a0, v_target, max_accel, min_accel, max_jerk)
+    if traj is None:
+        return 0.0
+    position, _speed, _accel = traj.at_time(traj.duration)
+    return max(float(position[0]), 0.0)
+
+
 _RUCKIG = threading.local()
 
 

@@ -23,9 +23,12 @@ from planner.guess import (
 )
 from planner.obstacles import (
     ObstacleConstraints,
+    SpeedCap,
+    cap_limit,
 )
 from planner.profiles import (
     JerkLimitedProfile,
+    backward_envelope,
     emergency_stop,
     envelope_with_stop,
 )
@@ -250,17 +253,56 @@ def stopping_start(
     return envelope, guess
 
 
+@functools.lru_cache(maxsize=4096)
+def capped_envelope(
+    road: RoadContext, stop: float, caps: tuple[SpeedCap, ...], decel: float, jerk: float
+) -> np.ndarray:
+    """(K,) the road's envelope for the deceleration and jerk magnitudes [m/s^2, m/s^3] with a
+    stop at `stop` [m] (inf: none) and the speed caps: the envelope of the tightest of the
+    limits, the least of their envelopes (read-only; cached like stop_envelope)."""
+    base = road.envelopes[decel] if math.isinf(stop) else stop_envelope(road, stop, decel, jerk)
+    capped = backward_envelope(road.path.s, cap_limit(road.path.s, caps), decel, jerk)
+    envelope = np.minimum(base, capped)
+    envelope.setflags(write=False)
+    return envelope
+
+
+@functools.lru_cache(maxsize=4096)
+def capped_start(
+    road: RoadContext,
+    initial: tuple[float, float],
+    config: PlannerConfig,
+    tier_name: str,
+    limit: tuple[float, tuple[SpeedCap, ...]],
+) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """stopping_start with speed caps: a tier's capped_envelope for limit = (stop [m] or inf,
+    caps) and its initial guess from initial = (v0 [m/s], a0 [m/s^2]) under it (read-only;
+    cached per ego, stop and caps)."""
+    v0, a0 = initial
+    start = tier_start(road, v0, a0, config, tier_name)
+    lim = tier_named(config.limits, tier_name).limits
+    envelope = capped_envelope(road, *limit, -lim.min_accel, -lim.min_jerk)
+    t = np.arange(config.horizon.steps + 1) * config.horizon.dt
+    guess = initial_guess(road.path, envelope, t, road.s0, v0, a0, lim, start.ramp)
+    for array in guess:
+        array.setflags(write=False)
+    return envelope, guess
+
+
 def solve_speed(
     road: RoadContext,
     v0: float,
     a0: float,
     config: PlannerConfig,
     constraints: ObstacleConstraints | None = None,
+    caps: tuple[SpeedCap, ...] = (),
 ) -> SpeedSolution:
     """The tiered speed QP (module docstring, step 4) from the initial speed v0 [m/s] and
     acceleration a0 [m/s^2] (initial_accel: within the hard limits) with the objects'
-    constraints, if any. A tier whose acceleration limits exclude a0 is skipped: no plan of
-    its limits starts there. Each tier past its checks is solved by _solve_tier."""
+    constraints, if any, and the leads' speed caps (obstacles.cruise_caps). A tier whose
+    acceleration limits exclude a0 is skipped: no plan of its limits starts there; so is one
+    whose hardest stop breaks the caps (unless it raises the speed bound). Each tier past its
+    checks is solved by _solve_tier."""
     path, s0 = road.path, road.s0
     n = config.horizon.steps
     s_max = np.full(n + 1, max(road.s_goal, s0))
@@ -276,15 +318,24 @@ def solve_speed(
         if constraints.stop_s:
             stop_at = min(constraints.stop_s)
             s_stop = min(s_stop, max(stop_at, s0))
+    capped_road = None if not caps else np.minimum(road.road_limit, cap_limit(path.s, caps))
     solve_time, iterations = 0.0, 0
     for tier in limit_tiers(config.limits):
         lim = tier.limits
         if not lim.min_accel <= a0 <= lim.max_accel:
             continue
         start = tier_start(road, v0, a0, config, tier.name)
-        # The tier's hardest stop must keep to the road's own limits (unless the tier raises
-        # the speed bound) and stop before s_stop.
+        # The tier's hardest stop must keep to the road's own limits and the caps (unless the
+        # tier raises the speed bound) and stop before s_stop.
         if not (tier.raise_speed_bound or start.keeps_road_limit):
+            continue
+        if not (
+            capped_road is None
+            or tier.raise_speed_bound
+            or _keeps_road_limit(
+                start.brake_full, capped_road, path, config.numerics.ramp_tolerance
+            )
+        ):
             continue
         if not start.brake_full.s[-1] <= s_stop + 1.0e-6:
             continue
@@ -317,7 +368,9 @@ def solve_speed(
             # Given up the RSS distance, the box holds from the start.
             if hold is not None:
                 s_hold = hold
-        if math.isinf(stop_at):
+        if caps:
+            envelope, guess = capped_start(road, (v0, a0), config, tier.name, (stop_at, caps))
+        elif math.isinf(stop_at):
             envelope, guess = road.envelopes[-lim.min_accel], start.guess
         else:
             envelope, guess = stopping_start(road, v0, a0, config, tier.name, stop_at)

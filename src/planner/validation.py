@@ -141,6 +141,11 @@ OBSTACLE_BOUNDS: dict[str, Bound] = {
     "object_min_accel": Bound(-10.0, -0.1, "m/s^2", "an RSS deceleration; " + _ACCEL_WHY),
     "safe_distance_margin": Bound(0.0, 50.0, "m", "an RSS margin, some car lengths"),
     "contact_margin": Bound(0.0, 5.0, "m", "a last gap to a lead's box"),
+    "cruise_kp": Bound(0.0, 100.0, "m/s", "a controller gain on a relative gap error"),
+    "cruise_accel_ratio": Bound(0.0, 1.0, "", "a share of the gain"),
+    "cruise_min_accel": Bound(-10.0, -0.1, "m/s^2", "a cruise deceleration; " + _ACCEL_WHY),
+    "cruise_min_speed": Bound(0.0, 70.0, "m/s", "a speed; no faster than the fastest ego"),
+    "velocity_limit_margin": Bound(0.0, 50.0, "m", "a distance before a speed limit"),
     "lead_heading_threshold": Bound(
         0.0, math.pi / 2, "rad", "beyond 90 degrees an oncoming object would count as a lead"
     ),

@@ -126,11 +126,52 @@ def test_a_slower_lead_is_followed_at_the_rss_distance() -> None:
     gap = (tr.y - 2.5) - lead_rear
     rss = tr.speed * 2.0 + tr.speed**2 / 2.0 - 8.0**2 / 2.0 + 6.0
     assert np.all(gap >= rss - 0.3)
-    # It rides the RSS distance down towards the lead's speed and the steady gap
-    # v t_idle + margin = 22 m.
-    np.testing.assert_allclose(gap[20:], rss[20:], atol=0.5)
+    # The cruise's velocity limit (the gap 1 m above RSS: 10 + 10 x 0.6 x (1/45)^2 =
+    # 10.003 m/s) is the QP's reference instead of the lane's 13.9 m/s: it slows down towards
+    # the lead's speed within 4.5 m of the RSS distance, never faster than the limit.
+    assert np.all(gap - rss <= 4.5)
+    assert tr.speed.max() <= 10.0 + 6.0 / 45.0**2 + 1e-6
     assert np.all(np.diff(tr.speed) <= 1e-3)
     assert 8.0 <= tr.speed[-1] < 8.6
+
+
+def test_a_lead_too_close_slows_the_ego_down_to_a_stop_even_as_it_turns_off_its_path() -> None:
+    # At 12 m/s, 7 m bumper to bumper behind a 10 m/s car that turns right into the stem: the
+    # gap is far below RSS(12, 10) = 24 + 72 - 50 + 6 = 52 m, so the cruise's velocity limit
+    # is 0 (max(0, 12 - 10 x (45/7)^2)), from where -2 m/s^2 with 1 m/s^3 reaches it, plus
+    # 0.3 m. Autoware's cruise reads the gap now, not where the car goes: the ego stops there
+    # although the car has left its path long before.
+    ego_state = ego(-2.0, 40.0, SOUTH, 12.0, GOAL_BOTTOM)
+    lead = car("lead", -2.0, 28.0, SOUTH, 10.0, (-250.0, 2.0))
+    empty = plan(scene(ego_state), LONG)
+    result = plan(scene(ego_state, lead), LONG)
+    assert decision(result, "lead") is Decision.FOLLOW
+    # The jerk-limited slowdown to 0, integrated here at 1 ms.
+    dt, v, a, travelled = 1.0e-3, 12.0, 0.0, 0.0
+    while v > 0.0:
+        a = max(a - 1.0 * dt, -2.0) if v > a * a / 2.0 else min(a + 1.0 * dt, 0.0)
+        v += a * dt
+        travelled += v * dt
+    tr = result.trajectory
+    assert tr.speed[-1] == pytest.approx(0.0, abs=0.05)
+    assert -tr.y[-1] + 40.0 <= travelled + 0.3 + 0.5
+    assert empty.trajectory.speed.max() > 13.0
+    assert ade(result, empty) > 10.0
+
+
+def test_a_lead_far_ahead_caps_the_ego_s_speed_at_the_cruise_limit() -> None:
+    # At 8 m/s, 40 m bumper to bumper behind a car at 8 m/s: RSS(8, 8) = 16 + 32 - 32 + 6 =
+    # 22 m, e = 18 / 40, the velocity limit 8 + 0.6 x 10 x 0.45^2 = 9.215 m/s from the start;
+    # without the car the ego accelerates to the lane's 13.89 m/s.
+    ego_state = ego(-2.0, 110.0, SOUTH, 8.0, GOAL_BOTTOM)
+    lead = car("lead", -2.0, 65.0, SOUTH, 8.0, GOAL_BOTTOM)
+    result = plan(scene(ego_state, lead))
+    empty = plan(scene(ego_state))
+    assert decision(result, "lead") is Decision.FOLLOW
+    limit = 8.0 + 0.6 * 10.0 * 0.45**2
+    assert result.trajectory.speed.max() <= limit + 1.0e-3
+    assert result.trajectory.speed[-1] == pytest.approx(limit, abs=0.05)
+    assert empty.trajectory.speed[-1] > limit + 2.0
 
 
 def test_a_lead_too_close_for_the_rss_distance_is_not_touched_when_a_hard_stop_avoids_it() -> None:
@@ -199,8 +240,8 @@ def test_a_plan_solved_again_for_a_pass_reports_the_qp_time_of_every_solve(monke
     constrained = []
     solve_speed = planner_module.solve_speed
 
-    def recording(road, v0, a0, config, constraints=None):
-        solution = solve_speed(road, v0, a0, config, constraints)
+    def recording(road, v0, a0, config, constraints=None, caps=()):
+        solution = solve_speed(road, v0, a0, config, constraints, caps)
         if constraints is not None:
             constrained.append(solution)
         return solution

@@ -34,6 +34,7 @@ from planner.obstacles import (
     occupancy,
 )
 from planner.planner import prepare
+from planner.rules.cruise import cruise_speed
 from planner.rules.timing import can_hold, interp_from, time_at
 from planner.scenario import ObjectTracks, segment_headings
 
@@ -453,3 +454,15 @@ def test_the_compiled_combination_is_its_numpy_form() -> None:
             assert got.stop_s == want.stop_s and got.decisions == want.decisions
             bounded += int(np.isfinite(want.s_max).any()) + len(want.stop_s)
     assert bounded > 100, bounded
+
+
+def test_the_cruise_velocity_limit_is_autoware_s_pid_on_the_relative_rss_gap() -> None:
+    # ego 10 m/s, lead 8 m/s: RSS = 20 + 50 - 32 + 6 = 44 m.
+    config = ObstacleConfig()
+    assert cruise_speed(44.0, 10.0, 8.0, config) == pytest.approx(10.0)
+    # Closer: e = (22 - 44) / 22 = -1, 10 - 10 x 1 = 0 (never below cruise_min_speed).
+    assert cruise_speed(22.0, 10.0, 8.0, config) == pytest.approx(0.0)
+    assert cruise_speed(33.0, 10.0, 8.0, config) == pytest.approx(10.0 - 10.0 * (11 / 33) ** 2)
+    # Farther: e = (88 - 44) / 88 = 0.5, 10 + 0.6 x 10 x 0.25.
+    assert cruise_speed(88.0, 10.0, 8.0, config) == pytest.approx(11.5)
+    assert cruise_speed(0.0, 10.0, 8.0, replace(config, cruise_min_speed=1.0)) == 1.0

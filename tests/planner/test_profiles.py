@@ -14,6 +14,7 @@ from planner.profiles import (
     envelope_with_stop,
     envelope_with_stop_numpy,
     sample_trajectory,
+    slowdown_distance,
     time_parameterise,
     velocity_trajectory,
 )
@@ -209,3 +210,14 @@ def test_the_compiled_stop_envelope_is_its_numpy_form() -> None:
         got = envelope_with_stop(envelope, s, stop, decel, jerk or None)
         want = envelope_with_stop_numpy(envelope, s, stop, decel, jerk or None)
         np.testing.assert_array_equal(got, want)
+
+
+def test_slowdown_distance_is_the_jerk_limited_slowdown() -> None:
+    # 12 -> 0 m/s at 2 m/s^2 and 1 m/s^3: 2 s of jerk to -2 m/s^2 (22.667 m, 10 m/s left),
+    # 4 s at -2 m/s^2 (24 m, 2 m/s left), 2 s back to 0 (1.333 m): 48 m.
+    assert slowdown_distance(12.0, 0.0, 0.0, 1.0, -2.0, 1.0) == pytest.approx(48.0, abs=1e-6)
+    # 3 -> 2.9 m/s: too little for -2 m/s^2; the deceleration peaks at tau = sqrt(0.1) m/s^2
+    # after tau s and goes back to 0 in as long, losing tau^3 / 2 + 0.05 tau = 0.1 tau of
+    # distance against 3 m/s: 5.9 tau m.
+    expected = 5.9 * 0.1**0.5
+    assert slowdown_distance(3.0, 0.0, 2.9, 1.0, -2.0, 1.0) == pytest.approx(expected, abs=1e-6)

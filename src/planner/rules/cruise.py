@@ -6,12 +6,26 @@ with t_idle (`idling_time`, 2 s), a_e (`min_ego_accel_for_rss`, -1 m/s^2), a_o
 (`min_object_accel_for_rss`, -1 m/s^2) and the margin (`safe_distance_margin`, 6 m). The
 speed QP keeps s_k + t_idle v_k + v_k^2 / (2 |a_e|) <= follow_base_k, the right-hand side built
 here from the lead's rear; the ego-speed terms are linearised by the speed solve.
+
+A lead in the corridor at t = 0 also sets a velocity limit from the gap now, as the
+planner's PID cruise does (obstacle_cruise_planner pid_based_planner, the velocity limit based
+planner that autoware_launch runs): with d the gap from the ego's front to the lead's rear and
+e = (d - d_rss) / d its relative error,
+    v_limit = max(min_cruise_target_vel, v_e + kp sign(e) e^2 (x output_ratio_during_accel
+              where e > 0)),
+sent to the velocity smoother, which holds the whole plan at or below the ego's speed and, from
+where min_accel_during_cruise reaches it, at or below v_limit (cruise_speed; the speed solve
+applies it as planner.speed_solve.SpeedCap). The limit reads only the state now, not the lead's
+predicted path: a lead too close slows the ego down even if it turns off the ego's path soon.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from planner.config import ObstacleConfig
 from planner.rules.compile import rule
 from planner.rules.corridor import last_step
 from planner.rules.obstacle_stop import plan_step, stop_position
@@ -26,6 +40,27 @@ def rss_base(s_rear: float, v_obj: float, grid: PlanGrid, params: RuleParameters
         s_rear - grid.half_len - params.safe_distance_margin + v_obj * v_obj / params.object_decel2
     )
     return np.inf if np.isnan(base) else base
+
+
+def cruise_speed(gap: float, v_ego: float, v_obj: float, config: ObstacleConfig) -> float:
+    """The cruise's velocity limit [m/s] for a lead whose rear is `gap` [m] ahead of the ego's
+    front, the ego at v_ego and the lead at v_obj [m/s] along the path (module docstring; the
+    PID's integral and derivative terms, and its low-pass filters, have nothing to act on in
+    one plan). A gap of 0 or less gives the floor, cruise_min_speed. (Plain Python: it runs
+    once per lead and plan, outside the decisions.)"""
+    if gap <= 0.0:
+        return config.cruise_min_speed
+    d_rss = (
+        v_ego * config.idle_time
+        + v_ego * v_ego / (2.0 * -config.ego_min_accel)
+        - v_obj * v_obj / (2.0 * -config.object_min_accel)
+        + config.safe_distance_margin
+    )
+    error = (gap - d_rss) / gap
+    change = config.cruise_kp * math.copysign(error * error, error)
+    if change > 0.0:
+        change *= config.cruise_accel_ratio
+    return max(config.cruise_min_speed, v_ego + change)
 
 
 @rule
