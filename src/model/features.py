@@ -140,9 +140,10 @@ class ObjectRows:
     def __len__(self) -> int:
         return len(self.scenario_id)
 
-    @property
+    @functools.cached_property
     def positions(self) -> np.ndarray:
-        """(N, K + 1, 2) centres [m] at t = 0, dt, ..., K dt (current position first)."""
+        """(N, K + 1, 2) centres [m] at t = 0, dt, ..., K dt (current position first; made once
+        per rows, which are frozen)."""
         return np.concatenate([self.obj_xy[:, None, :], self.traj], axis=1)
 
     @classmethod
@@ -897,6 +898,15 @@ def following_ego(features: np.ndarray, names: Sequence[str]) -> np.ndarray | No
     return np.asarray((along <= 0.0) & (lateral < 0.0))
 
 
+def scene_rows(array: np.ndarray, scene: np.ndarray) -> np.ndarray:
+    """array[scene]: each row's scene's entry of a per-scene array (S, ...); where every row is
+    of one scene (a heatmap's hypothetical objects) its one entry (1, ...), which broadcasts
+    like the (N, ...) copy without making it."""
+    if scene.size and (scene == scene[0]).all():
+        return array[scene[:1]]
+    return array[scene]
+
+
 def free_plan_gap_features(
     rows: ObjectRows, frenet: ObjectFrenet, motion: EgoMotion, scene: np.ndarray, cfg: FeatureConfig
 ) -> dict[str, np.ndarray]:
@@ -908,14 +918,14 @@ def free_plan_gap_features(
         obj_min_distance_m: smallest centre distance to the free plan over 0-5 s [m];
         obj_min_distance_time_s: when [s].
     """
-    ego_s = motion.s[scene]  # (N, G)
+    ego_s = scene_rows(motion.s, scene)  # (N, G), or (1, G) for one scene
     reach = 0.5 * rows.ego_length[:, None] + frenet.half_long
     gap = frenet.s - ego_s - reach
     out: dict[str, np.ndarray] = {}
     for name, k in _horizon_index(cfg):
         out[f"obj_gap_{name}"] = gap[:, k]
     k5 = round(5.0 / TRAJ_DT) + 1
-    delta = rows.positions[:, :k5] - motion.xy[scene, :k5]
+    delta = rows.positions[:, :k5] - scene_rows(motion.xy, scene)[:, :k5]
     dist = np.hypot(delta[..., 0], delta[..., 1])
     at = np.argmin(dist, axis=1)
     out["obj_min_distance_m"] = dist[np.arange(len(rows)), at]
@@ -959,9 +969,9 @@ def conflict_features(
     at_s = frenet.s[np.arange(n), first]
     at = np.where(ever, at_s - s0[:, 0], cfg.far_distance)
     target = at_s - 0.5 * rows.ego_length - frenet.half_long[np.arange(n), first]
-    arrival = _time_to_reach(motion.s[scene], t, target, cfg.never_time)
+    ego_s = scene_rows(motion.s, scene)
+    arrival = _time_to_reach(ego_s, t, target, cfg.never_time)
     arrival = np.where(ever, arrival, cfg.never_time)
-    ego_s = motion.s[scene]
     gap = frenet.s - ego_s - 0.5 * rows.ego_length[:, None] - frenet.half_long
     min_gap = np.where(inside, gap, np.inf).min(axis=1)
     return {
@@ -980,7 +990,7 @@ def _time_to_reach(s: np.ndarray, t: np.ndarray, target: np.ndarray, never: floa
     """First time [s] each (non-decreasing) s-curve reaches its target, linear in between.
 
     Args:
-        s: (M, G) positions on the grid t (G,).
+        s: (M, G) positions on the grid t (G,), or (1, G): one curve for every target.
         t: (G,) times [s].
         target: (M,) positions to reach [m].
         never: Returned when a curve stays short of its target.
@@ -988,6 +998,7 @@ def _time_to_reach(s: np.ndarray, t: np.ndarray, target: np.ndarray, never: floa
     Returns:
         (M,) times [s]; 0 for targets already behind.
     """
+    s = np.broadcast_to(s, (len(target), s.shape[1]))
     below = s < target[:, None]
     count = below.sum(axis=1)  # grid points before reaching (s non-decreasing)
     m = len(target)

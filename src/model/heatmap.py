@@ -306,6 +306,7 @@ class HeatmapBuilder:
             tuple[Any, ...], tuple[RoadCells, Hypotheticals, str, np.ndarray]
         ] = {}
         self._features: OrderedDict[tuple[Any, ...], np.ndarray] = OrderedDict()
+        self._arrays: dict[tuple[Any, ...], ObjectArrays] = {}
 
     def template(
         self, map_name: str, ego: EgoState, junction: str | None = None
@@ -330,24 +331,33 @@ class HeatmapBuilder:
         if key in self._features:
             self._features.move_to_end(key)
             return self._features[key]
-        _, objects, junction_id, centre = self.template(map_name, ego, junction)
-        h = len(objects)
-        cfg = self.config
-        arrays = ObjectArrays(
-            ids=np.arange(h).astype(str).astype(object),
-            length=np.full(h, cfg.length),
-            width=np.full(h, cfg.width),
-            xy=objects.xy,
-            heading=objects.heading,
-            speed=objects.speed,
-            traj=objects.traj,
+        _, _, junction_id, centre = self.template(map_name, ego, junction)
+        rows = ObjectRows.for_ego(
+            map_name, ego, (junction_id, centre), self._object_arrays(map_name, junction_id)
         )
-        rows = ObjectRows.for_ego(map_name, ego, (junction_id, centre), arrays)
         features = self.model.features_of(rows)
         self._features[key] = features
         while len(self._features) > _FEATURE_CACHE_SIZE:
             self._features.popitem(last=False)
         return features
+
+    def _object_arrays(self, map_name: str, junction_id: str) -> ObjectArrays:
+        """The window's hypothetical objects as the features take them (made once per window:
+        they do not depend on the ego)."""
+        key = (str(load_map(map_name).path), junction_id, self.config)
+        if key not in self._arrays:
+            objects = self._templates[key][1]
+            h, cfg = len(objects), self.config
+            self._arrays[key] = ObjectArrays(
+                ids=np.arange(h).astype(str).astype(object),
+                length=np.full(h, cfg.length),
+                width=np.full(h, cfg.width),
+                xy=objects.xy,
+                heading=objects.heading,
+                speed=objects.speed,
+                traj=objects.traj,
+            )
+        return self._arrays[key]
 
     def grid(self, map_name: str, ego: EgoState, junction: str | None = None) -> HeatmapGrid:
         """The heatmap of one ego state (module doc)."""
