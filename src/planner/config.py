@@ -122,6 +122,9 @@ class LimitsConfig:
             (autoware_launch velocity_smoother.param.yaml, max_lateral_accel = 1.0).
         min_curve_speed: The curve speed limit never goes below this [m/s] (project issue #2;
             Autoware's min_curve_velocity plays the same role).
+        lateral_filter_min_accel: ... nor below the speed of a braking from the ego's state
+            at min_jerk down to this [m/s^2] < 0 (velocity_smoother
+            min_decel_for_lateral_acc_lim_filter -2.5, planner.road.road_from_state).
     """
 
     max_accel: float = 1.0
@@ -134,6 +137,7 @@ class LimitsConfig:
     hard_min_jerk: float = -1.5
     max_lateral_accel: float = 1.0
     min_curve_speed: float = 2.0
+    lateral_filter_min_accel: float = -2.5
 
     def validate(self) -> None:
         """Raises ConfigError on a field outside its bound (planner.validation) or when the
@@ -151,6 +155,8 @@ class LimitsConfig:
             )
         if self.max_lateral_accel <= 0.0 or self.min_curve_speed < 0.0:
             raise ConfigError("limits: need max_lateral_accel > 0 and min_curve_speed >= 0")
+        if self.lateral_filter_min_accel >= 0.0:
+            raise ConfigError("limits: lateral_filter_min_accel must be < 0")
 
 
 @_hashed_once

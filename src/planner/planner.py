@@ -61,6 +61,7 @@ from planner.result import (
 from planner.road import (
     RoadContext,
     road_context,
+    road_from_state,
 )
 from planner.scenario import EgoState, ObjectTracks, Scenario, box_corners
 from planner.speed_solve import (
@@ -310,6 +311,7 @@ def _nudge(
 def clear_ego_caches() -> None:
     """Empties what the planner keeps per ego state (free plans, tier starts, timings), not the
     routes or the OSQP objects: the next plan of any ego solves its empty scene again."""
+    road_from_state.cache_clear()
     free_plan.cache_clear()
     tier_start.cache_clear()
     stopping_start.cache_clear()

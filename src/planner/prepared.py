@@ -19,6 +19,7 @@ from planner.obstacles import (
 from planner.road import (
     RoadContext,
     road_context,
+    road_from_state,
 )
 from planner.scenario import Scenario
 from planner.speed_solve import (
@@ -82,16 +83,20 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     """Routes the ego, plans the empty scene and analyses each object on its own."""
     cfg = config or _DEFAULT_CONFIG
     ego = scenario.ego
-    road = road_context(
-        scenario.map,
-        (ego.x, ego.y),
-        ego.heading,
-        (ego.goal_x, ego.goal_y),
-        cfg.horizon.path_resolution,
+    initial = initial_state(scenario, cfg)
+    road = road_from_state(
+        road_context(
+            scenario.map,
+            (ego.x, ego.y),
+            ego.heading,
+            (ego.goal_x, ego.goal_y),
+            cfg.horizon.path_resolution,
+            cfg.limits,
+        ),
+        initial,
         cfg.limits,
     )
     t = np.arange(cfg.horizon.steps + 1) * cfg.horizon.dt
-    initial = initial_state(scenario, cfg)
     free = free_plan(road, *initial, cfg)
     timing: EgoTiming | None = None
     analysis: SceneAnalysis | None = None

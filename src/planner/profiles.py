@@ -39,6 +39,38 @@ def curve_speed_limit(
     return np.maximum(v, min_curve_speed)
 
 
+def lateral_filter_floor(
+    s: np.ndarray,
+    s0: float,
+    initial: tuple[float, float],
+    jerk: float,
+    accel_range: tuple[float, float],
+) -> np.ndarray:
+    """(K,) the speed [m/s] along the path s (K,) [m] of a braking from the ego's state at s0
+    [m], initial = (v0 [m/s], a0 [m/s^2]), at constant jerk [m/s^3] < 0 with the acceleration
+    held within accel_range = (min, max) [m/s^2]: Autoware's velocity smoother,
+    calcVelocityProfileWithConstantJerkAndAccelerationLimit, integrated sample by sample in the
+    time ds / v each takes. 0 behind s0 and from where the speed would reach 0 (it ends there:
+    beyond, it can raise no limit)."""
+    floor = np.zeros(s.size)
+    k = int(np.searchsorted(s, s0, side="left"))
+    if k == s.size:
+        return floor
+    v, a = float(initial[0]), float(initial[1])
+    lo, hi = accel_range
+    floor[k] = v
+    position = float(s0)
+    for i in range(k + 1, s.size):
+        dt = (float(s[i]) - position) / max(v, 1.0e-5)
+        position = float(s[i])
+        v = v + a * dt + 0.5 * jerk * dt * dt
+        if v <= 0.0:
+            break
+        floor[i] = v
+        a = min(max(a + jerk * dt, lo), hi)
+    return floor
+
+
 def backward_envelope(
     s: np.ndarray, v_limit: np.ndarray, decel: float, jerk: float | None = None
 ) -> np.ndarray:

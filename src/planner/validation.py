@@ -119,6 +119,7 @@ LIMITS_BOUNDS: dict[str, Bound] = {
     "hard_min_jerk": Bound(-20.0, -0.1, "m/s^3", _JERK_WHY),
     "max_lateral_accel": Bound(0.1, 10.0, "m/s^2", "tyres hold about 1 g sideways"),
     "min_curve_speed": Bound(0.0, 70.0, "m/s", "no faster than the fastest accepted ego"),
+    "lateral_filter_min_accel": Bound(-10.0, -0.1, "m/s^2", _ACCEL_WHY),
 }
 
 COST_BOUNDS: dict[str, Bound] = {

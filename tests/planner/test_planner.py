@@ -108,6 +108,26 @@ def test_left_turn_from_the_stem_slows_to_the_curve_speed_before_the_turn() -> N
     assert tr.x[-1] > -8.0
 
 
+def test_a_turn_too_near_to_brake_for_is_taken_no_slower_than_the_lateral_filter_s_floor() -> None:
+    # Autoware's lateral acceleration filter never sets the curve limit below the ego braking
+    # from its state at 1 m/s^3 down to 2.5 m/s^2: at 12 m/s 30 m before the stem's left turn
+    # the ego cannot slow to sqrt(a_lat / kappa) there and takes it faster than a floor of
+    # -10 m/s^2 (which binds nowhere) lets it; at 6 m/s it can, and the floor changes nothing.
+    no_floor = PlannerConfig(limits=LimitsConfig(lateral_filter_min_accel=-10.0))
+    fast = plan(scene(-30.0, -2.0, 0.0, 12.0, (2.0, 250.0)))
+    braked = plan(scene(-30.0, -2.0, 0.0, 12.0, (2.0, 250.0)), no_floor)
+    tr, path = fast.trajectory, fast.path
+    kappa = np.abs(np.interp(tr.s, path.s, path.curvature))
+    in_turn = kappa > 0.05
+    assert fast.status is PlanStatus.OK and in_turn.any()
+    assert np.max(tr.speed[in_turn] / np.sqrt(1.0 / kappa[in_turn])) > 1.5
+    assert tr.speed.min() > braked.trajectory.speed.min() + 0.5
+    assert tr.accel.min() >= -2.5 - TOL_A
+    slow = plan(scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0)))
+    slow_braked = plan(scene(-30.0, -2.0, 0.0, 6.0, (2.0, 250.0)), no_floor)
+    assert np.array_equal(slow.trajectory.speed, slow_braked.trajectory.speed)
+
+
 def test_speed_never_exceeds_the_road_limit_envelope() -> None:
     for args in [
         (-120.0, -2.0, 0.0, V_LIMIT, (2.0, 250.0)),

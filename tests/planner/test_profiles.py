@@ -13,6 +13,7 @@ from planner.profiles import (
     emergency_stop_numpy,
     envelope_with_stop,
     envelope_with_stop_numpy,
+    lateral_filter_floor,
     sample_trajectory,
     slowdown_distance,
     time_parameterise,
@@ -221,3 +222,17 @@ def test_slowdown_distance_is_the_jerk_limited_slowdown() -> None:
     # distance against 3 m/s: 5.9 tau m.
     expected = 5.9 * 0.1**0.5
     assert slowdown_distance(3.0, 0.0, 2.9, 1.0, -2.0, 1.0) == pytest.approx(expected, abs=1e-6)
+
+
+def test_the_lateral_filter_floor_is_a_constant_jerk_braking_along_s() -> None:
+    # From 10 m/s at 1 m/s^3 down to 2.5 m/s^2: v = 10 - t^2 / 2 for 2.5 s (26.8 m, 6.875 m/s
+    # left), then -2.5 m/s^2 to 0 after 2.75 s more (9.45 m); 0 behind the ego and beyond.
+    s = np.arange(0.0, 80.0, 0.05)
+    floor = lateral_filter_floor(s, 10.0, (10.0, 0.0), -1.0, (-2.5, 1.0))
+    t = np.linspace(0.0, 2.5, 2001)
+    np.testing.assert_allclose(
+        np.interp(10.0 + 10.0 * t - t**3 / 6.0, s, floor), 10.0 - t**2 / 2.0, atol=0.02
+    )
+    assert floor[s < 10.0].max() == 0.0
+    ends = 10.0 + 10.0 * 2.5 - 2.5**3 / 6.0 + 6.875**2 / 5.0
+    assert s[floor > 0.0].max() == pytest.approx(ends, abs=0.1)
