@@ -21,7 +21,7 @@ from counterfactual.closed_loop import (
     run_closed_loop,
     run_episode,
 )
-from counterfactual.config import ConfigError
+from counterfactual.config import ConfigError, ExecutorKind
 from counterfactual.filters import FilterContext, parse_filter
 from counterfactual.loop_report import clopper_pearson
 from counterfactual.shards import DatasetError
@@ -102,6 +102,28 @@ def test_episodes_are_deterministic_resume_and_two_workers_give_the_same_rows(
     other = dataclasses.replace(config, seed=4)
     with pytest.raises(DatasetError, match="another configuration"):
         run_closed_loop(other, filters, 1, tmp_path / "one", RunOptions(progress=False))
+
+
+def test_ray_gives_the_rows_local_workers_give(tmp_path: Path) -> None:
+    """A local Ray instance with two CPUs, started and shut down by the run (as generate's)."""
+    ray = pytest.importorskip("ray")
+    filters = [parse_filter("all"), parse_filter("distance:25")]
+    config = dataclasses.replace(SHORT, time_limit=4.0)
+    local = run_closed_loop(
+        config, filters, 1, tmp_path / "local", RunOptions(progress=False, report=False)
+    )
+    on_ray = run_closed_loop(
+        config,
+        filters,
+        1,
+        tmp_path / "ray",
+        RunOptions(workers=2, executor=ExecutorKind.RAY, progress=False, report=False),
+    )
+    assert not ray.is_initialized()
+    rows, others = local.to_pylist(), on_ray.to_pylist()
+    assert len(others) == len(rows) == 2
+    for a, b in zip(rows, others, strict=True):
+        assert a["filter"] == b["filter"] and _same(a, b) == []
 
 
 def test_clopper_pearson_known_values() -> None:
