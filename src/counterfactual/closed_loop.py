@@ -89,7 +89,8 @@ from counterfactual.shards import DatasetError
 from counterfactual.snapshot import VehicleStates
 from planner import EgoState, PlannerConfig, PlanStatus, Scenario, plan
 from planner.lanemap import LaneMap, MapError, load_map, resolve_map_path
-from planner.planner import clear_ego_caches, road_context
+from planner.planner import clear_ego_caches
+from planner.prepared import scenario_road
 
 EPISODE_DIR = "episodes"
 # [s] the time gap an episode's ego starts with to the cars ahead and behind in its lane
@@ -299,16 +300,8 @@ def timed_plan(scenario: Scenario, config: PlannerConfig) -> Any:
     the oracle's labels or the model's features planned the same ego before and would make
     this plan look faster) but with the route and reference path made beforehand (they do not
     depend on the objects, and cost every filter the same); plans do not depend on caches."""
-    ego = scenario.ego
     clear_ego_caches()
-    road_context(
-        scenario.map,
-        (ego.x, ego.y),
-        ego.heading,
-        (ego.goal_x, ego.goal_y),
-        config.horizon.path_resolution,
-        config.limits,
-    )
+    scenario_road(scenario, config)
     return plan(scenario, config)
 
 

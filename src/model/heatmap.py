@@ -112,6 +112,20 @@ class Hypotheticals:
         return len(self.cell)
 
 
+def _object_arrays(objects: Hypotheticals, config: HeatmapConfig) -> ObjectArrays:
+    """A window's hypothetical objects as ObjectRows.for_ego takes them."""
+    h = len(objects)
+    return ObjectArrays(
+        ids=np.arange(h).astype(str).astype(object),
+        length=np.full(h, config.length),
+        width=np.full(h, config.width),
+        xy=objects.xy,
+        heading=objects.heading,
+        speed=objects.speed,
+        traj=objects.traj,
+    )
+
+
 @dataclass(frozen=True)
 class HeatmapGrid:
     """A relevance heatmap.
@@ -316,6 +330,13 @@ class HeatmapBuilder:
         Raises:
             model.features.FeatureError: `junction` is not a junction of the map.
         """
+        return self._window(map_name, ego, junction)[1]
+
+    def _window(
+        self, map_name: str, ego: EgoState, junction: str | None
+    ) -> tuple[tuple[Any, ...], tuple[RoadCells, Hypotheticals, str, np.ndarray]]:
+        """template's key and template, made on first use with the window's objects as the
+        features take them (they do not depend on the ego)."""
         lane_map = load_map(map_name)
         junction_id, centre = select_junction(lane_map, ego, junction)
         key = (str(lane_map.path), junction_id, self.config)
@@ -323,7 +344,8 @@ class HeatmapBuilder:
             cells = road_cells(lane_map, centre, self.config)
             objects = hypothetical_objects(lane_map, cells, self.config)
             self._templates[key] = (cells, objects, junction_id, centre)
-        return self._templates[key]
+            self._arrays[key] = _object_arrays(objects, self.config)
+        return key, self._templates[key]
 
     def features(self, map_name: str, ego: EgoState, junction: str | None = None) -> np.ndarray:
         """(H, F) features of the window's hypothetical objects around this ego."""
@@ -331,33 +353,13 @@ class HeatmapBuilder:
         if key in self._features:
             self._features.move_to_end(key)
             return self._features[key]
-        _, _, junction_id, centre = self.template(map_name, ego, junction)
-        rows = ObjectRows.for_ego(
-            map_name, ego, (junction_id, centre), self._object_arrays(map_name, junction_id)
-        )
+        window, (_, _, junction_id, centre) = self._window(map_name, ego, junction)
+        rows = ObjectRows.for_ego(map_name, ego, (junction_id, centre), self._arrays[window])
         features = self.model.features_of(rows)
         self._features[key] = features
         while len(self._features) > _FEATURE_CACHE_SIZE:
             self._features.popitem(last=False)
         return features
-
-    def _object_arrays(self, map_name: str, junction_id: str) -> ObjectArrays:
-        """The window's hypothetical objects as the features take them (made once per window:
-        they do not depend on the ego)."""
-        key = (str(load_map(map_name).path), junction_id, self.config)
-        if key not in self._arrays:
-            objects = self._templates[key][1]
-            h, cfg = len(objects), self.config
-            self._arrays[key] = ObjectArrays(
-                ids=np.arange(h).astype(str).astype(object),
-                length=np.full(h, cfg.length),
-                width=np.full(h, cfg.width),
-                xy=objects.xy,
-                heading=objects.heading,
-                speed=objects.speed,
-                traj=objects.traj,
-            )
-        return self._arrays[key]
 
     def grid(self, map_name: str, ego: EgoState, junction: str | None = None) -> HeatmapGrid:
         """The heatmap of one ego state (module doc)."""

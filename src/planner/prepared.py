@@ -84,18 +84,7 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
     cfg = config or _DEFAULT_CONFIG
     ego = scenario.ego
     initial = initial_state(scenario, cfg)
-    road = road_from_state(
-        road_context(
-            scenario.map,
-            (ego.x, ego.y),
-            ego.heading,
-            (ego.goal_x, ego.goal_y),
-            cfg.horizon.path_resolution,
-            cfg.limits,
-        ),
-        initial,
-        cfg.limits,
-    )
+    road = road_from_state(scenario_road(scenario, cfg), initial, cfg.limits)
     t = np.arange(cfg.horizon.steps + 1) * cfg.horizon.dt
     free = free_plan(road, *initial, cfg)
     timing: EgoTiming | None = None
@@ -106,6 +95,20 @@ def prepare(scenario: Scenario, config: PlannerConfig | None = None) -> Prepared
         context = decision_context(road, t, cfg, ego.length)
         analysis = analyse(context, scenario.objects, timing)
     return PreparedScene(scenario, cfg, road, free, timing, analysis, t, lane_map)
+
+
+def scenario_road(scenario: Scenario, config: PlannerConfig) -> RoadContext:
+    """The ego's route, reference path and road limits (road_context of its pose and goal;
+    cached)."""
+    ego = scenario.ego
+    return road_context(
+        scenario.map,
+        (ego.x, ego.y),
+        ego.heading,
+        (ego.goal_x, ego.goal_y),
+        config.horizon.path_resolution,
+        config.limits,
+    )
 
 
 def initial_state(scenario: Scenario, config: PlannerConfig) -> tuple[float, float]:

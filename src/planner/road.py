@@ -116,6 +116,16 @@ def road_from_state(
     sqrt(a_lat / kappa) rather than braked for harder. The road itself (same object) where the
     floor raises no limit; cached per road and state."""
     path = road.path
+    v0, a0 = initial
+    decel, jerk = -limits.lateral_filter_min_accel, -limits.min_jerk
+    peak = v0 + max(a0, 0.0) ** 2 / (2.0 * jerk)
+    # The floor never exceeds the ego's peak speed, and is 0 once that braking has stopped:
+    # where no curve within 1.5 times its distance (ramp, then the full deceleration) is
+    # slower than the peak, the floor raises nothing (and is not integrated).
+    reach = peak * (max(a0, 0.0) + decel) / jerk + peak * peak / (2.0 * decel)
+    near = (path.s >= road.s0) & (path.s <= road.s0 + 1.5 * reach + 1.0)
+    if not near.any() or road.curve_limit[near].min() >= peak:
+        return road
     floor = lateral_filter_floor(
         path.s,
         road.s0,
