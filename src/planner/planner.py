@@ -69,7 +69,6 @@ from planner.speed_solve import (
     SpeedSolution,
     _bounds_at,
     capped_envelope,
-    capped_start,
     free_plan,
     hardest_stop,
     solve_speed,
@@ -316,7 +315,6 @@ def clear_ego_caches() -> None:
     tier_start.cache_clear()
     stopping_start.cache_clear()
     stop_envelope.cache_clear()
-    capped_start.cache_clear()
     capped_envelope.cache_clear()
     hardest_stop.cache_clear()
     ego_timing.cache_clear()

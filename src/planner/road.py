@@ -133,8 +133,6 @@ def road_from_state(
         limits.min_jerk,
         (limits.lateral_filter_min_accel, limits.max_accel),
     )
-    if not (floor > road.curve_limit).any():
-        return road
     curve = np.maximum(road.curve_limit, floor)
     limit = _road_limit(path, curve, road.s_goal)
     if np.array_equal(limit, road.road_limit):

@@ -237,30 +237,16 @@ def stop_envelope(road: RoadContext, stop: float, decel: float, jerk: float) -> 
 
 
 @functools.lru_cache(maxsize=4096)
-def stopping_start(
-    road: RoadContext, v0: float, a0: float, config: PlannerConfig, tier_name: str, stop: float
-) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """A tier's envelope with a stop at `stop` [m] (stop_envelope) and its initial guess from
-    speed v0 [m/s] and acceleration a0 [m/s^2] under it, as tier_start has them without the
-    stop (read-only; cached per ego and stop)."""
-    start = tier_start(road, v0, a0, config, tier_name)
-    lim = tier_named(config.limits, tier_name).limits
-    envelope = stop_envelope(road, stop, -lim.min_accel, -lim.min_jerk)
-    t = np.arange(config.horizon.steps + 1) * config.horizon.dt
-    guess = initial_guess(road.path, envelope, t, road.s0, v0, a0, lim, start.ramp)
-    for array in guess:
-        array.setflags(write=False)
-    return envelope, guess
-
-
-@functools.lru_cache(maxsize=4096)
 def capped_envelope(
     road: RoadContext, stop: float, caps: tuple[SpeedCap, ...], decel: float, jerk: float
 ) -> np.ndarray:
     """(K,) the road's envelope for the deceleration and jerk magnitudes [m/s^2, m/s^3] with a
-    stop at `stop` [m] (inf: none) and the speed caps: the envelope of the tightest of the
-    limits, the least of their envelopes (read-only; cached like stop_envelope)."""
+    stop at `stop` [m] (inf: none) and the speed caps (none: stop_envelope's): the envelope of
+    the tightest of the limits, the least of their envelopes (read-only; cached like
+    stop_envelope)."""
     base = road.envelopes[decel] if math.isinf(stop) else stop_envelope(road, stop, decel, jerk)
+    if not caps:
+        return base
     capped = backward_envelope(road.path.s, cap_limit(road.path.s, caps), decel, jerk)
     envelope = np.minimum(base, capped)
     envelope.setflags(write=False)
@@ -268,16 +254,16 @@ def capped_envelope(
 
 
 @functools.lru_cache(maxsize=4096)
-def capped_start(
+def stopping_start(
     road: RoadContext,
     initial: tuple[float, float],
     config: PlannerConfig,
     tier_name: str,
     limit: tuple[float, tuple[SpeedCap, ...]],
 ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """stopping_start with speed caps: a tier's capped_envelope for limit = (stop [m] or inf,
-    caps) and its initial guess from initial = (v0 [m/s], a0 [m/s^2]) under it (read-only;
-    cached per ego, stop and caps)."""
+    """A tier's envelope under limit = (a stop [m] or inf, the speed caps) (capped_envelope)
+    and its initial guess from initial = (v0 [m/s], a0 [m/s^2]) under it, as tier_start has
+    them without either (read-only; cached per ego, stop and caps)."""
     v0, a0 = initial
     start = tier_start(road, v0, a0, config, tier_name)
     lim = tier_named(config.limits, tier_name).limits
@@ -368,12 +354,10 @@ def solve_speed(
             # Given up the RSS distance, the box holds from the start.
             if hold is not None:
                 s_hold = hold
-        if caps:
-            envelope, guess = capped_start(road, (v0, a0), config, tier.name, (stop_at, caps))
-        elif math.isinf(stop_at):
+        if math.isinf(stop_at) and not caps:
             envelope, guess = road.envelopes[-lim.min_accel], start.guess
         else:
-            envelope, guess = stopping_start(road, v0, a0, config, tier.name, stop_at)
+            envelope, guess = stopping_start(road, (v0, a0), config, tier.name, (stop_at, caps))
         problem = TierProblem(
             road, tier, start, envelope, guess, s_hold, hold, contact, follow_base, (v0, a0), config
         )
