@@ -19,10 +19,10 @@ tests/planner/reference_decisions.py, which the tests compare with it bit for bi
      (cruise_caps);
    - yield: crossing (or entering) the corridor ahead while the ego would be in the conflict
      zone, with the time margins: stay behind the zone's entry (the stop line when the ego's
-     junction link is minor) until the object has left it plus the after-margin; except past
-     the pass judge line (as in Autoware's blind spot and no stopping area modules), where
-     even the ego's hardest stop cannot keep that, and the ego would not meet the object (it
-     passes);
+     junction link is minor) until the object has left it plus the after-margin, even where
+     the ego's hardest stop can no longer keep that (it brakes as hard as it can); except an
+     object that comes only after the ego has left the junction passage, or where the ego is
+     already past the hold and would not meet the object (it passes);
    - pass: crossing, but the ego clears the zone first with the before-margin; or merging into
      the path behind the ego, which is past the merge point before the object enters and is
      not run into by it within the plan (else, where the ego can still stay behind it, it is

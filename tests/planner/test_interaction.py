@@ -254,16 +254,22 @@ def test_a_plan_solved_again_for_a_pass_reports_the_qp_time_of_every_solve(monke
     assert result.solve_time_s == pytest.approx(sum(s.solve_time_s for s in constrained))
 
 
-def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_crossing_car() -> None:
-    # 15 m before the junction at 10 m/s even the hardest stop ends past the stem car's
-    # conflict zone. A car that enters the zone at 2.5 s, 1.0 s after the ego has left it
-    # (less than the 2.0 s margin), is passed: the plan is the empty scene's, and clear of it.
-    # An emergency stop would have left the ego standing in the zone.
+def test_a_crossing_car_that_comes_after_the_ego_has_left_the_junction_is_passed() -> None:
+    # 15 m before the junction at 10 m/s the ego leaves the stem car's conflict zone at ~1.5 s
+    # and the junction passage (s = 308) at ~2.2 s. A car that enters the zone at 2.5 s comes
+    # within the 3.0 s margin of the ego leaving the zone, but after the ego has left the
+    # junction: Autoware's intersection module cuts its predicted path there, and it is
+    # passed: the plan is the empty scene's, and clear of it.
     ego_near = ego(-2.0, 15.0, SOUTH, 10.0, GOAL_BOTTOM)
     empty = plan(scene(ego_near))
+    exit_s = empty.path.lane_start_s[empty.path.lane_ids.index("bottom_out_0")]
+    left_at = float(np.interp(exit_s, empty.trajectory.s, empty.trajectory.t))
     later = plan(scene(ego_near, car("o1", -26.0, -2.0, EAST, 8.0, GOAL_TOP)))
     passed = later.decisions[0]
     assert passed.decision is Decision.PASS and passed.window[0] == pytest.approx(2.5)
+    assert left_at < passed.window[0]
+    cleared_at = np.interp(passed.zone[1] + 2.5, empty.trajectory.s, empty.trajectory.t)
+    assert cleared_at + ObstacleConfig().priority_margin_before > passed.window[0]
     assert identical(later, empty) and later.collisions == ()
     # One that enters the zone at 1.3 s, while the ego is in it, is met: the ego brakes as
     # hard as it can (the collision is unavoidable, and reported).
@@ -272,18 +278,26 @@ def test_past_the_pass_judge_line_the_ego_goes_on_unless_it_would_meet_the_cross
     assert sooner.status is PlanStatus.FALLBACK and sooner.collisions == ("o1",)
 
 
-def test_past_the_pass_judge_line_a_car_merging_into_the_minor_links_exit_is_followed() -> None:
+def test_before_the_stop_line_a_merging_car_is_yielded_to_even_where_the_ego_cannot_stop() -> None:
     # The Fig. 1 ego, 8 m from the stem's stop line at 8 m/s: even its hardest stop ends in
-    # the junction. A car from the bottom that merges into its exit ahead of it would be waited
-    # for at the stop line; the ego can no longer wait there, so it follows the car (it used to
-    # plan an emergency stop in the junction).
+    # the junction. A car from the bottom, 6 m before the centre at 10 m/s, merges into its
+    # exit ahead of it. Autoware judges no
+    # pass before its default stop line: the ego still yields, braking as hard as it can
+    # (the fallback), and keeps clear of the car.
     ego_late = ego(-16.0, -2.0, EAST, 8.0, GOAL_TOP)
     hard = emergency_stop(np.arange(0.0, 10.0, 0.1), -16.0, 8.0, 0.0, -2.5, 1.5)
     assert hard.s[-1] + 2.5 > STOP_LINE_STEM_X
-    ahead = plan(scene(ego_late, car("B", 2.0, -15.0, NORTH, 10.0, GOAL_TOP)))
-    assert decision(ahead, "B") is Decision.FOLLOW
-    assert ahead.status is PlanStatus.OK and ahead.collisions == ()
-    # One 15 m further back would meet the ego where it merges: the ego brakes as hard as it
+    merging = car("B", 2.0, -6.0, NORTH, 10.0, GOAL_TOP)
+    braked = plan(scene(ego_late, merging))
+    assert decision(braked, "B") is Decision.YIELD
+    assert braked.status is PlanStatus.FALLBACK and braked.collisions == ()
+    np.testing.assert_allclose(braked.trajectory.speed[-1], 0.0, atol=1e-6)
+    # With its front 0.5 m past the stop line (its centre past the hold) the ego goes on and
+    # follows the car.
+    past = plan(scene(ego(STOP_LINE_STEM_X - 2.0, -2.0, EAST, 8.0, GOAL_TOP), merging))
+    assert decision(past, "B") is Decision.FOLLOW
+    assert past.status is PlanStatus.OK and past.collisions == ()
+    # One 24 m further back would meet the ego where it merges: the ego brakes as hard as it
     # can (and is hit from the side anyway: unavoidable, and reported).
     sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
     met = plan(sc)
@@ -309,10 +323,11 @@ def test_an_ego_already_on_the_minor_link_brakes_for_a_merging_car_it_would_meet
     assert_invariants(sc, met)
 
 
-def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() -> None:
+def test_a_crossing_car_stays_passed_behind_a_lead_once_the_ego_has_left_the_junction() -> None:
     # 15 m before the junction at 10 m/s the ego clears the stem car's conflict zone, alone,
-    # 2.0 s before the car enters it (at 4.0 s); behind a lead at 5 m/s it no longer does,
-    # but even the hardest stop cannot keep it behind the zone any more: it goes on.
+    # 2.0 s before the car enters it (at 4.0 s); behind a lead at 5 m/s it no longer keeps
+    # that margin, but it has left the junction passage (at ~3.2 s) before the car comes: the
+    # car is still passed.
     ego_near = ego(-2.0, 15.0, SOUTH, 10.0, GOAL_BOTTOM)
     crossing = car("o1", -38.0, -2.0, EAST, 8.0, GOAL_TOP)
     lead = car("lead", -2.0, -20.0, SOUTH, 5.0, GOAL_BOTTOM)
@@ -323,9 +338,8 @@ def test_past_the_pass_judge_line_a_crossing_car_stays_passed_behind_a_lead() ->
     assert passed.decision is Decision.PASS and passed.window[0] == pytest.approx(4.0)
     cleared_at = np.interp(passed.zone[1] + 2.5, result.trajectory.s, result.trajectory.t)
     assert cleared_at > passed.window[0] - 2.0  # the margin is not kept
-    hard = emergency_stop(np.arange(0.0, 10.0, 0.1), 0.0, 10.0, 0.0, -2.5, 1.5)
-    s0 = float(result.path.to_frenet(np.array([-2.0, 15.0]))[0])
-    assert s0 + hard.s[-1] > passed.zone[0] - ObstacleConfig().yield_distance - 2.5
+    exit_s = result.path.lane_start_s[result.path.lane_ids.index("bottom_out_0")]
+    assert np.interp(exit_s, result.trajectory.s, result.trajectory.t) < passed.window[0]
     assert identical(result, behind_lead) and result.collisions == ()
 
 

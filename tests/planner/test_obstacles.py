@@ -35,7 +35,7 @@ from planner.obstacles import (
 )
 from planner.planner import prepare
 from planner.rules.cruise import cruise_speed
-from planner.rules.timing import can_hold, interp_from, time_at
+from planner.rules.timing import interp_from, time_at
 from planner.scenario import ObjectTracks, segment_headings
 
 HERE = Path(__file__).resolve().parent
@@ -229,17 +229,8 @@ def test_ego_timing_interpolates_between_its_samples() -> None:
     )
 
 
-def test_ego_timing_knows_where_the_hardest_stop_can_hold_and_where_the_ego_is() -> None:
-    # The hardest stop from s = 0: at 12 m after 1 s, standing at 20 m from 2 s.
-    stop_t, stop_s = np.array([0.0, 1.0, 2.0]), np.array([0.0, 12.0, 20.0])
-    timing = EgoTiming(np.array([0.0, 10.0, 20.0]), np.array([0.0, 1.0, 3.0]), 5.0, 2.0,
-                       stop_t, stop_s).record  # fmt: skip
-    assert can_hold(timing, 20.0, math.inf) and not can_hold(timing, 19.9, math.inf)
-    # Held only until 1 s, the stop need be behind the hold only then.
-    assert can_hold(timing, 12.0, 1.0) and not can_hold(timing, 11.9, 1.0)
-    # Without a known stop the ego can hold anywhere (as before the stop was known).
-    unknown = EgoTiming(timing.s, timing.t, 5.0, 2.0).record
-    assert can_hold(unknown, -100.0, math.inf)
+def test_ego_timing_knows_where_the_ego_is() -> None:
+    timing = EgoTiming(np.array([0.0, 10.0, 20.0]), np.array([0.0, 1.0, 3.0]), 5.0, 2.0).record
     # Where the ego is at a time: np.interp of the finite samples, from any search start.
     for t, want in ((0.0, 0.0), (0.5, 5.0), (2.0, 15.0), (9.0, 20.0)):
         for start in (0, 1, 5):

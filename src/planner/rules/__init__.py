@@ -8,8 +8,8 @@ planning module the rule follows.
 - `rules.cruise`: follow a lead at the RSS distance, never into its box
   (obstacle_cruise_planner: `safe_distance_margin`, `min_object_accel_for_rss`);
 - `rules.intersection`: right of way, conflict margins, yield or pass, merges (behavior_velocity
-  intersection module's collision-detection margins; the pass judge line of its blind spot and
-  no stopping area modules);
+  intersection module: its collision-detection margins, its predicted paths cut at the ego's
+  passing time, no pass judge before its default stop line);
 - `rules.timing`: the ego's free-plan timing the rules ask about;
 - `rules.decide`: which rule applies to an object (lead, merging or crossing).
 

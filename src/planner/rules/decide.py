@@ -123,7 +123,7 @@ def decide_object(
         out.zone[r, 0], out.zone[r, 1] = zone
         out.window[r, 0], out.window[r, 1] = window
         held, hold, release = yield_hold(scene, zone, window, force)
-        if held and not force and past_pass_judge_line(occ, row, valid, scene.ego, (hold, release)):
+        if held and not force and past_pass_judge_line(occ, row, valid, scene.ego, hold):
             held = False
         if not held:
             out.code[r] = PASS

@@ -13,9 +13,15 @@ has left it plus `after`. The margins:
   the stop line;
 - outside junctions: obstacle_cruise_planner's crossing-obstacle margin both ways
   (`crossing_time_margin`, 4.0 s).
-Past the pass judge line (Autoware's blind spot and no stopping area modules judge no stop
-past it, to avoid a rapid brake; here where even the hardest stop cannot hold) the ego goes on,
-unless its plan would meet the object.
+In a junction the module cuts each predicted path at the ego's passing time, when the ego
+reaches the end of its intersection lanelet (`cutPredictPathWithinDuration`): an object that
+reaches the conflict only after the ego's free plan has left the junction passage is passed,
+whatever the margins (after_passing). Nor does the module judge a pass before its default stop
+line (`enable_pass_judge_before_default_stopline` false): a conflict ahead of an ego that can
+no longer stop at the hold is still held, and the ego brakes as hard as it can (the tier
+ladder's fallback), as Autoware's velocity smoother does for a stop point nearer than its
+braking distance. Only an ego already past the hold goes on, unless its plan would meet the
+object (past_pass_judge_line).
 """
 
 from __future__ import annotations
@@ -23,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from planner.rules.compile import rule
-from planner.rules.timing import bisect_right, can_hold, meets, stays_behind, time_at
+from planner.rules.timing import bisect_right, meets, stays_behind, time_at
 from planner.rules.types import (
     CorridorOccupancy,
     DecisionScene,
@@ -56,6 +62,19 @@ def conflict_margins(
 
 
 @rule
+def after_passing(scene: DecisionScene, s_in: float, t_in: float) -> bool:
+    """Whether an object reaching a conflict at s_in [m] at t_in [s] comes only after the ego's
+    free plan has left the junction passage holding it (its centre at the passage's end): the
+    intersection module cuts each predicted path at that passing time (False outside
+    junctions)."""
+    lanes = scene.lanes
+    idx = lane_at(lanes, s_in)
+    if not lanes.internal[idx]:
+        return False
+    return t_in >= time_at(scene.ego, lanes.passage_end[idx])
+
+
+@rule
 def yield_hold(
     scene: DecisionScene, zone: tuple[float, float], window: tuple[float, float], force: bool
 ) -> tuple[bool, float, float]:
@@ -69,7 +88,11 @@ def yield_hold(
     before, after, stop_line = conflict_margins(scene.lanes, params, zone[0])
     ego_in = time_at(ego, zone[0] - half_len)
     ego_out = time_at(ego, zone[1] + half_len)
-    passes = ego_out + before <= window[0] or ego_in >= window[1] + after
+    passes = (
+        ego_out + before <= window[0]
+        or ego_in >= window[1] + after
+        or after_passing(scene, zone[0], window[0])
+    )
     if passes and not force:
         return False, np.nan, np.nan
     hold = zone[0] - params.yield_distance - half_len
@@ -82,12 +105,11 @@ def yield_hold(
 
 @rule
 def past_pass_judge_line(
-    occ: CorridorOccupancy, row: int, valid: np.ndarray, ego: EgoTimes, held: tuple[float, float]
+    occ: CorridorOccupancy, row: int, valid: np.ndarray, ego: EgoTimes, hold: float
 ) -> bool:
-    """Whether the ego goes on instead of holding at held = (hold [m], release [s]): even its
-    hardest stop cannot hold there, and its free plan does not meet object `row` in the
-    corridor at an analysis step."""
-    return not can_hold(ego, held[0], held[1]) and not meets(occ, row, valid, ego, np.inf)
+    """Whether the ego goes on instead of holding at `hold` [m]: its centre is past it already
+    and its free plan does not meet object `row` in the corridor at an analysis step."""
+    return ego.s[0] > hold and not meets(occ, row, valid, ego, np.inf)
 
 
 @rule
@@ -160,6 +182,6 @@ def merge_hold(
             gone = occ.t[k]
             break
     held, hold, release = yield_hold(scene, (entry_lo, span_end), (occ.t[k_in], gone), force)
-    if held and (force or not past_pass_judge_line(occ, row, valid, scene.ego, (hold, release))):
+    if held and (force or not past_pass_judge_line(occ, row, valid, scene.ego, hold)):
         return True, hold, release
     return False, np.nan, np.nan

@@ -1,5 +1,6 @@
 """The ego's timing that the rules ask about (planner.obstacles.EgoTiming on arrays): when the
-free plan reaches a position, where it is at a time, and what its hardest stop can keep."""
+free plan reaches a position, where it is at a time, and whether its hardest stop stays behind
+an object."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import numpy as np
 from planner.rules.compile import rule
 from planner.rules.types import CorridorOccupancy, EgoTimes
 
-# A stop counts as holding a position it overshoots by at most this [m] (solver tolerance).
+# A stop counts as behind a position it overshoots by at most this [m] (solver tolerance).
 HOLD_TOLERANCE = 1.0e-6
 
 
@@ -73,16 +74,6 @@ def time_at(ego: EgoTimes, s: float) -> float:
         if np.isnan(value) and ts[j] == ts[j + 1]:
             value = ts[j]
     return value
-
-
-@rule
-def can_hold(ego: EgoTimes, hold: float, release: float) -> bool:
-    """Whether the ego's hardest stop keeps its centre at or before `hold` [m] until `release`
-    [s]: if it cannot, no plan can (True when the stop is not known)."""
-    if ego.stop_t.size == 0:
-        return True
-    reached, _ = interp_from(release, ego.stop_t, ego.stop_s, 0)
-    return reached <= hold + HOLD_TOLERANCE
 
 
 @rule
