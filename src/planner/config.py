@@ -222,6 +222,14 @@ class ObstacleConfig:
             (min_cruise_target_vel 0.0).
         velocity_limit_margin: The limit holds from this far beyond where that deceleration
             reaches it [m] (velocity_smoother margin_to_insert_external_velocity_limit 0.3).
+        cruise_lateral_margin: A car not yet in the corridor is a cruise target only where its
+            box is within this of the ego's band (ego width / 2 each side of the path) at
+            t = 0 [m] (obstacle_cruise_planner behavior_determination.cruise.max_lat_margin
+            1.0; rules.cruise.outside_cruise_target) ...
+        outside_cruise_speed: ... moving at this speed or faster at t = 0 [m/s]
+            (cruise.outside_obstacle.obstacle_velocity_threshold 3.5) ...
+        outside_cruise_overlap: ... and predicted in the corridor for this long or longer [s]
+            (cruise.outside_obstacle.ego_obstacle_overlap_time_threshold 2.0).
         lead_heading_threshold: An object moves along the path when its heading is within this
             of the path's [rad] (45 degrees; obstacle_cruise_planner's
             crossing_obstacle_traj_angle_threshold plays the same role).
@@ -265,6 +273,9 @@ class ObstacleConfig:
     cruise_min_accel: float = -2.0
     cruise_min_speed: float = 0.0
     velocity_limit_margin: float = 0.3
+    cruise_lateral_margin: float = 1.0
+    outside_cruise_speed: float = 3.5
+    outside_cruise_overlap: float = 2.0
     lead_heading_threshold: float = 0.7853981633974483
     priority_margin_before: float = 3.0
     priority_margin_after: float = 2.0

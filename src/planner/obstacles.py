@@ -120,6 +120,9 @@ class Occupancy:
         aligned: (N, T) whether the object moves along the path direction (within the
             lead_heading_threshold), where inside (False elsewhere).
         speed_along: (N, T) the object's speed along the path [m/s] (>= 0).
+        in_band0: (N,) whether the box is within the cruise band (the ego's half width plus
+            cruise_lateral_margin each side of the path) at t = 0.
+        speed0: (N,) the object's speed at t = 0 [m/s].
     """
 
     t: np.ndarray
@@ -128,12 +131,23 @@ class Occupancy:
     s_hi: np.ndarray
     aligned: np.ndarray
     speed_along: np.ndarray
+    in_band0: np.ndarray
+    speed0: np.ndarray
 
     @functools.cached_property
     def rule_arrays(self) -> tuple[np.ndarray, ...]:
         """The occupancy as the decision rules read it (planner.rules.types.CorridorOccupancy
         as a plain tuple of read-only C-contiguous arrays; computed once per occupancy)."""
-        arrays = (self.t, self.inside, self.s_lo, self.s_hi, self.aligned, self.speed_along)
+        arrays = (
+            self.t,
+            self.inside,
+            self.s_lo,
+            self.s_hi,
+            self.aligned,
+            self.speed_along,
+            self.in_band0,
+            self.speed0,
+        )
         return tuple(frozen(a) for a in arrays)
 
 
@@ -293,9 +307,30 @@ def occupancy(
     half_width: float,
     config: ObstacleConfig,
 ) -> Occupancy:
-    """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,): the
-    compiled planner._kernels.object_occupancy (objects whose every knot is far from the path
-    are never projected)."""
+    """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,), and
+    with the cruise band |d| <= half_width - lateral_margin + cruise_lateral_margin at t[0]
+    (objects whose every knot is far from the path are never projected)."""
+    inside, s_lo, s_hi, aligned, speed_along = _corridor_overlap(
+        path, objects, t, half_width, config
+    )
+    band = half_width - config.lateral_margin + config.cruise_lateral_margin
+    in_band0 = _corridor_overlap(path, objects, t[:1], band, config)[0][:, 0].copy()
+    speed0 = np.asarray(objects.speed, dtype=float).copy()
+    for array in (in_band0, speed0):
+        array.setflags(write=False)
+    return Occupancy(t, inside, s_lo, s_hi, aligned, speed_along, in_band0, speed0)
+
+
+def _corridor_overlap(
+    path: ReferencePath,
+    objects: ObjectTracks,
+    t: np.ndarray,
+    half_width: float,
+    config: ObstacleConfig,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(inside, s_lo, s_hi, aligned, speed_along), each (N, T), of the objects' boxes against
+    the band |d| <= half_width on the time grid t (T,): the compiled
+    planner._kernels.object_occupancy."""
     n, steps = len(objects), t.size
     inside = np.empty((n, steps), dtype=bool)
     s_lo, s_hi = np.empty((n, steps)), np.empty((n, steps))
@@ -322,7 +357,7 @@ def occupancy(
         )
     for array in (inside, s_lo, s_hi, aligned, speed_along):
         array.setflags(write=False)
-    return Occupancy(t, inside, s_lo, s_hi, aligned, speed_along)
+    return inside, s_lo, s_hi, aligned, speed_along
 
 
 def clip_boxes_to_band(
@@ -420,6 +455,8 @@ class SceneAnalysis:
                 occ.s_hi[index],
                 occ.aligned[index],
                 occ.speed_along[index],
+                occ.in_band0[index],
+                occ.speed0[index],
             ),
             parts=tuple(self.parts[i] for i in index),
             t_analysis=self.t_analysis,
@@ -604,6 +641,8 @@ def _rule_parameters(config: ObstacleConfig) -> RuleParameters:
         priority_after=config.priority_margin_after,
         no_priority_before=config.no_priority_margin_before,
         no_priority_after=config.no_priority_margin_after,
+        outside_cruise_speed=config.outside_cruise_speed,
+        outside_cruise_overlap=config.outside_cruise_overlap,
     )
 
 

@@ -147,6 +147,9 @@ OBSTACLE_BOUNDS: dict[str, Bound] = {
     "cruise_min_accel": Bound(-10.0, -0.1, "m/s^2", "a cruise deceleration; " + _ACCEL_WHY),
     "cruise_min_speed": Bound(0.0, 70.0, "m/s", "a speed; no faster than the fastest ego"),
     "velocity_limit_margin": Bound(0.0, 50.0, "m", "a distance before a speed limit"),
+    "cruise_lateral_margin": Bound(0.0, 10.0, "m", "a lateral margin, a few lane widths"),
+    "outside_cruise_speed": Bound(0.0, 70.0, "m/s", "a speed; no faster than the fastest ego"),
+    "outside_cruise_overlap": Bound(0.0, 20.0, "s", "a time within the analysis horizon"),
     "lead_heading_threshold": Bound(
         0.0, math.pi / 2, "rad", "beyond 90 degrees an oncoming object would count as a lead"
     ),

@@ -35,7 +35,10 @@ def variant(occ: Occupancy, s0: float, rng: np.random.Generator) -> Occupancy:
         rear = s0 + rng.uniform(-10.0, 120.0) + v * (occ.t - occ.t[k0])
         inside[row], aligned[row], speed[row] = enters, enters, np.where(enters, v, 0.0)
         s_lo[row], s_hi[row] = np.where(enters, rear, np.nan), np.where(enters, rear + 4.5, np.nan)
-    return Occupancy(occ.t, inside, s_lo, s_hi, aligned, speed)
+    n = occ.inside.shape[0]
+    in_band0 = occ.in_band0 | (rng.random(n) < 0.5)
+    speed0 = occ.speed0 * rng.uniform(0.5, 1.5, n)
+    return Occupancy(occ.t, inside, s_lo, s_hi, aligned, speed, in_band0, speed0)
 
 
 def decision_samples(variants: int, seed: int = 7) -> dict[str, np.ndarray]:

@@ -292,11 +292,14 @@ def test_before_the_stop_line_a_merging_car_is_yielded_to_even_where_the_ego_can
     assert decision(braked, "B") is Decision.YIELD
     assert braked.status is PlanStatus.FALLBACK and braked.collisions == ()
     np.testing.assert_allclose(braked.trajectory.speed[-1], 0.0, atol=1e-6)
-    # With its front 0.5 m past the stop line (its centre past the hold) the ego goes on and
-    # follows the car.
-    past = plan(scene(ego(STOP_LINE_STEM_X - 2.0, -2.0, EAST, 8.0, GOAL_TOP), merging))
-    assert decision(past, "B") is Decision.FOLLOW
-    assert past.status is PlanStatus.OK and past.collisions == ()
+    # With its front 0.5 m past the stop line (its centre past the hold) the ego goes on. The
+    # car merges in ahead of it without meeting it, and is not a cruise target yet
+    # (obstacle_cruise_planner's outside obstacles are within 1 m of the ego's band now): the
+    # plan is the empty scene's.
+    ego_past = ego(STOP_LINE_STEM_X - 2.0, -2.0, EAST, 8.0, GOAL_TOP)
+    past = plan(scene(ego_past, merging))
+    assert decision(past, "B") is Decision.IGNORE
+    assert identical(past, plan(scene(ego_past))) and past.collisions == ()
     # One 24 m further back would meet the ego where it merges: the ego brakes as hard as it
     # can (and is hit from the side anyway: unavoidable, and reported).
     sc = scene(ego_late, car("B", 2.0, -30.0, NORTH, 10.0, GOAL_TOP))
@@ -304,6 +307,28 @@ def test_before_the_stop_line_a_merging_car_is_yielded_to_even_where_the_ego_can
     assert decision(met, "B") is Decision.YIELD
     assert met.status is PlanStatus.FALLBACK and met.collisions == ("B",)
     assert_invariants(sc, met)
+
+
+def test_a_car_merging_ahead_from_beyond_the_cruise_band_is_not_followed_yet() -> None:
+    # The ego on the stem at 8 m/s, 40 m before the centre, turns right into the bottom arm; a
+    # car on the top arm at 5 m/s, 6 m before the centre, goes straight into the same exit
+    # ahead of it. obstacle_cruise_planner cruises behind a car outside the trajectory only
+    # when its box is within 1 m of the ego's band now: this one is not, and the ego's plan
+    # does not meet it, so the plan is the empty scene's (the next plans, with it on the
+    # path, follow it).
+    ego_stem = ego(-40.0, -2.0, EAST, 8.0, GOAL_BOTTOM)
+    sc = scene(ego_stem, car("m", -2.0, 6.0, SOUTH, 5.0, GOAL_BOTTOM))
+    ignored = plan(sc)
+    assert decision(ignored, "m") is Decision.IGNORE
+    assert identical(ignored, plan(scene(ego_stem))) and ignored.collisions == ()
+    # With a band wide enough to hold it now (6 m), it is followed, at the RSS distance...
+    wide = PlannerConfig(obstacles=ObstacleConfig(cruise_lateral_margin=6.0))
+    followed = plan(sc, wide)
+    assert decision(followed, "m") is Decision.FOLLOW
+    assert followed.trajectory.s[-1] < plan(scene(ego_stem), wide).trajectory.s[-1] - 1.0
+    # ... unless it is slower than the outside obstacles' velocity threshold.
+    slow_cut = replace(wide.obstacles, outside_cruise_speed=5.5)
+    assert decision(plan(sc, PlannerConfig(obstacles=slow_cut)), "m") is Decision.IGNORE
 
 
 def test_an_ego_already_on_the_minor_link_brakes_for_a_merging_car_it_would_meet() -> None:

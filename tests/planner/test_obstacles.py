@@ -24,6 +24,7 @@ from planner.obstacles import (
     DecisionContext,
     EgoTiming,
     Occupancy,
+    _rule_parameters,
     analyse,
     clip_boxes_to_band,
     combine,
@@ -34,8 +35,9 @@ from planner.obstacles import (
     occupancy,
 )
 from planner.planner import prepare
-from planner.rules.cruise import cruise_speed
+from planner.rules.cruise import cruise_speed, outside_cruise_target
 from planner.rules.timing import interp_from, time_at
+from planner.rules.types import CorridorOccupancy
 from planner.scenario import ObjectTracks, segment_headings
 
 HERE = Path(__file__).resolve().parent
@@ -229,6 +231,26 @@ def test_ego_timing_interpolates_between_its_samples() -> None:
     )
 
 
+def test_a_car_outside_the_corridor_is_a_cruise_target_in_the_band_fast_and_long_enough() -> None:
+    # One car, in the corridor from 1.0 s to 3.0 s: within the cruise band at t = 0 at 3.5 m/s
+    # it is a target (2.0 s in the corridor); slower, outside the band or for less time not.
+    t = np.arange(101) * 0.1
+    valid = (t >= 1.0 - 1e-9) & (t <= 3.0 + 1e-9)
+    params = _rule_parameters(ObstacleConfig())
+
+    def target(in_band: bool, speed: float, until: float) -> bool:
+        inside = (valid & (t <= until + 1e-9))[None, :]
+        occ = CorridorOccupancy(t, inside, np.zeros((1, t.size)), np.zeros((1, t.size)), inside,
+                                np.full((1, t.size), speed), np.array([in_band]),
+                                np.array([speed]))  # fmt: skip
+        return outside_cruise_target(occ, 0, inside[0].copy(), 10, params)
+
+    assert target(True, 3.5, 3.0)
+    assert not target(True, 3.49, 3.0)
+    assert not target(False, 10.0, 3.0)
+    assert not target(True, 10.0, 2.9)
+
+
 def test_ego_timing_knows_where_the_ego_is() -> None:
     timing = EgoTiming(np.array([0.0, 10.0, 20.0]), np.array([0.0, 1.0, 3.0]), 5.0, 2.0).record
     # Where the ego is at a time: np.interp of the finite samples, from any search start.
@@ -293,10 +315,24 @@ def _occupancy_numpy(
     half_width: float,
     cfg: ObstacleConfig,
 ) -> Occupancy:
-    """occupancy as numpy computes it, object by object: the knots in the Frenet frame,
-    interpolated at t, the boxes with their segments' headings clipped to the corridor (the
-    kernel's steps, without its prefilter grid and its reuse of a repeated heading's cosine
-    and sine)."""
+    """occupancy as numpy computes it (_overlap_numpy), the cruise band's at t[0] too."""
+    inside, s_lo, s_hi, aligned, speed = _overlap_numpy(path, objects, t, half_width, cfg)
+    band = half_width - cfg.lateral_margin + cfg.cruise_lateral_margin
+    in_band0 = _overlap_numpy(path, objects, t[:2], band, cfg)[0][:, 0]
+    return Occupancy(t, inside, s_lo, s_hi, aligned, speed, in_band0, objects.speed)
+
+
+def _overlap_numpy(
+    path: ReferencePath,
+    objects: ObjectTracks,
+    t: np.ndarray,
+    half_width: float,
+    cfg: ObstacleConfig,
+) -> tuple[np.ndarray, ...]:
+    """The corridor overlap as numpy computes it, object by object: the knots in the Frenet
+    frame, interpolated at t, the boxes with their segments' headings clipped to the corridor
+    (the kernel's steps, without its prefilter grid and its reuse of a repeated heading's
+    cosine and sine)."""
     n, steps = len(objects), t.size
     inside, aligned = np.zeros((n, steps), bool), np.zeros((n, steps), bool)
     s_lo, s_hi = np.full((n, steps), np.nan), np.full((n, steps), np.nan)
@@ -328,7 +364,7 @@ def _occupancy_numpy(
         sp[1:-1] = (s_c[2:] - s_c[:-2]) / (2.0 * dt)
         sp[0], sp[-1] = (s_c[1] - s_c[0]) / dt, (s_c[-1] - s_c[-2]) / dt
         speed[i] = np.maximum(sp, 0.0)
-    return Occupancy(t, inside, s_lo, s_hi, aligned, speed)
+    return inside, s_lo, s_hi, aligned, speed
 
 
 def test_the_compiled_occupancy_is_its_numpy_form() -> None:
@@ -349,7 +385,7 @@ def test_the_compiled_occupancy_is_its_numpy_form() -> None:
             objects = scene.objects if k == 0 else _moved_tracks(scene.objects, rng)
             got = occupancy(path, objects, t, half_width, cfg)
             want = _occupancy_numpy(path, objects, t, half_width, cfg)
-            for name in ("inside", "aligned"):
+            for name in ("inside", "aligned", "in_band0", "speed0"):
                 np.testing.assert_array_equal(getattr(got, name), getattr(want, name))
             # The knots' Frenet coordinates come from the kernel's own projection there, from
             # to_frenet here: they may differ in the last bit (1e-13 m).

@@ -17,6 +17,13 @@ sent to the velocity smoother, which holds the whole plan at or below the ego's 
 where min_accel_during_cruise reaches it, at or below v_limit (cruise_speed; the speed solve
 applies it as planner.speed_solve.SpeedCap). The limit reads only the state now, not the lead's
 predicted path: a lead too close slows the ego down even if it turns off the ego's path soon.
+
+A car not yet in the corridor (merging, or turning in) is a cruise target only as the planner's
+"outside" obstacles are (outside_cruise_target): its box within max_lat_margin of the ego's
+band now, its speed at or above the outside obstacles' velocity threshold, and its predicted
+path overlapping the ego's for the overlap time threshold; else this plan neither follows nor
+stops for it (the next plan, with it on the path, does), unless the ego's plan would run into
+it (rules.decide: then it is followed all the same).
 """
 
 from __future__ import annotations
@@ -61,6 +68,23 @@ def cruise_speed(gap: float, v_ego: float, v_obj: float, config: ObstacleConfig)
     if change > 0.0:
         change *= config.cruise_accel_ratio
     return max(config.cruise_min_speed, v_ego + change)
+
+
+@rule
+def outside_cruise_target(
+    occ: CorridorOccupancy, row: int, valid: np.ndarray, k_in: int, params: RuleParameters
+) -> bool:
+    """Whether object `row`, in the corridor only from step k_in on (`valid` (T,): where its
+    occupancy matters), is followed: within the cruise band at t = 0 (obstacle_cruise_planner
+    behavior_determination.cruise.max_lat_margin), at outside_cruise_speed or faster then
+    (outside_obstacle.obstacle_velocity_threshold) and in the corridor for outside_cruise_overlap
+    or longer (ego_obstacle_overlap_time_threshold)."""
+    k_last = last_step(valid)
+    return bool(
+        occ.in_band0[row]
+        and occ.speed0[row] >= params.outside_cruise_speed
+        and occ.t[k_last] - occ.t[k_in] >= params.outside_cruise_overlap
+    )
 
 
 @rule

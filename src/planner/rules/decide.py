@@ -2,12 +2,15 @@
 
 - ignore: none of its occupancy can matter, or it is following traffic (rules.corridor);
 - a lead (in the corridor and moving along the path at t = 0), a car merging into the path
-  (aligned with it wherever it matters, from when it enters on) or turning into it in a
-  junction (across the corridor first, then along it: turning_in): stopped for when slow
-  (rules.obstacle_stop), else followed (rules.cruise) from when it moves along the path; a
+  (aligned with it wherever it matters, from when it enters on until it leaves) or turning into
+  it in a junction (across the corridor first, then along it: turning_in): stopped for when
+  slow (rules.obstacle_stop), else followed (rules.cruise) from when it moves along the path; a
   merging or turning car is first checked against the ego's free plan: the ego passes it when
   it is past the merge point first (unless it must let it in: rules.intersection.merge_ahead),
-  else yields to it while it is in the junction passage (rules.intersection.merge_hold);
+  else yields to it while it is in the junction passage (rules.intersection.merge_hold); it is
+  followed or stopped for only as obstacle_cruise_planner's outside obstacles are
+  (rules.cruise.outside_cruise_target), where the ego's plan would run into it, or where it
+  is forced (a pass that the plan with the other objects no longer keeps);
 - anything else crosses the path: yield or pass (rules.intersection.yield_hold), unless past the
   pass judge line.
 """
@@ -20,7 +23,7 @@ import numpy as np
 
 from planner.rules.compile import np_maximum, np_minimum, rule
 from planner.rules.corridor import following_traffic, last_step, occupancy_matters
-from planner.rules.cruise import follow_bounds
+from planner.rules.cruise import follow_bounds, outside_cruise_target
 from planner.rules.intersection import (
     held_bound,
     lane_at,
@@ -30,6 +33,7 @@ from planner.rules.intersection import (
     yield_hold,
 )
 from planner.rules.obstacle_stop import is_slow, stop_bounds
+from planner.rules.timing import meets
 from planner.rules.types import (
     CorridorOccupancy,
     Decided,
@@ -108,11 +112,12 @@ def decide_object(
     if k_in < 0 or following_traffic(occ, row, grid.s0 + half_len, params.behind_tolerance):
         return
     lead = bool(valid[0] and occ.aligned[row, 0])
+    k_last = last_step(valid)
     all_aligned, valid_from_in = True, True
     for k in range(occ.t.size):
         if valid[k] and not occ.aligned[row, k]:
             all_aligned = False
-        if k >= k_in and not valid[k]:
+        if k_in <= k <= k_last and not valid[k]:
             valid_from_in = False
     merging = not lead and all_aligned and valid_from_in
     k_from = k_in
@@ -149,8 +154,15 @@ def decide_object(
             out.code[r] = YIELD
             out.block_s[r] = hold
             _add_hold(out, r, grid.t_plan, (hold, release))
+        in_way = meets(occ, row, valid, scene.ego, np.inf)
         for k in range(k_from):
             valid[k] = False
+        if not (force or in_way or outside_cruise_target(occ, row, valid, k_in, params)):
+            # Not a cruise target now, not in the ego's way, nor a pass the ego's plan no
+            # longer keeps: neither followed nor stopped for (only yielded to, if held).
+            if not held:
+                out.code[r] = IGNORE
+            return
     if is_slow(occ, row, valid, params):
         first, final_block = stop_bounds(occ, row, valid, lead, (grid, params), s_max)
         out.code[r] = STOP

@@ -22,6 +22,8 @@ class CorridorOccupancy(NamedTuple):
         s_hi: (N, T) front end [m] (NaN where not inside).
         aligned: (N, T) whether the object moves along the path direction, where inside.
         speed: (N, T) its speed along the path [m/s] (>= 0).
+        in_band0: (N,) whether the box is within the cruise band at t = 0.
+        speed0: (N,) its speed at t = 0 [m/s].
     """
 
     t: np.ndarray
@@ -30,6 +32,8 @@ class CorridorOccupancy(NamedTuple):
     s_hi: np.ndarray
     aligned: np.ndarray
     speed: np.ndarray
+    in_band0: np.ndarray
+    speed0: np.ndarray
 
 
 class EgoTimes(NamedTuple):
@@ -92,6 +96,9 @@ class RuleParameters(NamedTuple):
         priority_after: Margin after it with the right of way [s].
         no_priority_before: Margin before the object without the right of way [s].
         no_priority_after: Margin after it without the right of way [s].
+        outside_cruise_speed: A car not yet in the corridor is followed only from this speed
+            at t = 0 on [m/s] ...
+        outside_cruise_overlap: ... and when predicted in the corridor this long [s].
     """
 
     behind_tolerance: float
@@ -106,6 +113,8 @@ class RuleParameters(NamedTuple):
     priority_after: float
     no_priority_before: float
     no_priority_after: float
+    outside_cruise_speed: float
+    outside_cruise_overlap: float
 
 
 class PlanGrid(NamedTuple):
