@@ -121,7 +121,9 @@ class Occupancy:
             lead_heading_threshold), where inside (False elsewhere).
         speed_along: (N, T) the object's speed along the path [m/s] (>= 0).
         in_band0: (N,) whether the box is within the cruise band (the ego's half width plus
-            cruise_lateral_margin each side of the path) at t = 0.
+            cruise_lateral_margin each side of the path) at t = 0; computed only for the
+            objects in the corridor at some step and not moving along it at t = 0 (the cars
+            the rules ask it of: merging or turning in), False for the others.
         speed0: (N,) the object's speed at t = 0 [m/s].
     """
 
@@ -309,12 +311,17 @@ def occupancy(
 ) -> Occupancy:
     """Each object's overlap with the corridor |d| <= half_width on the time grid t (T,), and
     with the cruise band |d| <= half_width - lateral_margin + cruise_lateral_margin at t[0]
-    (objects whose every knot is far from the path are never projected)."""
+    for those that enter the corridor and are not moving along it at t[0] (Occupancy; objects
+    whose every knot is far from the path are never projected)."""
     inside, s_lo, s_hi, aligned, speed_along = _corridor_overlap(
         path, objects, t, half_width, config
     )
-    band = half_width - config.lateral_margin + config.cruise_lateral_margin
-    in_band0 = _corridor_overlap(path, objects, t[:1], band, config)[0][:, 0].copy()
+    in_band0 = np.zeros(len(objects), dtype=bool)
+    asked = np.flatnonzero(inside.any(axis=1) & ~(inside[:, 0] & aligned[:, 0]))
+    if asked.size:
+        band = half_width - config.lateral_margin + config.cruise_lateral_margin
+        now = objects.subset(asked)
+        in_band0[asked] = _corridor_overlap(path, now, t[:1], band, config)[0][:, 0]
     speed0 = np.asarray(objects.speed, dtype=float).copy()
     for array in (in_band0, speed0):
         array.setflags(write=False)

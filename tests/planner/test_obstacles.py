@@ -315,10 +315,12 @@ def _occupancy_numpy(
     half_width: float,
     cfg: ObstacleConfig,
 ) -> Occupancy:
-    """occupancy as numpy computes it (_overlap_numpy), the cruise band's at t[0] too."""
+    """occupancy as numpy computes it (_overlap_numpy), the cruise band's at t[0] too (for the
+    objects that enter the corridor and do not move along it at t[0])."""
     inside, s_lo, s_hi, aligned, speed = _overlap_numpy(path, objects, t, half_width, cfg)
     band = half_width - cfg.lateral_margin + cfg.cruise_lateral_margin
-    in_band0 = _overlap_numpy(path, objects, t[:2], band, cfg)[0][:, 0]
+    asked = inside.any(axis=1) & ~(inside[:, 0] & aligned[:, 0])
+    in_band0 = _overlap_numpy(path, objects, t[:2], band, cfg)[0][:, 0] & asked
     return Occupancy(t, inside, s_lo, s_hi, aligned, speed, in_band0, objects.speed)
 
 
