@@ -154,12 +154,17 @@ def decide_object(
             out.code[r] = YIELD
             out.block_s[r] = hold
             _add_hold(out, r, grid.t_plan, (hold, release))
-        in_way = meets(occ, row, valid, scene.ego, np.inf)
+        # Followed: a cruise target now, a pass the plan with the other objects no longer
+        # keeps, or in the ego's way (its free plan would run into it).
+        followed = (
+            force
+            or outside_cruise_target(occ, row, valid, k_in, params)
+            or meets(occ, row, valid, scene.ego, np.inf)
+        )
         for k in range(k_from):
             valid[k] = False
-        if not (force or in_way or outside_cruise_target(occ, row, valid, k_in, params)):
-            # Not a cruise target now, not in the ego's way, nor a pass the ego's plan no
-            # longer keeps: neither followed nor stopped for (only yielded to, if held).
+        if not followed:
+            # Neither followed nor stopped for (only yielded to, if held).
             if not held:
                 out.code[r] = IGNORE
             return
