@@ -17,7 +17,7 @@ demo: $(STAMP)
 	$(BIN)/python -m model.demo --out artifacts
 
 # The paper's experiment at its size and junction (10,000 scenarios at CARLA Town01 junction 278;
-# about 4 minutes on 2 cores):
+# 3-5 minutes on 2 cores):
 # artifacts/reproduce/report.md. Re-running resumes the dataset (anew after a planner change).
 reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce

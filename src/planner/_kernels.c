@@ -1346,44 +1346,6 @@ done:
     return result;
 }
 
-/* stop_envelope_cap(envelope, s, j, ramp, ramp2, decel, out):
- * planner.profiles.envelope_with_stop past its search: out (K,) = 0 from sample j on, and
- * before it min(envelope_i, decel (-ramp + sqrt(ramp2 + 2 max(s_j - s_i, 0) / decel))). */
-static PyObject *stop_envelope_cap(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[3];
-    Py_buffer b[3];
-    Py_ssize_t j;
-    double ramp, ramp2, decel;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOndddO", &o[0], &o[1], &j, &ramp, &ramp2, &decel, &o[2]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t k = item_count(o[0]);
-    if (k < 0) return NULL;
-    if (j < 0 || j >= k) {
-        PyErr_SetString(PyExc_ValueError, "stop_envelope_cap: the stop's sample is out of range");
-        return NULL;
-    }
-    static const char *names[3] = {"envelope", "s", "out"};
-    for (int i = 0; i < 3; i++)
-        if (get_buffer(o[i], &b[i], 'd', k, i == 2, names[i]) < 0) goto done;
-    const double *env = b[0].buf, *sp = b[1].buf;
-    double *out = b[2].buf;
-    for (Py_ssize_t i = 0; i < k; i++) {
-        if (i >= j) {
-            out[i] = 0.0;
-            continue;
-        }
-        double budget = np_maximum(sp[j] - sp[i], 0.0);
-        out[i] = np_minimum(env[i], decel * (-ramp + sqrt(ramp2 + 2.0 * budget / decel)));
-    }
-    result = Py_NewRef(Py_None);
-done:
-    release_buffers(b, 3);
-    return result;
-}
-
 /* The speed profile v(s) (k,) along s (k >= 1,) [m/s, m] sampled in time from s0 at t = 0
  * (planner.profiles.time_parameterise): each segment crossed in 2 ds / (v_i + v_i+1), the
  * motion ending where the mean speed of a segment is 1e-6 m/s or less. Writes s_out, v_out
@@ -1748,40 +1710,6 @@ static void fill_follow_rows(const uint8_t *following, const double *base, const
         fmax_out[k] = follows ? fmax - s0 : INFINITY;
         vmax_out[k] = vmax;
     }
-}
-
-/* exceeds_limit(v, s, path_s, limit, path_ds, tolerance) -> bool:
- * whether a profile's speeds v (n,) [m/s] exceed the limit (K,) along path_s (uniform step
- * path_ds), interpolated at its positions s (n,) [m] as np.interp does, by more than the
- * tolerance anywhere (planner.speed_solve._keeps_road_limit). */
-static PyObject *exceeds_limit(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[4];
-    Py_buffer b[4];
-    double path_ds, tol;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OOOOdd", &o[0], &o[1], &o[2], &o[3], &path_ds, &tol))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[0]), kp = item_count(o[2]);
-    if (n < 0 || kp < 0) return NULL;
-    if (kp < 2 || !(path_ds > 0.0)) {
-        PyErr_SetString(PyExc_ValueError, "exceeds_limit: need >= 2 path samples");
-        return NULL;
-    }
-    static const char *names[4] = {"v", "s", "path_s", "limit"};
-    const Py_ssize_t counts[4] = {n, n, kp, kp};
-    for (int i = 0; i < 4; i++)
-        if (get_buffer(o[i], &b[i], 'd', counts[i], 0, names[i]) < 0) goto done;
-    const double *v = b[0].buf, *sv = b[1].buf, *path_s = b[2].buf, *limit = b[3].buf;
-    double inv_ds = 1.0 / path_ds;
-    int over = 0;
-    for (Py_ssize_t k = 0; k < n && !over; k++)
-        over = v[k] - interp(sv[k], path_s, limit, kp, inv_ds) > tol;
-    result = PyBool_FromLong(over);
-done:
-    release_buffers(b, 4);
-    return result;
 }
 
 /* replace_speed_bounds' loop (see there) on a solution x (3 n,): writes s, v, acc and the
@@ -2229,10 +2157,6 @@ static PyMethodDef methods[] = {
      "A speed solve's start from its guess under the holds (planner.planner)."},
     {"stopped_phases", stopped_phases, METH_VARARGS,
      "A Ruckig stop's phases sampled in time, held once stopped (planner.profiles)."},
-    {"stop_envelope_cap", stop_envelope_cap, METH_VARARGS,
-     "An envelope capped by the braking curve to a stop (planner.profiles)."},
-    {"exceeds_limit", exceeds_limit, METH_VARARGS,
-     "Whether a profile's speeds exceed a limit along the path (planner.planner)."},
     {"sample_phases", sample_phases, METH_VARARGS,
      "A Ruckig profile's constant-jerk phases sampled in time (planner.profiles)."},
     {"time_parameterise", time_parameterise, METH_VARARGS,

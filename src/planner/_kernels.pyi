@@ -166,25 +166,6 @@ def stopped_phases(
     a_out: np.ndarray,
     /,
 ) -> None: ...
-def stop_envelope_cap(
-    envelope: np.ndarray,
-    s: np.ndarray,
-    j: int,
-    ramp: float,
-    ramp2: float,
-    decel: float,
-    out: np.ndarray,
-    /,
-) -> None: ...
-def exceeds_limit(
-    v: np.ndarray,
-    s: np.ndarray,
-    path_s: np.ndarray,
-    limit: np.ndarray,
-    path_ds: float,
-    tolerance: float,
-    /,
-) -> bool: ...
 def sample_phases(
     durations: Sequence[float],
     p: Sequence[float],

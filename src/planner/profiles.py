@@ -18,6 +18,7 @@ import numpy as np
 import ruckig
 
 from planner import _kernels
+from planner.numerics import stop_envelope_cap
 
 
 def curve_speed_limit(
@@ -125,29 +126,13 @@ def envelope_with_stop(
         return envelope.copy()
     ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
     out = np.empty(envelope.size)
-    _kernels.stop_envelope_cap(
+    stop_envelope_cap(
         np.ascontiguousarray(envelope, dtype=float),
         np.ascontiguousarray(s, dtype=float),
         j,
-        ramp,
-        ramp**2,
-        decel,
+        (ramp, float(decel)),
         out,
     )
-    return out
-
-
-def envelope_with_stop_numpy(
-    envelope: np.ndarray, s: np.ndarray, stop: float, decel: float, jerk: float | None = None
-) -> np.ndarray:
-    """envelope_with_stop in numpy (the compiled form's reference)."""
-    j = int(np.searchsorted(s, stop, side="left"))
-    if j == s.size:
-        return envelope.copy()
-    ramp = 0.0 if jerk is None else decel / (2.0 * jerk)
-    out = np.zeros_like(envelope)
-    budget = np.maximum(s[j] - s[:j], 0.0)
-    out[:j] = np.minimum(envelope[:j], decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel)))
     return out
 
 

@@ -21,6 +21,7 @@ from planner.guess import (
     guess_ramp,
     initial_guess,
 )
+from planner.numerics import exceeds_limit
 from planner.obstacles import (
     ObstacleConstraints,
     SpeedCap,
@@ -122,14 +123,12 @@ def _keeps_road_limit(
     can work: if even this stop breaks the limits, no trajectory with the tier's limits keeps
     them; if it keeps them, the QP is feasible, since its speed bound is never below this stop's
     speed. (One compiled call: the stop's speeds against np.interp of the limits at its
-    positions.)"""
-    return not _kernels.exceeds_limit(
+    positions, planner.numerics.exceeds_limit.)"""
+    return not exceeds_limit(
         np.ascontiguousarray(brake.v, dtype=float),
         np.ascontiguousarray(brake.s, dtype=float),
-        path.s,
-        np.ascontiguousarray(road_limit, dtype=float),
-        path.ds,
-        tolerance,
+        (path.s, np.ascontiguousarray(road_limit, dtype=float), float(path.ds)),
+        float(tolerance),
     )
 
 

@@ -12,7 +12,6 @@ from planner.profiles import (
     emergency_stop,
     emergency_stop_numpy,
     envelope_with_stop,
-    envelope_with_stop_numpy,
     lateral_filter_floor,
     sample_trajectory,
     slowdown_distance,
@@ -198,9 +197,11 @@ def test_the_compiled_emergency_stop_is_its_numpy_form() -> None:
     assert 50 < held < 400, held
 
 
-def test_the_compiled_stop_envelope_is_its_numpy_form() -> None:
-    """envelope_with_stop (one compiled call past the search) against its numpy form: random
-    limits, decelerations and jerks (or none), stops before, inside and beyond the path."""
+def test_the_stop_envelope_is_the_jerk_limited_braking_to_the_stop() -> None:
+    """envelope_with_stop (its compiled loop past the search) against the formula in numpy:
+    random limits, decelerations and jerks (or none), stops before, inside and beyond the path:
+    0 from the stop on, before it the envelope capped by b (-r + sqrt(r^2 + 2 (s_j - s) / b))
+    with r = b / 2j, the speed from which braking at b after the jerk ramp ends at the stop."""
     rng = np.random.default_rng(17)
     s = np.arange(0.0, 300.5, 0.5)
     for _ in range(200):
@@ -209,7 +210,16 @@ def test_the_compiled_stop_envelope_is_its_numpy_form() -> None:
         envelope = backward_envelope(s, limit, decel, jerk or None)
         stop = float(rng.uniform(-20.0, 320.0))
         got = envelope_with_stop(envelope, s, stop, decel, jerk or None)
-        want = envelope_with_stop_numpy(envelope, s, stop, decel, jerk or None)
+        j = int(np.searchsorted(s, stop, side="left"))
+        if j == s.size:
+            np.testing.assert_array_equal(got, envelope)
+            continue
+        ramp = decel / (2.0 * jerk) if jerk else 0.0
+        want = np.zeros_like(envelope)
+        budget = np.maximum(s[j] - s[:j], 0.0)
+        want[:j] = np.minimum(
+            envelope[:j], decel * (-ramp + np.sqrt(ramp**2 + 2.0 * budget / decel))
+        )
         np.testing.assert_array_equal(got, want)
 
 

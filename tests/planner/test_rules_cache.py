@@ -29,3 +29,20 @@ def test_a_changed_rule_source_drops_every_cached_rule(tmp_path: Path) -> None:
     assert not any(p.exists() for p in cached)
     # Python's own bytecode is not numba's to remove.
     assert bytecode.exists()
+
+
+def test_a_changed_source_in_a_folder_its_functions_call_drops_their_cache(tmp_path: Path) -> None:
+    # planner.numerics calls the rules' compiled helpers: a rule's change drops its cache too.
+    own, rules = tmp_path / "own", tmp_path / "rules"
+    for folder in (own, rules):
+        folder.mkdir()
+    (own / "numerics.py").write_text("x = 1\n")
+    (rules / "timing.py").write_text("y = 2\n")
+    cached = own / "__pycache__" / "numerics.f-10.py311.1.nbc"
+    cached.parent.mkdir()
+    cached.write_bytes(b"machine code")
+    clear_stale_cache(own, also=(rules,))
+    cached.write_bytes(b"machine code")
+    assert not clear_stale_cache(own, also=(rules,)) and cached.exists()
+    (rules / "timing.py").write_text("y = 3\n")
+    assert clear_stale_cache(own, also=(rules,)) and not cached.exists()

@@ -15,13 +15,14 @@ from pathlib import Path
 from numba import njit
 
 
-def clear_stale_cache(folder: Path) -> bool:
-    """Removes numba's cached machine code of the rules in `folder` when any rule's source has
-    changed since it was cached; returns whether it did. numba keys each file's cache on that
-    file alone, so a rule that calls a changed rule of another module would load stale code.
-    A stamp of all the sources' hash sits beside the cache. (Where the folder is not writable,
-    numba caches elsewhere; nothing is removed.)"""
-    sources = sorted(folder.glob("*.py"))
+def clear_stale_cache(folder: Path, also: tuple[Path, ...] = ()) -> bool:
+    """Removes numba's cached machine code of the functions in `folder` when any source there,
+    or in the folders `also` (whose compiled functions they call), has changed since it was
+    cached; returns whether it did. numba keys each file's cache on that file alone, so a rule
+    that calls a changed rule of another module would load stale code. A stamp of all the
+    sources' hash sits beside the cache. (Where the folder is not writable, numba caches
+    elsewhere; nothing is removed.)"""
+    sources = sorted(folder.glob("*.py")) + sorted(p for f in also for p in f.glob("*.py"))
     digest = hashlib.sha256(b"".join(p.name.encode() + p.read_bytes() for p in sources))
     cache = folder / "__pycache__"
     stamp = cache / "rules-source.sha256"
