@@ -1007,67 +1007,6 @@ done:
     return result;
 }
 
-/* reintegrate's loops (see there) on a (n,) into s, v, acc (n,). */
-static void reintegrated(const double *a, Py_ssize_t n, double s0, double v0, double a0,
-                         double min_accel, double max_accel, double jerk_lo, double jerk_hi,
-                         double dt, double *s, double *v, double *acc) {
-    if (n > 0) {
-        /* min(max(x, lo), hi) with Python's semantics: x unless the bound is strictly beyond. */
-        acc[0] = a0;
-        for (Py_ssize_t k = 1; k < n; k++) {
-            double prev = acc[k - 1];
-            double step = a[k] - prev;
-            if (jerk_lo > step) step = jerk_lo;
-            if (jerk_hi < step) step = jerk_hi;
-            double next = prev + step;
-            if (min_accel > next) next = min_accel;
-            if (max_accel < next) next = max_accel;
-            acc[k] = next;
-        }
-        double dt2 = dt * dt;
-        v[0] = v0;
-        s[0] = s0;
-        for (Py_ssize_t k = 0; k + 1 < n; k++) {
-            double v_next = v[k] + 0.5 * (acc[k] + acc[k + 1]) * dt;
-            if (v_next < 0.0) {
-                v[k + 1] = 0.0;
-                s[k + 1] = s[k] + 0.5 * v[k] * dt;
-                continue;
-            }
-            v[k + 1] = v_next;
-            s[k + 1] = s[k] + v[k] * dt + acc[k] * dt2 / 3.0 + acc[k + 1] * dt2 / 6.0;
-        }
-    }
-}
-
-/* reintegrate(a, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, s, v, acc):
- * accelerations a (N+1,) [m/s^2] made consistent (planner.speed_solve._reintegrate): each step's
- * change clipped to [jerk_lo, jerk_hi] (jerk limits times dt), each value to the acceleration
- * limits, starting from a0; then integrated with constant jerk from (s0, v0), the speed held at
- * 0 (and the position where it is) where it would turn negative. Writes s, v, acc (N+1,). */
-static PyObject *reintegrate(PyObject *self, PyObject *args) {
-    (void)self;
-    PyObject *o[4];
-    Py_buffer b[4];
-    double s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt;
-    memset(b, 0, sizeof(b));
-    if (!PyArg_ParseTuple(args, "OddddddddOOO", &o[0], &s0, &v0, &a0, &min_accel, &max_accel,
-                          &jerk_lo, &jerk_hi, &dt, &o[1], &o[2], &o[3]))
-        return NULL;
-    PyObject *result = NULL;
-    Py_ssize_t n = item_count(o[0]);
-    if (n < 0) return NULL;
-    static const char *names[4] = {"a", "s", "v", "acc"};
-    for (int i = 0; i < 4; i++)
-        if (get_buffer(o[i], &b[i], 'd', n, i > 0, names[i]) < 0) goto done;
-    reintegrated(b[0].buf, n, s0, v0, a0, min_accel, max_accel, jerk_lo, jerk_hi, dt, b[1].buf,
-                 b[2].buf, b[3].buf);
-    result = Py_NewRef(Py_None);
-done:
-    release_buffers(b, 4);
-    return result;
-}
-
 /* A path's samples as path_points reads them (ReferencePath.cartesian_arrays). */
 typedef struct {
     const double *s, *x, *y, *hu, *cx, *cy, *turn;
@@ -2141,8 +2080,6 @@ static PyMethodDef methods[] = {
      "Cartesian points of Frenet coordinates along a path (planner.frenet)."},
     {"trajectory_points", trajectory_points, METH_VARARGS,
      "A plan's Cartesian trajectory from its Frenet samples (planner.planner)."},
-    {"reintegrate", reintegrate, METH_VARARGS,
-     "A speed plan's accelerations clipped to the limits and integrated (planner.planner)."},
     {"grid_samples", grid_samples, METH_VARARGS,
      "The path sample each point's cell of the lookup grid holds (planner.frenet)."},
     {"frenet_refine", frenet_refine, METH_VARARGS,

@@ -93,21 +93,6 @@ def grid_samples(
     out: np.ndarray,
     /,
 ) -> None: ...
-def reintegrate(
-    a: np.ndarray,
-    s0: float,
-    v0: float,
-    a0: float,
-    min_accel: float,
-    max_accel: float,
-    jerk_lo: float,
-    jerk_hi: float,
-    dt: float,
-    s: np.ndarray,
-    v: np.ndarray,
-    acc: np.ndarray,
-    /,
-) -> None: ...
 def trajectory_points(
     s_path: np.ndarray,
     x: np.ndarray,

@@ -2,10 +2,11 @@
 
 Plain Python over arrays, compiled with numba exactly as `planner.rules.compile` compiles the
 rules (`njit(cache=True, error_model="numpy")`, no fastmath), so one source serves both the
-compiled run and `NUMBA_DISABLE_JIT=1`. They decide nothing about objects: a tier's check of
-its hardest stop against the road's limits (planner.speed_solve) and an envelope's stop
-(planner.profiles). The cache is dropped when this folder's sources or the rules' change
-(planner.rules.compile.clear_stale_cache), since these call the rules' numpy helpers.
+compiled run and `NUMBA_DISABLE_JIT=1`. They decide nothing about objects: a QP solution made
+consistent and a tier's check of its hardest stop against the road's limits
+(planner.speed_solve), and an envelope's stop (planner.profiles). The cache is dropped when
+this folder's sources or the rules' change (planner.rules.compile.clear_stale_cache), since
+these call the rules' numpy helpers.
 """
 
 from __future__ import annotations
@@ -58,3 +59,51 @@ def stop_envelope_cap(
             continue
         budget = np_maximum(s[j] - s[i], 0.0)
         out[i] = np_minimum(envelope[i], decel * (-r + np.sqrt(r2 + 2.0 * budget / decel)))
+
+
+@compiled
+def reintegrate(
+    a: np.ndarray,
+    start: tuple[float, float, float],
+    limits: tuple[float, float, float, float],
+    dt: float,
+    out: tuple[np.ndarray, np.ndarray, np.ndarray],
+) -> None:
+    """planner.speed_solve._reintegrate's loops: accelerations a (N+1,) [m/s^2] with each step's
+    change clipped to [jerk_lo, jerk_hi] (the jerk limits times dt) and each value to
+    [min_accel, max_accel] (limits = (min_accel, max_accel, jerk_lo, jerk_hi)), from a0; then
+    integrated with constant jerk over steps of dt [s] from start = (s0 [m], v0 [m/s], a0), the
+    speed held at 0 (and the position where it is) where it would turn negative. Writes
+    out = (s, v, acc), each (N+1,). (A bound wins only where it is strictly beyond the value,
+    as Python's min(max(x, lo), hi).)"""
+    s0, v0, a0 = start
+    min_accel, max_accel, jerk_lo, jerk_hi = limits
+    s, v, acc = out
+    n = a.size
+    if n == 0:
+        return
+    acc[0] = a0
+    for k in range(1, n):
+        prev = acc[k - 1]
+        step = a[k] - prev
+        if jerk_lo > step:
+            step = jerk_lo
+        if jerk_hi < step:
+            step = jerk_hi
+        value = prev + step
+        if min_accel > value:
+            value = min_accel
+        if max_accel < value:
+            value = max_accel
+        acc[k] = value
+    dt2 = dt * dt
+    v[0] = v0
+    s[0] = s0
+    for k in range(n - 1):
+        v_next = v[k] + 0.5 * (acc[k] + acc[k + 1]) * dt
+        if v_next < 0.0:
+            v[k + 1] = 0.0
+            s[k + 1] = s[k] + 0.5 * v[k] * dt
+            continue
+        v[k + 1] = v_next
+        s[k + 1] = s[k] + v[k] * dt + acc[k] * dt2 / 3.0 + acc[k + 1] * dt2 / 6.0

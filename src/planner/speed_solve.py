@@ -21,7 +21,7 @@ from planner.guess import (
     guess_ramp,
     initial_guess,
 )
-from planner.numerics import exceeds_limit
+from planner.numerics import exceeds_limit, reintegrate
 from planner.obstacles import (
     ObstacleConstraints,
     SpeedCap,
@@ -580,23 +580,16 @@ def _reintegrate(
     initial state (the speed held at 0, and the position where it is, where it would turn
     negative; the accelerations are left as they are there, within their limits, so that a
     plan that waits and then goes still goes). ADMM meets the limits only to its tolerance (a
-    few hundredths); this removes that, and moves positions by centimetres at most. The loop
-    runs in the compiled planner._kernels."""
+    few hundredths); this removes that, and moves positions by centimetres at most (the loops:
+    planner.numerics.reintegrate)."""
     jerk_lo, jerk_hi = lim.min_jerk * dt, lim.max_jerk * dt
     s, v, acc = np.empty(a.size), np.empty(a.size), np.empty(a.size)
-    _kernels.reintegrate(
+    reintegrate(
         np.ascontiguousarray(a, dtype=float),
-        float(s0),
-        float(v0),
-        float(a0),
-        lim.min_accel,
-        lim.max_accel,
-        jerk_lo,
-        jerk_hi,
-        dt,
-        s,
-        v,
-        acc,
+        (float(s0), float(v0), float(a0)),
+        (float(lim.min_accel), float(lim.max_accel), float(jerk_lo), float(jerk_hi)),
+        float(dt),
+        (s, v, acc),
     )
     return s, v, acc
 
