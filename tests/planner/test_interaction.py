@@ -309,6 +309,21 @@ def test_before_the_stop_line_a_merging_car_is_yielded_to_even_where_the_ego_can
     assert_invariants(sc, met)
 
 
+def test_a_slow_lead_is_stopped_for_behind_where_it_is_now() -> None:
+    # A lead 35 m ahead at 2 m/s (below stop_speed_threshold, 3 m/s) that keeps driving: the
+    # stop goes behind its rear now (its centre at y = 10, s = 290), 5 m (stop_margin) plus
+    # half the ego's length: s = 280, y = 20, as Autoware's stop planners place it at the
+    # object's current pose. The ego, at 8 m/s 25 m from there, brakes for it.
+    e = ego(-2.0, 45.0, SOUTH, 8.0, GOAL_BOTTOM)
+    result = plan(scene(e, car("lead", -2.0, 10.0, SOUTH, 2.0, GOAL_BOTTOM)))
+    stop = result.decisions[0]
+    s_lead = float(result.path.to_frenet(np.array([-2.0, 10.0]))[0])
+    assert stop.decision is Decision.STOP
+    assert stop.block_s == pytest.approx(s_lead - 2.5 - ObstacleConfig().stop_margin - 2.5)
+    assert result.trajectory.y.min() >= 20.0 - 1e-6 and result.trajectory.speed[-1] < 2.0
+    assert result.status is PlanStatus.OK and result.collisions == ()
+
+
 def test_a_car_merging_ahead_from_beyond_the_cruise_band_is_not_followed_yet() -> None:
     # The ego on the stem at 8 m/s, 40 m before the centre, turns right into the bottom arm; a
     # car on the top arm at 5 m/s, 6 m before the centre, goes straight into the same exit

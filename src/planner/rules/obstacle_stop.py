@@ -4,7 +4,11 @@ Follows Autoware's obstacle_stop_planner: an obstacle on the path slower than
 `stop_speed_threshold` (3 m/s, obstacle_cruise_planner's
 `obstacle_velocity_threshold_from_cruise_to_stop`) is stopped for, the ego's front
 `stop_margin` (5 m, obstacle_stop_planner's `stop_margin`) behind its rear wherever it is
-predicted; and the ego must be able to stop behind its final position beyond the horizon.
+predicted; and the ego must be able to stop behind its final position beyond the horizon. A
+lead (on the path now) is stopped for behind where it is now, for the whole plan: both
+planners place a stop obstacle's stop point at the object's current pose (obstacle_cruise
+planner's `getCollisionPoint` of its polygon now; obstacle_stop_planner's point cloud), and
+the next plan moves it as the lead moves.
 """
 
 from __future__ import annotations
@@ -51,14 +55,15 @@ def stop_bounds(
     s_max: np.ndarray,
 ) -> tuple[float, float]:
     """The stop's bound on the ego centre along the planner grid: s_k <= stop_position(the
-    object's rear at t_k) wherever it is predicted (a lead: never beyond its final stop),
-    combined in place with s_max (N1,) (inf where nothing else bounds it). Returns the first
-    bound (the decision's block_s; the final stop where no bound is finite) and the final stop,
-    the envelope's stop beyond the horizon [m]."""
+    object's rear at t_k) wherever it is predicted (a lead: never beyond its stop behind where
+    it is now, at t = 0), combined in place with s_max (N1,) (inf where nothing else bounds
+    it). Returns the first bound (the decision's block_s; the final stop where no bound is
+    finite) and the final stop, the envelope's stop beyond the horizon [m]: behind its last
+    predicted position, or a lead's now."""
     grid, params = scene_grid
     steps = occ.t.size
-    k_last = last_step(valid)
-    final_block = stop_position(occ.s_lo[row, k_last], grid, params)
+    k_final = 0 if lead else last_step(valid)
+    final_block = stop_position(occ.s_lo[row, k_final], grid, params)
     first = np.inf
     any_finite = False
     for j in range(grid.t_plan.size):
