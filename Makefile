@@ -23,7 +23,7 @@ reproduce: $(STAMP)
 	$(BIN)/python -m model.reproduce --out artifacts/reproduce
 
 # Relevance in use (docs/closed_loop.md): our extended-feature model trained on 10,000 scenarios
-# at Town01 junction 278, then 200 closed-loop episodes per filter there (15-25 minutes on
+# at Town01 junction 278, then 200 closed-loop episodes per filter there (15-35 minutes on
 # 2 cores): artifacts/closed_loop/runs/report.md. Re-running resumes the dataset and episodes.
 CL := artifacts/closed_loop
 closed-loop: $(STAMP)
